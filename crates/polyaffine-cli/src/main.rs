@@ -1,0 +1,39 @@
+//! `polyaffine`: a thin command-line front end over the polyaffine library. Every
+//! subcommand parses arguments, calls the library, and writes files/reports; all maths
+//! lives in the library. Any error prints one message and exits with code 2, and no
+//! output file is written.
+
+mod cmd;
+mod common;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(name = "polyaffine", version, about = "Design polyhedral (planar-face) meshes with per-face affine maps", long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Counts, topology, orientation/manifold checks and planarity of a mesh
+    Info(cmd::info::Args),
+    /// Write an exactly planar generated mesh
+    Generate(cmd::generate::Args),
+    /// Run the main job on an embedded default mesh
+    Demo(cmd::demo::Args),
+}
+
+fn main() {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Info(a) => cmd::info::run(a),
+        Command::Generate(a) => cmd::generate::run(a),
+        Command::Demo(a) => cmd::demo::run(a),
+    };
+    if let Err(e) = result {
+        eprintln!("error: {e}");
+        std::process::exit(2);
+    }
+}

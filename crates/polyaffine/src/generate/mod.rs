@@ -1,0 +1,1 @@
+//! Exactly planar mesh generators.

@@ -1,0 +1,15 @@
+//! polyaffine: modelling polyhedral (planar-face) meshes with per-face affine maps, after
+//! Vaxman, "Modeling Polyhedral Meshes with Affine Maps" (SGP 2012).
+//!
+//! Convention throughout: row vectors, as in the paper. A face's affine map sends a rest
+//! point p to q = p A_f + t_f, with A_f a 3×3 matrix acting from the right.
+
+pub mod error;
+pub mod generate;
+pub mod io;
+pub mod linalg;
+pub mod mesh;
+pub mod quality;
+
+pub use error::{Error, Location, Result};
+pub use mesh::{FaceList, PolyMesh, Topology, Vec3};

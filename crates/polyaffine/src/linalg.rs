@@ -1,0 +1,165 @@
+//! Sparse symmetric factorization, shared by every setup object (Deformer, Planarizer,
+//! Interpolator, ShapeSpace).
+//!
+//! The pattern is analysed once (AMD ordering + supernodal/simplicial symbolic structure);
+//! `factorize` can then be called again for new values with the same pattern, and `solve`
+//! is a pair of triangular solves plus a diagonal scale for any number of right-hand sides
+//! at once (x, y and z as three columns). Factorization and solves are sequential:
+//! on this 2-core machine `Par::Seq` measured faster than 2-thread parallelism.
+
+use crate::error::{Error, Result};
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::cholesky::ldlt::factor::{LdltParams, LdltRegularization};
+use faer::sparse::linalg::cholesky::{
+    CholeskySymbolicParams, LdltRef, SymbolicCholesky, SymmetricOrdering,
+    factorize_symbolic_cholesky,
+};
+use faer::sparse::{Argsort, Pair, SparseColMat, SymbolicSparseColMat};
+use faer::{Conj, MatMut, Par, Side, Spec};
+
+/// A symmetric sparsity pattern assembled from (row, col) entries of the lower triangle
+/// (duplicates allowed, summed). Keeping the argsort lets callers rebuild the numeric matrix
+/// for new values without re-sorting.
+#[derive(Debug, Clone)]
+pub struct SymmetricPattern {
+    n: usize,
+    symbolic: SymbolicSparseColMat<usize>,
+    argsort: Argsort<usize>,
+    num_entries: usize,
+}
+
+impl SymmetricPattern {
+    /// `entries` are (row, col) pairs; each is stored in the lower triangle (row >= col).
+    pub fn new(n: usize, entries: &[(usize, usize)]) -> Result<Self> {
+        let pairs: Vec<Pair<usize, usize>> = entries
+            .iter()
+            .map(|&(r, c)| Pair {
+                row: r.max(c),
+                col: r.min(c),
+            })
+            .collect();
+        let (symbolic, argsort) = SymbolicSparseColMat::try_new_from_indices(n, n, &pairs)
+            .map_err(|e| Error::Numerical(format!("cannot build sparse pattern: {e:?}")))?;
+        Ok(SymmetricPattern {
+            n,
+            symbolic,
+            argsort,
+            num_entries: entries.len(),
+        })
+    }
+    pub fn dim(&self) -> usize {
+        self.n
+    }
+    /// The matrix with `values[k]` added at `entries[k]` (same order as in `new`).
+    pub fn matrix(&self, values: &[f64]) -> Result<SparseColMat<usize, f64>> {
+        assert_eq!(values.len(), self.num_entries, "values must match the pattern");
+        SparseColMat::new_from_argsort(self.symbolic.clone(), &self.argsort, values)
+            .map_err(|e| Error::Numerical(format!("cannot assemble sparse matrix: {e:?}")))
+    }
+}
+
+/// LDLᵀ factorization of a symmetric matrix stored as its lower triangle.
+///
+/// `signs` (one per unknown, +1 or −1) enable faer's dynamic regularization: a pivot whose
+/// sign is wrong or whose magnitude is below `epsilon` is replaced by ±`delta`. With all
+/// +1 this factors positive semi-definite matrices robustly; with −1 on multiplier rows it
+/// factors quasi-definite KKT systems.
+pub struct SparseLdlt {
+    symbolic: SymbolicCholesky<usize>,
+    values: Vec<f64>,
+    signs: Vec<i8>,
+    epsilon: f64,
+    delta: f64,
+    stack: MemBuffer,
+    stack_cols: usize,
+    /// Number of pivots regularized in the last factorization.
+    pub regularized_pivots: usize,
+}
+
+impl SparseLdlt {
+    /// Symbolic analysis of `pattern` (done once per pattern).
+    pub fn analyze(pattern: &SymmetricPattern, signs: Vec<i8>) -> Result<Self> {
+        assert_eq!(signs.len(), pattern.n);
+        let symbolic = factorize_symbolic_cholesky(
+            pattern.symbolic.as_ref(),
+            Side::Lower,
+            SymmetricOrdering::Amd,
+            CholeskySymbolicParams::default(),
+        )
+        .map_err(|e| Error::Numerical(format!("symbolic factorization failed: {e:?}")))?;
+        let values = vec![0.0; symbolic.len_val()];
+        Ok(SparseLdlt {
+            symbolic,
+            values,
+            signs,
+            epsilon: 0.0,
+            delta: 0.0,
+            stack: MemBuffer::new(faer::dyn_stack::StackReq::EMPTY),
+            stack_cols: 0,
+            regularized_pivots: 0,
+        })
+    }
+
+    /// Sets the dynamic-regularization threshold and replacement value (absolute).
+    pub fn set_regularization(&mut self, epsilon: f64, delta: f64) {
+        self.epsilon = epsilon;
+        self.delta = delta;
+    }
+
+    pub fn dim(&self) -> usize {
+        self.symbolic.nrows()
+    }
+
+    /// Numeric factorization for a matrix with the analysed pattern.
+    pub fn factorize(&mut self, matrix: &SparseColMat<usize, f64>) -> Result<()> {
+        let par = Par::Seq;
+        let req = self
+            .symbolic
+            .factorize_numeric_ldlt_scratch::<f64>(par, Spec::<LdltParams, f64>::default());
+        let mut buf = MemBuffer::new(req);
+        let reg = LdltRegularization {
+            dynamic_regularization_signs: Some(&self.signs),
+            dynamic_regularization_delta: self.delta,
+            dynamic_regularization_epsilon: self.epsilon,
+        };
+        let info = self
+            .symbolic
+            .factorize_numeric_ldlt::<f64>(
+                &mut self.values,
+                matrix.as_ref(),
+                Side::Lower,
+                reg,
+                par,
+                MemStack::new(&mut buf),
+                Spec::<LdltParams, f64>::default(),
+            )
+            .map_err(|e| Error::Numerical(format!("LDLT factorization failed: {e:?}")))?;
+        let _ = info;
+        if self.values.iter().any(|v| !v.is_finite()) {
+            return Err(Error::Numerical(
+                "LDLT factorization produced non-finite values".into(),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Solves A X = B in place for all columns of `rhs` at once.
+    pub fn solve_in_place(&mut self, rhs: MatMut<'_, f64>) {
+        let k = rhs.ncols();
+        if k > self.stack_cols {
+            self.stack = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(k, Par::Seq));
+            self.stack_cols = k;
+        }
+        LdltRef::new(&self.symbolic, &self.values).solve_in_place_with_conj(
+            Conj::No,
+            rhs,
+            Par::Seq,
+            MemStack::new(&mut self.stack),
+        );
+    }
+
+    /// Bytes held by the numeric factor (for reports).
+    pub fn factor_nnz(&self) -> usize {
+        self.values.len()
+    }
+}
