@@ -23,6 +23,8 @@ enum Command {
     Generate(cmd::generate::Args),
     /// Run the main job on an embedded default mesh
     Demo(cmd::demo::Args),
+    /// Release-mode benchmarks (JSON lines)
+    Bench(cmd::bench::Args),
 }
 
 fn main() {
@@ -31,6 +33,7 @@ fn main() {
         Command::Info(a) => cmd::info::run(a),
         Command::Generate(a) => cmd::generate::run(a),
         Command::Demo(a) => cmd::demo::run(a),
+        Command::Bench(a) => cmd::bench::run(a),
     };
     if let Err(e) = result {
         eprintln!("error: {e}");

@@ -1,0 +1,37 @@
+//! `polyaffine bench ...`: release-mode benchmarks that print one JSON line per run, so the
+//! README figures can be reproduced with a single command. Speed is measured here, never in
+//! unit tests.
+
+pub mod load;
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(subcommand)]
+    pub which: Which,
+}
+
+#[derive(clap::Subcommand)]
+pub enum Which {
+    /// Read a mesh and build its topology
+    Load(load::Args),
+}
+
+pub fn run(args: Args) -> polyaffine::Result<()> {
+    match args.which {
+        Which::Load(a) => load::run(a),
+    }
+}
+
+/// Median wall-clock milliseconds of `runs` calls of `f` (after one warm-up call).
+#[allow(dead_code)]
+pub fn median_ms<T>(runs: usize, mut f: impl FnMut() -> T) -> (f64, T) {
+    let mut last = f();
+    let mut times = Vec::with_capacity(runs);
+    for _ in 0..runs.max(1) {
+        let t = std::time::Instant::now();
+        last = f();
+        times.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    times.sort_by(f64::total_cmp);
+    (times[times.len() / 2], last)
+}
