@@ -10,6 +10,7 @@ pub mod io;
 pub mod linalg;
 pub mod mesh;
 pub mod quality;
+pub mod setup;
 
 pub use error::{Error, Location, Result};
 pub use mesh::{FaceList, PolyMesh, Topology, Vec3};

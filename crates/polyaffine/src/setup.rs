@@ -1,0 +1,485 @@
+//! Editing setups: region of interest (ROI), handles, planar curves. Parsed from the JSON
+//! format of `polyaffine deform --setup` (also used by `planarize --fixed`) and resolved
+//! against a mesh into vertex sets and target positions.
+//!
+//! ```json
+//! { "roi": "all" | {"vertices":[...]} | {"box":{"min":[x,y,z],"max":[x,y,z]}},
+//!   "handles": [ { "vertices":[...] | "box":{...} | "boundary_loop":k,
+//!                  "translate":[x,y,z], "rotate":{"axis":[x,y,z],"degrees":a,"center":[x,y,z]},
+//!                  "scale":s, "positions":[[x,y,z],...] } ],
+//!   "planar_curves": [ { "vertices":[...] | "boundary_loop":k,
+//!                        "plane":{"normal":[...],"point":[...]} } ],
+//!   "relative": true }
+//! ```
+//! With `"relative": true`, box corners are fractions (0–1 per axis) of the mesh's bounding
+//! box. A handle transform applies scale, then rotation, then translation, about a centre that
+//! defaults to the group's centroid. Boundary loops are numbered as `Topology` (and `info`)
+//! orders them.
+
+use crate::error::{Error, Result};
+use crate::mesh::{PolyMesh, Topology, Vec3};
+use crate::quality::bounding_box;
+use nalgebra::{Rotation3, Unit};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+#[derive(Debug, Clone, Default, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Setup {
+    #[serde(default)]
+    pub roi: RoiSpec,
+    #[serde(default)]
+    pub handles: Vec<HandleSpec>,
+    #[serde(default)]
+    pub planar_curves: Vec<CurveSpec>,
+    #[serde(default)]
+    pub relative: bool,
+}
+
+#[derive(Debug, Clone, Default, Serialize, Deserialize, PartialEq)]
+#[serde(untagged)]
+pub enum RoiSpec {
+    #[default]
+    #[serde(with = "all_tag")]
+    All,
+    Select(Selection),
+}
+
+mod all_tag {
+    use serde::{Deserialize, Deserializer, Serializer, de::Error};
+    pub fn serialize<S: Serializer>(s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str("all")
+    }
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<(), D::Error> {
+        let s = String::deserialize(d)?;
+        if s == "all" {
+            Ok(())
+        } else {
+            Err(D::Error::custom(format!("expected \"all\", found \"{s}\"")))
+        }
+    }
+}
+
+/// Exactly one of the selectors must be given.
+#[derive(Debug, Clone, Default, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Selection {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vertices: Option<Vec<usize>>,
+    #[serde(default, rename = "box", skip_serializing_if = "Option::is_none")]
+    pub bbox: Option<BoxSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub boundary_loop: Option<usize>,
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct BoxSpec {
+    pub min: [f64; 3],
+    pub max: [f64; 3],
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct RotateSpec {
+    pub axis: [f64; 3],
+    pub degrees: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub center: Option<[f64; 3]>,
+}
+
+#[derive(Debug, Clone, Default, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct HandleSpec {
+    #[serde(flatten)]
+    pub select: Selection,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub translate: Option<[f64; 3]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rotate: Option<RotateSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scale: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub positions: Option<Vec<[f64; 3]>>,
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct PlaneSpec {
+    pub normal: [f64; 3],
+    pub point: [f64; 3],
+}
+
+#[derive(Debug, Clone, Default, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct CurveSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vertices: Option<Vec<usize>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub boundary_loop: Option<usize>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub closed: Option<bool>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub plane: Option<PlaneSpec>,
+}
+
+/// A rigid-plus-scale transform of a handle group: q = c + R (s (p − c)) + t.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HandleTransform {
+    pub center: Vec3,
+    pub scale: f64,
+    pub rotation: Rotation3<f64>,
+    pub translation: Vec3,
+}
+
+impl HandleTransform {
+    pub fn identity(center: Vec3) -> Self {
+        HandleTransform {
+            center,
+            scale: 1.0,
+            rotation: Rotation3::identity(),
+            translation: Vec3::zeros(),
+        }
+    }
+    pub fn apply(&self, p: Vec3) -> Vec3 {
+        self.center + self.rotation * ((p - self.center) * self.scale) + self.translation
+    }
+}
+
+/// Where a handle's vertices go.
+#[derive(Debug, Clone, PartialEq)]
+pub enum HandleMotion {
+    Transform(HandleTransform),
+    Positions(Vec<Vec3>),
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Handle {
+    pub vertices: Vec<usize>,
+    pub motion: HandleMotion,
+}
+
+impl Handle {
+    /// Target positions of this handle's vertices, given the rest positions.
+    pub fn targets(&self, rest: &[Vec3]) -> Vec<Vec3> {
+        match &self.motion {
+            HandleMotion::Transform(t) => self.vertices.iter().map(|&v| t.apply(rest[v])).collect(),
+            HandleMotion::Positions(p) => p.clone(),
+        }
+    }
+}
+
+/// A vertex polyline to keep planar (paper §3.4): in a given plane, or in a free plane that
+/// gets its own affine map.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanarCurve {
+    pub vertices: Vec<usize>,
+    pub closed: bool,
+    /// (unit normal, point) of a prescribed plane.
+    pub plane: Option<(Vec3, Vec3)>,
+}
+
+/// A setup resolved against one mesh.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ResolvedSetup {
+    /// Per vertex: inside the region of interest (free to move unless a handle holds it).
+    pub in_roi: Vec<bool>,
+    pub handles: Vec<Handle>,
+    pub planar_curves: Vec<PlanarCurve>,
+}
+
+impl Setup {
+    pub fn load(path: &Path) -> Result<Setup> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        Setup::from_json(&text).map_err(|e| match e {
+            Error::Parse {
+                location, message, ..
+            } => Error::parse(path, location, message),
+            other => other,
+        })
+    }
+
+    pub fn from_json(text: &str) -> Result<Setup> {
+        serde_json::from_str(text).map_err(|e| {
+            Error::parse(
+                Path::new("<setup>"),
+                crate::error::Location::Line(e.line()),
+                format!("invalid setup JSON: {e}"),
+            )
+        })
+    }
+
+    /// Resolves selections to vertex sets and checks the setup against `mesh`.
+    pub fn resolve(&self, mesh: &PolyMesh, topo: &Topology) -> Result<ResolvedSetup> {
+        let nv = mesh.num_vertices();
+        let used = mesh.used_vertices();
+        let bbox = bounding_box(&mesh.positions);
+        let in_roi = match &self.roi {
+            RoiSpec::All => used.clone(),
+            RoiSpec::Select(sel) => {
+                let mut flags = vec![false; nv];
+                for v in self.select(sel, mesh, topo, bbox, "roi")? {
+                    flags[v] = true;
+                }
+                flags
+            }
+        };
+        if !in_roi.iter().any(|&b| b) {
+            return Err(Error::InvalidSetup("the region of interest is empty".into()));
+        }
+        let mut owner = vec![usize::MAX; nv];
+        let mut handles = Vec::with_capacity(self.handles.len());
+        for (k, h) in self.handles.iter().enumerate() {
+            let what = format!("handle {k}");
+            let vertices = self.select(&h.select, mesh, topo, bbox, &what)?;
+            if vertices.is_empty() {
+                return Err(Error::InvalidSetup(format!("{what} selects no vertices")));
+            }
+            for &v in &vertices {
+                if !in_roi[v] {
+                    return Err(Error::InvalidSetup(format!(
+                        "{what}: vertex {v} is outside the region of interest"
+                    )));
+                }
+                if owner[v] != usize::MAX {
+                    return Err(Error::InvalidSetup(format!(
+                        "{what}: vertex {v} already belongs to handle {}",
+                        owner[v]
+                    )));
+                }
+                owner[v] = k;
+            }
+            let motion = if let Some(pos) = &h.positions {
+                if h.translate.is_some() || h.rotate.is_some() || h.scale.is_some() {
+                    return Err(Error::InvalidSetup(format!(
+                        "{what}: give either \"positions\" or a transform, not both"
+                    )));
+                }
+                if pos.len() != vertices.len() {
+                    return Err(Error::InvalidSetup(format!(
+                        "{what}: {} positions for {} vertices",
+                        pos.len(),
+                        vertices.len()
+                    )));
+                }
+                let pos: Vec<Vec3> = pos.iter().map(|p| Vec3::from(*p)).collect();
+                check_finite(&what, "positions", pos.iter().flat_map(|p| p.iter().copied()))?;
+                HandleMotion::Positions(pos)
+            } else {
+                let centroid =
+                    vertices.iter().map(|&v| mesh.positions[v]).sum::<Vec3>() / vertices.len() as f64;
+                let mut t = HandleTransform::identity(centroid);
+                if let Some(s) = h.scale {
+                    if !(s.is_finite() && s > 0.0) {
+                        return Err(Error::InvalidSetup(format!(
+                            "{what}: scale must be a positive finite number, got {s}"
+                        )));
+                    }
+                    t.scale = s;
+                }
+                if let Some(r) = &h.rotate {
+                    check_finite(&what, "rotate", r.axis.iter().copied().chain([r.degrees]))?;
+                    let axis = Vec3::from(r.axis);
+                    if axis.norm() == 0.0 {
+                        return Err(Error::InvalidSetup(format!("{what}: rotation axis is zero")));
+                    }
+                    t.rotation = Rotation3::from_axis_angle(
+                        &Unit::new_normalize(axis),
+                        r.degrees.to_radians(),
+                    );
+                    if let Some(c) = r.center {
+                        check_finite(&what, "center", c.iter().copied())?;
+                        t.center = Vec3::from(c);
+                    }
+                }
+                if let Some(tr) = h.translate {
+                    check_finite(&what, "translate", tr.iter().copied())?;
+                    t.translation = Vec3::from(tr);
+                }
+                HandleMotion::Transform(t)
+            };
+            handles.push(Handle { vertices, motion });
+        }
+        let mut planar_curves = Vec::with_capacity(self.planar_curves.len());
+        for (k, c) in self.planar_curves.iter().enumerate() {
+            let what = format!("planar curve {k}");
+            let (vertices, closed) = match (&c.vertices, c.boundary_loop) {
+                (Some(vs), None) => {
+                    for &v in vs {
+                        check_vertex(&what, v, nv)?;
+                    }
+                    (vs.clone(), c.closed.unwrap_or(false))
+                }
+                (None, Some(l)) => (
+                    boundary_loop(topo, l, &what)?.to_vec(),
+                    c.closed.unwrap_or(true),
+                ),
+                _ => {
+                    return Err(Error::InvalidSetup(format!(
+                        "{what}: give exactly one of \"vertices\" or \"boundary_loop\""
+                    )));
+                }
+            };
+            if vertices.len() < 3 {
+                return Err(Error::InvalidSetup(format!(
+                    "{what}: a planar curve needs at least 3 vertices, got {}",
+                    vertices.len()
+                )));
+            }
+            let plane = match &c.plane {
+                None => None,
+                Some(p) => {
+                    check_finite(&what, "plane", p.normal.iter().chain(&p.point).copied())?;
+                    let n = Vec3::from(p.normal);
+                    if n.norm() == 0.0 {
+                        return Err(Error::InvalidSetup(format!("{what}: plane normal is zero")));
+                    }
+                    Some((n.normalize(), Vec3::from(p.point)))
+                }
+            };
+            planar_curves.push(PlanarCurve {
+                vertices,
+                closed,
+                plane,
+            });
+        }
+        Ok(ResolvedSetup {
+            in_roi,
+            handles,
+            planar_curves,
+        })
+    }
+
+    fn select(
+        &self,
+        sel: &Selection,
+        mesh: &PolyMesh,
+        topo: &Topology,
+        bbox: (Vec3, Vec3),
+        what: &str,
+    ) -> Result<Vec<usize>> {
+        let nv = mesh.num_vertices();
+        let given = sel.vertices.is_some() as u8 + sel.bbox.is_some() as u8 + sel.boundary_loop.is_some() as u8;
+        if given != 1 {
+            return Err(Error::InvalidSetup(format!(
+                "{what}: give exactly one of \"vertices\", \"box\" or \"boundary_loop\""
+            )));
+        }
+        if let Some(vs) = &sel.vertices {
+            let mut out = vs.clone();
+            for &v in &out {
+                check_vertex(what, v, nv)?;
+            }
+            out.sort_unstable();
+            out.dedup();
+            return Ok(out);
+        }
+        if let Some(l) = sel.boundary_loop {
+            let mut out = boundary_loop(topo, l, what)?.to_vec();
+            out.sort_unstable();
+            return Ok(out);
+        }
+        let b = sel.bbox.expect("one selector");
+        check_finite(what, "box", b.min.iter().chain(&b.max).copied())?;
+        let (mut lo, mut hi) = (Vec3::from(b.min), Vec3::from(b.max));
+        if self.relative {
+            let (blo, bhi) = bbox;
+            let ext = bhi - blo;
+            lo = blo + lo.component_mul(&ext);
+            hi = blo + hi.component_mul(&ext);
+        }
+        // A tiny slack so that relative boxes with corners at 0 or 1 include the extreme
+        // vertices despite round-off.
+        let slack = 1e-12 * (bbox.1 - bbox.0).norm();
+        let used = mesh.used_vertices();
+        Ok((0..nv)
+            .filter(|&v| {
+                let p = mesh.positions[v];
+                used[v] && (0..3).all(|i| p[i] >= lo[i] - slack && p[i] <= hi[i] + slack)
+            })
+            .collect())
+    }
+}
+
+impl ResolvedSetup {
+    /// Target positions of all handle vertices, handle by handle, given rest positions.
+    pub fn handle_targets(&self, rest: &[Vec3]) -> Vec<Vec<Vec3>> {
+        self.handles.iter().map(|h| h.targets(rest)).collect()
+    }
+
+    /// Vertices that may not move freely: every handle vertex and every vertex outside the
+    /// ROI. Returned sorted.
+    pub fn constrained_vertices(&self) -> Vec<usize> {
+        let mut held = vec![false; self.in_roi.len()];
+        for h in &self.handles {
+            for &v in &h.vertices {
+                held[v] = true;
+            }
+        }
+        (0..self.in_roi.len())
+            .filter(|&v| held[v] || !self.in_roi[v])
+            .collect()
+    }
+}
+
+fn check_vertex(what: &str, v: usize, nv: usize) -> Result<()> {
+    if v >= nv {
+        return Err(Error::InvalidSetup(format!(
+            "{what}: vertex {v} does not exist (the mesh has {nv} vertices)"
+        )));
+    }
+    Ok(())
+}
+
+fn check_finite(what: &str, field: &str, values: impl IntoIterator<Item = f64>) -> Result<()> {
+    if values.into_iter().any(|x| !x.is_finite()) {
+        return Err(Error::InvalidSetup(format!(
+            "{what}: \"{field}\" contains a non-finite number"
+        )));
+    }
+    Ok(())
+}
+
+fn boundary_loop<'a>(topo: &'a Topology, l: usize, what: &str) -> Result<&'a [usize]> {
+    topo.boundary_loops.get(l).map(|v| v.as_slice()).ok_or_else(|| {
+        Error::InvalidSetup(format!(
+            "{what}: boundary loop {l} does not exist (the mesh has {})",
+            topo.boundary_loops.len()
+        ))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_the_documented_format() {
+        let s = Setup::from_json(
+            r#"{"roi":"all","relative":true,
+                "handles":[{"box":{"min":[0,0,0],"max":[0.1,1,1]}},
+                           {"vertices":[3,4],"rotate":{"axis":[0,0,1],"degrees":90},"scale":2,"translate":[1,0,0]}],
+                "planar_curves":[{"boundary_loop":0,"plane":{"normal":[0,0,1],"point":[0,0,0]}}]}"#,
+        )
+        .unwrap();
+        assert_eq!(s.roi, RoiSpec::All);
+        assert_eq!(s.handles.len(), 2);
+        assert_eq!(s.handles[1].scale, Some(2.0));
+        let s2 = Setup::from_json(r#"{"roi":{"vertices":[1,2]}}"#).unwrap();
+        assert!(matches!(s2.roi, RoiSpec::Select(Selection { vertices: Some(_), .. })));
+        assert!(Setup::from_json(r#"{"roi":"none"}"#).is_err());
+        assert!(Setup::from_json(r#"{"handles":[{"vertices":[1],"bogus":1}]}"#).is_err());
+    }
+
+    #[test]
+    fn transform_is_scale_then_rotate_then_translate_about_centre() {
+        let t = HandleTransform {
+            center: Vec3::new(1.0, 0.0, 0.0),
+            scale: 2.0,
+            rotation: Rotation3::from_axis_angle(&Vec3::z_axis(), std::f64::consts::FRAC_PI_2),
+            translation: Vec3::new(0.0, 0.0, 5.0),
+        };
+        let q = t.apply(Vec3::new(2.0, 0.0, 0.0));
+        assert!((q - Vec3::new(1.0, 2.0, 5.0)).norm() < 1e-15);
+    }
+}
