@@ -6,6 +6,7 @@
 
 pub mod error;
 pub mod generate;
+pub mod info;
 pub mod io;
 pub mod linalg;
 pub mod mesh;

@@ -1,6 +1,134 @@
-#[derive(clap::Args)]
-pub struct Args {}
+//! `polyaffine info MESH [--json] [--weld TOL]`: counts, topology, orientation/manifold
+//! checks and planarity. All analysis is `polyaffine::info::MeshInfo`; this only presents.
 
-pub fn run(_args: Args) -> polyaffine::Result<()> {
-    Err(polyaffine::Error::InvalidSetup("not implemented yet".into()))
+use polyaffine::info::{MeshInfo, WeldInfo};
+use polyaffine::{Error, Result};
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Mesh file (.obj, .off or .ply)
+    pub mesh: PathBuf,
+    /// Print the report as JSON (stable key names)
+    #[arg(long)]
+    pub json: bool,
+    /// Weld vertices closer than TOL (absolute distance) before the analysis
+    #[arg(long, value_name = "TOL")]
+    pub weld: Option<f64>,
+}
+
+pub fn run(args: Args) -> Result<()> {
+    let info = analyse(&args)?;
+    if args.json {
+        let text = serde_json::to_string_pretty(&info)
+            .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))?;
+        println!("{text}");
+    } else {
+        print!("{}", human(&args.mesh.display().to_string(), &info));
+    }
+    Ok(())
+}
+
+fn analyse(args: &Args) -> Result<MeshInfo> {
+    if let Some(tol) = args.weld
+        && !(tol.is_finite() && tol >= 0.0)
+    {
+        return Err(Error::InvalidSetup(format!(
+            "--weld needs a finite, non-negative distance, got {tol}"
+        )));
+    }
+    let loaded = polyaffine::io::read_mesh(&args.mesh)?;
+    let mut mesh = loaded.mesh;
+    let weld = args.weld.map(|tol| {
+        let r = mesh.weld(tol);
+        WeldInfo {
+            tolerance: tol,
+            vertices_before: r.vertices_before,
+            vertices_after: r.vertices_after,
+        }
+    });
+    let mut info = MeshInfo::compute(&mesh, loaded.one_based);
+    info.weld = weld;
+    Ok(info)
+}
+
+fn human(name: &str, i: &MeshInfo) -> String {
+    let mut s = String::new();
+    let degrees: Vec<String> = i
+        .face_degrees
+        .iter()
+        .map(|(d, n)| format!("{d}:{n}"))
+        .collect();
+    let _ = writeln!(s, "{name}");
+    if let Some(w) = &i.weld {
+        let _ = writeln!(
+            s,
+            "  welded (tol {}): {} -> {} vertices",
+            w.tolerance, w.vertices_before, w.vertices_after
+        );
+    }
+    let _ = writeln!(
+        s,
+        "  vertices {} ({} unused), faces {}, edges {}{}",
+        i.vertices,
+        i.unused_vertices,
+        i.faces,
+        i.edges,
+        if i.one_based {
+            "  [1-based indices in file]"
+        } else {
+            ""
+        }
+    );
+    let _ = writeln!(s, "  face degrees   {}", degrees.join(", "));
+    let _ = writeln!(
+        s,
+        "  topology       {}, {} boundary loops ({} boundary edges), {} components ({} edge-connected), chi {}, genus {}",
+        if i.boundary_loops == 0 {
+            "closed"
+        } else {
+            "open"
+        },
+        i.boundary_loops,
+        i.boundary_edges,
+        i.components,
+        i.edge_components,
+        i.euler_characteristic,
+        i.genus
+    );
+    let _ = writeln!(
+        s,
+        "  problems       {} non-manifold edges, {} non-manifold vertices, {} inconsistently oriented edges{}, {} degenerate faces",
+        i.non_manifold_edges,
+        i.non_manifold_vertices,
+        i.inconsistent_edges,
+        if i.inconsistent_edges > 0 {
+            if i.orientable {
+                " (orientable: fixable)"
+            } else {
+                " (not orientable)"
+            }
+        } else {
+            ""
+        },
+        i.degenerate_faces
+    );
+    if i.planarity_faces == 0 {
+        let _ = writeln!(s, "  planarity      n/a (no faces of degree >= 4)");
+    } else {
+        let p = &i.planarity;
+        let _ = writeln!(
+            s,
+            "  planarity (%)  max {:.4e}, mean {:.4e}, p95 {:.4e}; {} of {} faces over 1 %",
+            p.max, p.mean, p.p95, p.over_1_percent, i.planarity_faces
+        );
+    }
+    let _ = writeln!(
+        s,
+        "  affine shape-space dimension >= {} per coordinate (3F + V - H)",
+        i.affine_dof_lower_bound
+    );
+    let _ = writeln!(s, "  bounding-box diagonal {}", i.bbox_diagonal);
+    s
 }

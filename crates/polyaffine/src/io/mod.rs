@@ -1,1 +1,134 @@
 //! Mesh readers and writers (OBJ, OFF, PLY).
+//!
+//! Readers take the whole file into memory and parse it in one pass; every error names the
+//! file, the line (text) or byte offset (binary PLY) and the reason, and no input makes them
+//! panic. They validate what [`PolyMesh::new`] requires (finite coordinates, faces of degree
+//! >= 3, indices in range) themselves, so that those errors carry a location too.
+//!
+//! Writers keep full f64 precision: text formats print each coordinate with Rust's
+//! shortest round-trip formatting (`{:?}`), and PLY is written as binary little endian with
+//! `double` coordinates, so a write followed by a read reproduces the positions bit for bit.
+//! Every write is atomic ([`write_atomic`]).
+
+mod atomic;
+pub mod obj;
+pub mod off;
+pub mod ply;
+mod text;
+
+pub use atomic::write_atomic;
+
+use crate::error::{Error, Location, Result};
+use crate::mesh::PolyMesh;
+use std::path::Path;
+
+/// A mesh file format, chosen by file extension.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    Obj,
+    Off,
+    Ply,
+}
+
+impl Format {
+    /// The format named by the extension of `path` (case-insensitive).
+    pub fn from_path(path: &Path) -> Result<Format> {
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(|e| e.to_ascii_lowercase());
+        match ext.as_deref() {
+            Some("obj") => Ok(Format::Obj),
+            Some("off") => Ok(Format::Off),
+            Some("ply") => Ok(Format::Ply),
+            Some(other) => Err(Error::parse(
+                path,
+                Location::File,
+                format!("unknown mesh format '.{other}' (supported: .obj, .off, .ply)"),
+            )),
+            None => Err(Error::parse(
+                path,
+                Location::File,
+                "unknown mesh format: the file name has no extension (supported: .obj, .off, .ply)",
+            )),
+        }
+    }
+}
+
+/// A mesh as read from a file.
+#[derive(Debug, Clone)]
+pub struct LoadedMesh {
+    pub mesh: PolyMesh,
+    /// True when a format whose indices are 0-based by convention (OFF) was found to use
+    /// 1-based indices (no index 0 and the largest index equals the vertex count); the
+    /// indices have been shifted down by one. OBJ is 1-based by definition and reports false.
+    pub one_based: bool,
+}
+
+/// Reads a mesh; the format comes from the extension (obj, off, ply; case-insensitive).
+pub fn read_mesh(path: &Path) -> Result<LoadedMesh> {
+    let format = Format::from_path(path)?;
+    let meta = std::fs::metadata(path).map_err(|e| Error::io(path, e))?;
+    if meta.is_dir() {
+        return Err(Error::parse(
+            path,
+            Location::File,
+            "is a directory, not a mesh file",
+        ));
+    }
+    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+    read_mesh_bytes(&bytes, format, path)
+}
+
+/// Parses an in-memory file; `path` is only used in error messages.
+pub fn read_mesh_bytes(bytes: &[u8], format: Format, path: &Path) -> Result<LoadedMesh> {
+    match format {
+        Format::Obj => obj::parse(bytes, path),
+        Format::Off => off::parse(bytes, path),
+        Format::Ply => ply::parse(bytes, path),
+    }
+}
+
+/// Writes a mesh atomically; the format comes from the extension. PLY files carry each
+/// face's planarity (percent) as face properties `planarity` (double) and `quality` (float,
+/// the name MeshLab colours by).
+pub fn write_mesh(path: &Path, mesh: &PolyMesh) -> Result<()> {
+    let bytes = match Format::from_path(path)? {
+        Format::Obj => obj::to_bytes(mesh),
+        Format::Off => off::to_bytes(mesh),
+        Format::Ply => ply::to_bytes_with_planarity(mesh, ply::Encoding::BinaryLittleEndian),
+    };
+    write_atomic(path, &bytes)
+}
+
+/// Writes a PLY file with the given per-face scalar properties (see [`ply::FaceScalar`]).
+pub fn write_ply_with_face_scalars(
+    path: &Path,
+    mesh: &PolyMesh,
+    scalars: &[ply::FaceScalar<'_>],
+) -> Result<()> {
+    let bytes = ply::to_bytes(mesh, scalars, ply::Encoding::BinaryLittleEndian)?;
+    write_atomic(path, &bytes)
+}
+
+/// Builds the mesh from validated parts; a failure here would be a reader bug, but it is
+/// still reported as an error on the file rather than a panic.
+pub(crate) fn finish(
+    path: &Path,
+    positions: Vec<crate::mesh::Vec3>,
+    faces: crate::mesh::FaceList,
+    one_based: bool,
+) -> Result<LoadedMesh> {
+    let mesh = PolyMesh::new(positions, faces)
+        .map_err(|e| Error::parse(path, Location::File, e.to_string()))?;
+    Ok(LoadedMesh { mesh, one_based })
+}
+
+/// Formats an f64 so that parsing it back gives the same bits (shortest round trip; `-0.0`
+/// keeps its sign). `{:?}` switches to exponent notation for very small or large
+/// magnitudes, which every OBJ/OFF reader accepts, instead of printing hundreds of digits.
+pub(crate) fn push_f64(out: &mut Vec<u8>, x: f64) {
+    use std::io::Write;
+    // Writing into a Vec cannot fail.
+    let _ = write!(out, "{x:?}");
+}

@@ -1,0 +1,133 @@
+//! `MeshInfo`: the summary `polyaffine info` prints. Its JSON key names are a contract
+//! (issue 2): `vertices, faces, edges, boundary_loops, components, euler_characteristic,
+//! genus, face_degrees, non_manifold_edges, inconsistent_edges, unused_vertices, one_based,
+//! planarity {max, mean, p95, over_1_percent}, affine_dof_lower_bound`. The other keys are
+//! extras and may grow.
+
+use crate::mesh::{PolyMesh, Topology};
+use crate::quality::{self, PlanaritySummary};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// What welding did before the analysis (set by the caller that welded).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct WeldInfo {
+    /// Absolute distance tolerance.
+    pub tolerance: f64,
+    pub vertices_before: usize,
+    pub vertices_after: usize,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MeshInfo {
+    /// Every vertex in the file, used or not.
+    pub vertices: usize,
+    pub faces: usize,
+    pub edges: usize,
+    pub boundary_loops: usize,
+    /// Connected components: faces linked through shared *vertices*, i.e. the connected
+    /// pieces of the mesh as a graph. Two surfaces pinched together at one vertex are one
+    /// component here (this is the convention of the reference figures in
+    /// shared/data/SOURCES.md: welded suzanne.obj is 1 component). See `edge_components`.
+    pub components: usize,
+    /// V − E + F, counting only vertices that faces use.
+    pub euler_characteristic: i64,
+    /// Sum over components of the genus from χ_c = 2 − 2 g_c − b_c.
+    pub genus: i64,
+    /// Face degree -> number of faces (JSON keys are the degrees as strings, ascending).
+    pub face_degrees: BTreeMap<usize, usize>,
+    pub non_manifold_edges: usize,
+    /// Interior edges whose two faces are wound inconsistently.
+    pub inconsistent_edges: usize,
+    pub unused_vertices: usize,
+    /// The file used 1-based indices where 0-based ones are the convention (OFF).
+    pub one_based: bool,
+    /// The paper's planarity, in percent, over faces of degree >= 4 (all zero if none).
+    pub planarity: PlanaritySummary,
+    /// 3|F| + |V| − |H| with |H| = 2|E| − |B| (paper, Appendix B), per coordinate.
+    pub affine_dof_lower_bound: i64,
+
+    // Extras beyond the contract.
+    /// Faces that planarity is measured on (degree >= 4).
+    pub planarity_faces: usize,
+    /// Components with faces linked only through shared edges (`Topology::num_components`):
+    /// the surface patches that orientation and genus are computed on.
+    pub edge_components: usize,
+    pub boundary_edges: usize,
+    pub non_manifold_vertices: usize,
+    /// Faces with a repeated vertex or zero area.
+    pub degenerate_faces: usize,
+    /// Whether every component can be oriented consistently (checked by orienting a copy).
+    pub orientable: bool,
+    pub bbox_diagonal: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub weld: Option<WeldInfo>,
+}
+
+impl MeshInfo {
+    pub fn compute(mesh: &PolyMesh, one_based: bool) -> MeshInfo {
+        let topo = Topology::new(mesh.faces(), mesh.num_vertices());
+        let mut face_degrees = BTreeMap::new();
+        for face in mesh.faces().iter() {
+            *face_degrees.entry(face.len()).or_insert(0) += 1;
+        }
+        let planarity_faces = mesh.faces().iter().filter(|f| f.len() >= 4).count();
+        // Orientability only needs a second pass when the winding is inconsistent now.
+        let orientable = topo.inconsistent_edges.is_empty() || {
+            let mut copy = mesh.clone();
+            copy.orient_consistently().remaining_inconsistent_edges == 0
+        };
+        MeshInfo {
+            vertices: mesh.num_vertices(),
+            faces: mesh.num_faces(),
+            edges: topo.num_edges(),
+            boundary_loops: topo.boundary_loops.len(),
+            components: vertex_components(mesh),
+            euler_characteristic: topo.euler_characteristic(),
+            genus: topo.genus(mesh.faces()),
+            face_degrees,
+            non_manifold_edges: topo.non_manifold_edges.len(),
+            inconsistent_edges: topo.inconsistent_edges.len(),
+            unused_vertices: mesh.num_vertices() - topo.num_used_vertices(),
+            one_based,
+            planarity: PlanaritySummary::of_mesh(mesh),
+            affine_dof_lower_bound: topo.affine_dof_lower_bound(),
+            planarity_faces,
+            edge_components: topo.num_components,
+            boundary_edges: topo.num_boundary_edges(),
+            non_manifold_vertices: topo.non_manifold_vertices.len(),
+            degenerate_faces: mesh.degenerate_faces().len(),
+            orientable,
+            bbox_diagonal: quality::bounding_box_diagonal(&mesh.positions),
+            weld: None,
+        }
+    }
+}
+
+/// Number of groups of faces connected through shared vertices (union-find over faces,
+/// joining each face to the first face seen at each of its vertices).
+fn vertex_components(mesh: &PolyMesh) -> usize {
+    fn find(p: &mut [usize], mut x: usize) -> usize {
+        while p[x] != x {
+            p[x] = p[p[x]];
+            x = p[x];
+        }
+        x
+    }
+    let nf = mesh.num_faces();
+    let mut parent: Vec<usize> = (0..nf).collect();
+    let mut first_face = vec![usize::MAX; mesh.num_vertices()];
+    for (f, face) in mesh.faces().iter().enumerate() {
+        for &v in face {
+            if first_face[v] == usize::MAX {
+                first_face[v] = f;
+            } else {
+                let (a, b) = (find(&mut parent, f), find(&mut parent, first_face[v]));
+                if a != b {
+                    parent[a.max(b)] = a.min(b);
+                }
+            }
+        }
+    }
+    (0..nf).filter(|&f| find(&mut parent, f) == f).count()
+}
