@@ -52,7 +52,11 @@ impl SymmetricPattern {
     }
     /// The matrix with `values[k]` added at `entries[k]` (same order as in `new`).
     pub fn matrix(&self, values: &[f64]) -> Result<SparseColMat<usize, f64>> {
-        assert_eq!(values.len(), self.num_entries, "values must match the pattern");
+        assert_eq!(
+            values.len(),
+            self.num_entries,
+            "values must match the pattern"
+        );
         SparseColMat::new_from_argsort(self.symbolic.clone(), &self.argsort, values)
             .map_err(|e| Error::Numerical(format!("cannot assemble sparse matrix: {e:?}")))
     }

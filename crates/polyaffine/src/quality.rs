@@ -24,7 +24,9 @@ pub fn quad_planarity(a: Vec3, b: Vec3, c: Vec3, d: Vec3) -> f64 {
         if l == 0.0 {
             0.0
         } else {
-            w.cross(&(if d1.norm() >= d2.norm() { d1 } else { d2 })).norm() / l
+            w.cross(&(if d1.norm() >= d2.norm() { d1 } else { d2 }))
+                .norm()
+                / l
         }
     };
     100.0 * dist / mean_len

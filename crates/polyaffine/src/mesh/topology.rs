@@ -318,7 +318,11 @@ impl Topology {
             let edges_of = |c: usize| {
                 let f = self.corner_face[c];
                 let s = faces.first_corner(f);
-                let prev = if c == s { s + faces.degree(f) - 1 } else { c - 1 };
+                let prev = if c == s {
+                    s + faces.degree(f) - 1
+                } else {
+                    c - 1
+                };
                 [self.corner_edge[c], self.corner_edge[prev]]
             };
             for i in 0..corners.len() {

@@ -1,0 +1,112 @@
+//! Anderson acceleration of a fixed-point iteration x ← G(x) (Walker & Ni 2011; used for
+//! local-global solvers by Peng et al. 2018, "Anderson Acceleration for Geometry
+//! Optimization and Physics Simulation"). The caller guards it with the energy: an
+//! accelerated iterate is accepted only if it does not increase the energy.
+
+use nalgebra::{DMatrix, DVector};
+use std::collections::VecDeque;
+
+pub struct Anderson {
+    depth: usize,
+    /// Differences of successive G values and residuals F = G(x) − x.
+    dg: VecDeque<Vec<f64>>,
+    df: VecDeque<Vec<f64>>,
+    prev_g: Vec<f64>,
+    prev_f: Vec<f64>,
+    has_prev: bool,
+}
+
+impl Anderson {
+    pub fn new(depth: usize) -> Self {
+        Anderson {
+            depth,
+            dg: VecDeque::new(),
+            df: VecDeque::new(),
+            prev_g: Vec::new(),
+            prev_f: Vec::new(),
+            has_prev: false,
+        }
+    }
+
+    /// Given x and g = G(x), returns the accelerated next iterate (or g itself while the
+    /// history is empty).
+    pub fn step(&mut self, x: &[f64], g: &[f64]) -> Vec<f64> {
+        let f: Vec<f64> = g.iter().zip(x).map(|(g, x)| g - x).collect();
+        if self.has_prev && self.depth > 0 {
+            let dg: Vec<f64> = g.iter().zip(&self.prev_g).map(|(a, b)| a - b).collect();
+            let df: Vec<f64> = f.iter().zip(&self.prev_f).map(|(a, b)| a - b).collect();
+            if self.dg.len() == self.depth {
+                self.dg.pop_front();
+                self.df.pop_front();
+            }
+            self.dg.push_back(dg);
+            self.df.push_back(df);
+        }
+        self.prev_g.clear();
+        self.prev_g.extend_from_slice(g);
+        self.prev_f.clone_from(&f);
+        self.has_prev = true;
+        let m = self.df.len();
+        if m == 0 {
+            return g.to_vec();
+        }
+        // min_γ ‖f − ΔF γ‖ via the (regularized) normal equations; m ≤ depth is tiny.
+        let mut gram = DMatrix::<f64>::zeros(m, m);
+        let mut rhs = DVector::<f64>::zeros(m);
+        for i in 0..m {
+            rhs[i] = dot(&self.df[i], &f);
+            for j in 0..=i {
+                let d = dot(&self.df[i], &self.df[j]);
+                gram[(i, j)] = d;
+                gram[(j, i)] = d;
+            }
+        }
+        let scale = (0..m).map(|i| gram[(i, i)]).fold(0.0, f64::max);
+        if !(scale > 0.0) || !scale.is_finite() {
+            return g.to_vec();
+        }
+        for i in 0..m {
+            gram[(i, i)] += 1e-10 * scale;
+        }
+        let Some(gamma) = gram.cholesky().map(|c| c.solve(&rhs)) else {
+            return g.to_vec();
+        };
+        if gamma.iter().any(|v| !v.is_finite()) {
+            return g.to_vec();
+        }
+        let mut out = g.to_vec();
+        for (i, dgi) in self.dg.iter().enumerate() {
+            let c = gamma[i];
+            for (o, d) in out.iter_mut().zip(dgi) {
+                *o -= c * d;
+            }
+        }
+        out
+    }
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn accelerates_a_linear_contraction() {
+        // x ← M x + c with a slow contraction: plain iteration needs hundreds of steps.
+        let g = |x: &[f64]| vec![0.99 * x[0] + 0.01, 0.5 * x[1] + 0.3 * x[0]];
+        let mut x = vec![0.0, 0.0];
+        let mut aa = Anderson::new(3);
+        for _ in 0..12 {
+            let gx = g(&x);
+            x = aa.step(&x, &gx);
+        }
+        let fixed = [1.0, 0.6];
+        assert!(
+            (x[0] - fixed[0]).abs() < 1e-8 && (x[1] - fixed[1]).abs() < 1e-8,
+            "{x:?}"
+        );
+    }
+}

@@ -1,0 +1,392 @@
+//! The global step (paper §3.2–3.3, eqs. 4–6, App. A): for fixed targets T_f, minimise
+//!
+//! ```text
+//!   Σ_f w_f ‖A_f − T_f‖²_F + λ Σ_{f,g} w_fg ‖A_f − A_g‖²_F   subject to compatibility,
+//! ```
+//!
+//! with held vertices moved to the right-hand side. The unknowns per coordinate are the free
+//! vertex coordinates and the normal images m_f (see `affine`). The KKT system of App. A,
+//!
+//! ```text
+//!   [ H   Cᵀ ] [x]   [b]
+//!   [ C  −δI ] [y] = [d]
+//! ```
+//!
+//! is made quasi-definite by a small δ on the multiplier block, so a sparse LDLᵀ with a
+//! fixed sign pattern (+ for unknowns, − for multipliers) exists for any fill-reducing
+//! ordering, even when C is rank deficient or the constraints are inconsistent. Iterative
+//! refinement against δ = 0 then recovers the exact constrained solution when it exists;
+//! when the constraints are inconsistent the regularized system gives a least-squares
+//! compromise with finite values, and the violation is reported by the caller.
+//!
+//! The matrix depends only on the mesh, the active faces and which vertices are held, so it
+//! is factored once; each iteration only rebuilds the right-hand side and back-substitutes.
+
+use crate::affine::CompatibilitySystem;
+use crate::error::Result;
+use crate::linalg::{SparseLdlt, SymmetricPattern};
+use crate::mesh::Vec3;
+use faer::Mat;
+use faer::sparse::SparseColMat;
+use nalgebra::Matrix3;
+
+pub(crate) const NONE: usize = usize::MAX;
+
+/// Everything the global system needs to know about the polygons (faces, then planar-curve
+/// pseudo-faces) and their couplings.
+pub(crate) struct Problem<'a> {
+    pub compat: &'a CompatibilitySystem,
+    /// Vertex indices of each polygon, in order.
+    pub polygon_vertices: &'a [Vec<usize>],
+    /// Active polygons get a map unknown; inactive ones keep the identity map.
+    pub active: &'a [bool],
+    /// Normalized face weights w_f (0 for inactive).
+    pub weights: &'a [f64],
+    /// (f, g, w_fg) with g = NONE for a neighbour outside the ROI (its map is the identity).
+    pub dirichlet: &'a [(usize, usize, f64)],
+    pub lambda: f64,
+}
+
+/// One factored KKT system, shared by the coordinates in `coords` (they have the same held
+/// vertices).
+pub(crate) struct GlobalSystem {
+    pub coords: Vec<usize>,
+    /// Per vertex: unknown index, or NONE if held in these coordinates.
+    pub free: Vec<usize>,
+    /// Per polygon: unknown index of m_p, or NONE (inactive).
+    pub m_index: Vec<usize>,
+    nx: usize,
+    ny: usize,
+    delta: f64,
+    kkt: SparseColMat<usize, f64>,
+    ldlt: SparseLdlt,
+    /// b[row] += coef · T_p[:, c]
+    t_terms: Vec<(usize, usize, Vec3)>,
+    /// b[row] += coef · held[v][c]
+    held_terms: Vec<(usize, usize, f64)>,
+    /// b[row] += coef[c] (the identity map of inactive neighbours)
+    const_terms: Vec<(usize, Vec3)>,
+    rhs: Mat<f64>,
+    sol: Mat<f64>,
+    pub factorize_ms: f64,
+}
+
+#[derive(Clone, Copy)]
+enum Slot {
+    Free(usize),
+    Held(usize),
+}
+
+impl GlobalSystem {
+    pub fn new(problem: &Problem, coords: Vec<usize>, held: &[bool]) -> Result<Self> {
+        let nv = held.len();
+        let np = problem.polygon_vertices.len();
+        let mut free = vec![NONE; nv];
+        let mut nx = 0;
+        // Only vertices that some active polygon touches are unknowns.
+        let mut touched = vec![false; nv];
+        for p in 0..np {
+            if problem.active[p] {
+                for &v in &problem.polygon_vertices[p] {
+                    touched[v] = true;
+                }
+            }
+        }
+        for v in 0..nv {
+            if touched[v] && !held[v] {
+                free[v] = nx;
+                nx += 1;
+            }
+        }
+        let mut m_index = vec![NONE; np];
+        for p in 0..np {
+            if problem.active[p] {
+                m_index[p] = nx;
+                nx += 1;
+            }
+        }
+        let slots = |p: usize| -> Vec<Slot> {
+            let mut s: Vec<Slot> = problem.polygon_vertices[p]
+                .iter()
+                .map(|&v| {
+                    if free[v] != NONE {
+                        Slot::Free(free[v])
+                    } else {
+                        Slot::Held(v)
+                    }
+                })
+                .collect();
+            s.push(Slot::Free(m_index[p]));
+            s
+        };
+
+        let mut entries: Vec<(usize, usize)> = Vec::new();
+        let mut values: Vec<f64> = Vec::new();
+        let mut t_terms = Vec::new();
+        let mut held_terms = Vec::new();
+        let mut const_terms = Vec::new();
+
+        // Adds w ‖Σ_a ops[a] u_a − target‖² for the merged slot list.
+        let add_quadratic =
+            |sl: &[Slot],
+             ops: &[Vec3],
+             w: f64,
+             entries: &mut Vec<(usize, usize)>,
+             values: &mut Vec<f64>,
+             held_terms: &mut Vec<(usize, usize, f64)>| {
+                for (a, sa) in sl.iter().enumerate() {
+                    let Slot::Free(ia) = *sa else { continue };
+                    for (b, sb) in sl.iter().enumerate() {
+                        let v = w * ops[a].dot(&ops[b]);
+                        match *sb {
+                            Slot::Free(ib) if ib <= ia => {
+                                entries.push((ia, ib));
+                                values.push(v);
+                            }
+                            Slot::Free(_) => {}
+                            Slot::Held(vb) => held_terms.push((ia, vb, -v)),
+                        }
+                    }
+                }
+            };
+
+        for p in 0..np {
+            if !problem.active[p] || problem.weights[p] == 0.0 {
+                continue;
+            }
+            let sl = slots(p);
+            let ops = problem.compat.operator(p);
+            let w = problem.weights[p];
+            add_quadratic(&sl, ops, w, &mut entries, &mut values, &mut held_terms);
+            for (a, sa) in sl.iter().enumerate() {
+                if let Slot::Free(ia) = *sa {
+                    t_terms.push((ia, p, ops[a] * w));
+                }
+            }
+        }
+        for &(f, g, w) in problem.dirichlet {
+            let w = w * problem.lambda;
+            if w == 0.0 {
+                continue;
+            }
+            // Merge the two polygons' slots (shared vertices appear once) with signs.
+            let mut sl = slots(f);
+            let mut ops: Vec<Vec3> = problem.compat.operator(f).to_vec();
+            if g != NONE && problem.active[g] {
+                for (s, o) in slots(g).into_iter().zip(problem.compat.operator(g)) {
+                    let same = sl.iter().position(|t| match (t, &s) {
+                        (Slot::Free(a), Slot::Free(b)) => a == b,
+                        (Slot::Held(a), Slot::Held(b)) => a == b,
+                        _ => false,
+                    });
+                    match same {
+                        Some(k) => ops[k] -= o,
+                        None => {
+                            sl.push(s);
+                            ops.push(-o);
+                        }
+                    }
+                }
+                add_quadratic(&sl, &ops, w, &mut entries, &mut values, &mut held_terms);
+            } else {
+                // Neighbour outside the ROI keeps A_g = I: w ‖A_f − I‖².
+                add_quadratic(&sl, &ops, w, &mut entries, &mut values, &mut held_terms);
+                for (a, sa) in sl.iter().enumerate() {
+                    if let Slot::Free(ia) = *sa {
+                        const_terms.push((ia, ops[a] * w));
+                    }
+                }
+            }
+        }
+
+        // Scale of H, to make constraint rows and δ commensurate with it.
+        let mut diag = vec![0.0; nx];
+        for (&(i, j), &v) in entries.iter().zip(&values) {
+            if i == j {
+                diag[i] += v;
+            }
+        }
+        let sigma = {
+            let s: f64 = diag.iter().sum::<f64>() / nx.max(1) as f64;
+            if s > 0.0 && s.is_finite() { s } else { 1.0 }
+        };
+        let delta = 1e-8 * sigma;
+
+        // Compatibility rows (scaled by σ). A row whose unknown part vanishes (every vertex
+        // held and the face planar) carries no information about the unknowns: drop it;
+        // its residual is still reported by the caller.
+        let mut ny = 0;
+        for p in 0..np {
+            if !problem.active[p] {
+                continue;
+            }
+            let sl = slots(p);
+            for r in 0..problem.compat.num_rows(p) {
+                let row = problem.compat.row(p, r);
+                let full: f64 = row.iter().map(|c| c * c).sum::<f64>().sqrt();
+                let free_part: f64 = sl
+                    .iter()
+                    .zip(row)
+                    .filter(|(s, _)| matches!(s, Slot::Free(_)))
+                    .map(|(_, c)| c * c)
+                    .sum::<f64>()
+                    .sqrt();
+                if free_part <= 1e-9 * full {
+                    continue;
+                }
+                let k = nx + ny;
+                ny += 1;
+                for (s, &c) in sl.iter().zip(row) {
+                    match *s {
+                        Slot::Free(i) => {
+                            entries.push((k, i));
+                            values.push(sigma * c);
+                        }
+                        Slot::Held(v) => held_terms.push((k, v, -sigma * c)),
+                    }
+                }
+                entries.push((k, k));
+                values.push(-delta);
+            }
+        }
+        // Every unknown gets a diagonal entry so the pattern is complete.
+        for i in 0..nx {
+            entries.push((i, i));
+            values.push(0.0);
+        }
+        let n = nx + ny;
+        let pattern = SymmetricPattern::new(n, &entries)?;
+        let kkt = pattern.matrix(&values)?;
+        let mut signs = vec![1i8; n];
+        signs[nx..].fill(-1);
+        let t0 = std::time::Instant::now();
+        let mut ldlt = SparseLdlt::analyze(&pattern, signs)?;
+        ldlt.set_regularization(1e-13 * sigma, 1e-8 * sigma);
+        ldlt.factorize(&kkt)?;
+        let factorize_ms = t0.elapsed().as_secs_f64() * 1e3;
+        let k = coords.len();
+        Ok(GlobalSystem {
+            coords,
+            free,
+            m_index,
+            nx,
+            ny,
+            delta,
+            kkt,
+            ldlt,
+            t_terms,
+            held_terms,
+            const_terms,
+            rhs: Mat::zeros(n, k),
+            sol: Mat::zeros(n, k),
+            factorize_ms,
+        })
+    }
+
+    pub fn num_unknowns(&self) -> usize {
+        self.nx
+    }
+    pub fn num_constraints(&self) -> usize {
+        self.ny
+    }
+
+    /// Right-hand-side part that depends only on the held positions (once per solve).
+    pub fn held_rhs(&self, held_positions: &[Vec3]) -> Mat<f64> {
+        let n = self.nx + self.ny;
+        let mut b = Mat::<f64>::zeros(n, self.coords.len());
+        for &(row, v, c) in &self.held_terms {
+            for (k, &coord) in self.coords.iter().enumerate() {
+                b[(row, k)] += c * held_positions[v][coord];
+            }
+        }
+        for &(row, coef) in &self.const_terms {
+            for (k, &coord) in self.coords.iter().enumerate() {
+                b[(row, k)] += coef[coord];
+            }
+        }
+        b
+    }
+
+    /// Solves the global step for targets `t` (one per polygon; unused for inactive ones).
+    /// `base` is `held_rhs(...)`. Writes the free vertex coordinates into `q` and the normal
+    /// images into `m`. Returns the relative constraint residual after refinement.
+    pub fn solve(
+        &mut self,
+        t: &[Matrix3<f64>],
+        base: &Mat<f64>,
+        q: &mut [Vec3],
+        m: &mut [Vec3],
+        refinements: usize,
+    ) -> f64 {
+        let n = self.nx + self.ny;
+        let k = self.coords.len();
+        self.rhs.copy_from(base);
+        for &(row, p, coef) in &self.t_terms {
+            let tp = &t[p];
+            for (kk, &coord) in self.coords.iter().enumerate() {
+                self.rhs[(row, kk)] += coef.dot(&tp.column(coord));
+            }
+        }
+        self.sol.copy_from(&self.rhs);
+        self.ldlt.solve_in_place(self.sol.as_mut());
+        // Iterative refinement against the unregularized KKT (δ = 0).
+        let rhs_norm = self.rhs.norm_l2().max(f64::MIN_POSITIVE);
+        let mut resid = Mat::<f64>::zeros(n, k);
+        let mut rel = 0.0;
+        for it in 0..=refinements {
+            self.residual(&mut resid);
+            rel = resid.norm_l2() / rhs_norm;
+            if it == refinements || rel < 1e-15 {
+                break;
+            }
+            self.ldlt.solve_in_place(resid.as_mut());
+            self.sol += &resid;
+        }
+        for (v, &i) in self.free.iter().enumerate() {
+            if i != NONE {
+                for (kk, &coord) in self.coords.iter().enumerate() {
+                    q[v][coord] = self.sol[(i, kk)];
+                }
+            }
+        }
+        for (p, &i) in self.m_index.iter().enumerate() {
+            if i != NONE {
+                for (kk, &coord) in self.coords.iter().enumerate() {
+                    m[p][coord] = self.sol[(i, kk)];
+                }
+            }
+        }
+        rel
+    }
+
+    /// resid = rhs − K₀ sol, with K₀ the unregularized KKT matrix.
+    fn residual(&self, resid: &mut Mat<f64>) {
+        resid.copy_from(&self.rhs);
+        let k = self.coords.len();
+        let a = self.kkt.as_ref();
+        let col_ptr = a.symbolic().col_ptr();
+        let row_idx = a.symbolic().row_idx();
+        let val = a.val();
+        for kk in 0..k {
+            let x = self.sol.col(kk);
+            let mut r = resid.col_mut(kk);
+            for j in 0..a.ncols() {
+                let xj = x[j];
+                let mut acc = 0.0;
+                for p in col_ptr[j]..col_ptr[j + 1] {
+                    let i = row_idx[p];
+                    let v = val[p];
+                    r[i] -= v * xj;
+                    if i != j {
+                        acc += v * x[i];
+                    }
+                }
+                r[j] -= acc;
+            }
+            // Undo the −δ regularization on the multiplier block.
+            for i in self.nx..self.nx + self.ny {
+                r[i] -= self.delta * x[i];
+            }
+        }
+    }
+}

@@ -1,0 +1,721 @@
+//! Handle-driven ARAP/ASAP deformation with per-face affine maps (paper §3).
+//!
+//! Shaped as precompute + solve (like libigl's `arap_precomputation` / `arap_solve`):
+//! [`Deformer::new`] normalizes the mesh, builds the compatibility operators and factors
+//! the global matrix once; [`Deformer::solve`] iterates local and global steps for new
+//! handle positions, warm-started from the previous solution, with no refactorization.
+//!
+//! # Weights and the meaning of λ
+//! The objective (eq. 6) is evaluated on the mesh scaled to unit bounding-box diagonal, with
+//! both terms normalized so that λ means the same on every mesh, whatever its units and
+//! resolution:
+//! - face term: w_f / Σ_g w_g (inverse area by default, as in the paper; area or uniform
+//!   on request), so it is a weighted *mean* of ‖A_f − T_f‖² and does not grow with the
+//!   face count;
+//! - Dirichlet term: (|e| / |e*|) / (total area), with e* the dual edge between the face
+//!   centroids. This is the standard discretization of (1/Area) ∫ ‖∇A‖² dA, so it converges
+//!   under refinement instead of vanishing (as a count-normalized sum would).
+//!
+//! With these, λ = 1 balances rigidity against smoothness of the maps; see the README table.
+
+mod anderson;
+mod global;
+pub mod local;
+
+pub use local::Energy;
+
+use crate::affine::CompatibilitySystem;
+use crate::error::{Error, Result};
+use crate::mesh::{PolyMesh, Topology, Vec3};
+use crate::quality::{self, PlanaritySummary};
+use crate::setup::ResolvedSetup;
+use anderson::Anderson;
+use global::{GlobalSystem, NONE, Problem};
+use nalgebra::{Matrix3, Rotation3, Unit};
+use serde::{Deserialize, Serialize};
+use std::time::Instant;
+
+/// Face weights w_f of the rigidity term (eq. 4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FaceWeighting {
+    /// 1 / area (the paper's choice).
+    #[default]
+    InverseArea,
+    Area,
+    Uniform,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct DeformOptions {
+    pub energy: Energy,
+    /// Weight of the Dirichlet (bending) regularization, eq. 6.
+    pub lambda: f64,
+    pub weighting: FaceWeighting,
+    /// Stop when the largest vertex move in an iteration is below `tol` × bbox diagonal.
+    pub tol: f64,
+    pub max_iters: usize,
+    /// Anderson acceleration history depth (0 disables it).
+    pub anderson_depth: usize,
+}
+
+impl Default for DeformOptions {
+    fn default() -> Self {
+        DeformOptions {
+            energy: Energy::Arap,
+            lambda: 1.0,
+            weighting: FaceWeighting::InverseArea,
+            tol: 1e-4,
+            max_iters: 50,
+            anderson_depth: 5,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize, PartialEq)]
+pub struct MaxMean {
+    pub max: f64,
+    pub mean: f64,
+}
+
+impl From<PlanaritySummary> for MaxMean {
+    fn from(s: PlanaritySummary) -> Self {
+        MaxMean {
+            max: s.max,
+            mean: s.mean,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
+pub struct Timings {
+    pub setup: f64,
+    pub factorize: f64,
+    pub per_iteration: f64,
+    pub total: f64,
+}
+
+/// The report of one solve; its JSON keys are a contract (`deform --report`).
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+pub struct DeformReport {
+    pub iterations: usize,
+    pub converged: bool,
+    pub energy: f64,
+    /// Area-weighted RMS of ‖A_f − T_f‖_F over the faces in the ROI, T_f from the energy.
+    pub rigidity_error: f64,
+    pub input_planarity: MaxMean,
+    pub output_planarity: MaxMean,
+    /// Largest |(p_i − p_j) A_f − (q_i − q_j)| over all halfedges / bbox diagonal.
+    pub max_constraint_error: f64,
+    pub max_handle_error: f64,
+    pub timings_ms: Timings,
+    /// Energy after each iteration (non-increasing).
+    pub energy_history: Vec<f64>,
+    /// Iterations whose Anderson-accelerated step was accepted.
+    pub accelerated_iterations: usize,
+    pub unknowns: usize,
+    pub constraints: usize,
+}
+
+/// The result of [`Deformer::solve`].
+#[derive(Debug, Clone)]
+pub struct Solution {
+    pub positions: Vec<Vec3>,
+    /// Per-face affine maps (row convention, q = p A_f + t_f), in the mesh's own units.
+    pub maps: Vec<Matrix3<f64>>,
+    pub report: DeformReport,
+}
+
+/// Precomputed handle-driven deformation of one mesh with one setup.
+pub struct Deformer {
+    rest: PolyMesh,
+    options: DeformOptions,
+    /// Normalization: internal = frame · (p − centre) / scale.
+    centre: Vec3,
+    scale: f64,
+    frame: Rotation3<f64>,
+    /// Rest positions in internal units.
+    rest_n: Vec<Vec3>,
+    compat: CompatibilitySystem,
+    polygon_vertices: Vec<Vec<usize>>,
+    num_faces: usize,
+    active: Vec<bool>,
+    weights: Vec<f64>,
+    area_weights: Vec<f64>,
+    dirichlet: Vec<(usize, usize, f64)>,
+    systems: Vec<GlobalSystem>,
+    handle_vertices: Vec<usize>,
+    /// Held coordinates from prescribed curve planes: (vertex, internal z).
+    plane_held: Vec<(usize, f64)>,
+    input_planarity: MaxMean,
+    /// Warm start: last solution's internal positions and normal images.
+    warm: Option<(Vec<Vec3>, Vec<Vec3>)>,
+    setup_ms: f64,
+    factorize_ms: f64,
+}
+
+impl Deformer {
+    /// Validates the setup, builds the compatibility operators and factors the global
+    /// matrix (once).
+    pub fn new(mesh: &PolyMesh, setup: &ResolvedSetup, options: &DeformOptions) -> Result<Self> {
+        let t0 = Instant::now();
+        check_options(options)?;
+        let nv = mesh.num_vertices();
+        if setup.in_roi.len() != nv {
+            return Err(Error::InvalidSetup(format!(
+                "setup was resolved for {} vertices, the mesh has {nv}",
+                setup.in_roi.len()
+            )));
+        }
+        let topo = Topology::new(mesh.faces(), nv);
+        if let Some(&e) = topo.non_manifold_edges.first() {
+            let [a, b] = topo.edges[e].vertices;
+            return Err(Error::InvalidMesh(format!(
+                "edge {a}-{b} is shared by more than two faces (non-manifold)"
+            )));
+        }
+
+        // Prescribed curve planes must share one normal: we rotate the problem so that it
+        // is the z axis, which keeps x, y and z separable (z then holds extra values).
+        let plane_normal = {
+            let mut n: Option<Vec3> = None;
+            for (k, c) in setup.planar_curves.iter().enumerate() {
+                if let Some((pn, _)) = c.plane {
+                    match n {
+                        None => n = Some(pn),
+                        Some(n0) if n0.cross(&pn).norm() < 1e-9 => {}
+                        Some(_) => {
+                            return Err(Error::InvalidSetup(format!(
+                                "planar curve {k}: all prescribed planes must be parallel \
+                                 (omit \"plane\" to keep a curve planar in a free plane)"
+                            )));
+                        }
+                    }
+                }
+            }
+            n
+        };
+        let frame = match plane_normal {
+            Some(n) => Rotation3::rotation_between(&n, &Vec3::z()).unwrap_or_else(|| {
+                Rotation3::from_axis_angle(&Unit::new_normalize(Vec3::x()), std::f64::consts::PI)
+            }),
+            None => Rotation3::identity(),
+        };
+        let (lo, hi) = quality::bounding_box(&mesh.positions);
+        let centre = (lo + hi) * 0.5;
+        let diag = (hi - lo).norm();
+        if !(diag > 0.0) {
+            return Err(Error::InvalidMesh("the mesh has zero extent".into()));
+        }
+        let scale = diag;
+        let to_internal = |p: Vec3| frame * ((p - centre) / scale);
+        let rest_n: Vec<Vec3> = mesh.positions.iter().map(|&p| to_internal(p)).collect();
+        let rest_internal = mesh.with_positions(rest_n.clone())?;
+
+        // Active faces: those touching the ROI. Their rest geometry must define a frame.
+        let nf = mesh.num_faces();
+        let mut active: Vec<bool> = (0..nf)
+            .map(|f| mesh.face(f).iter().any(|&v| setup.in_roi[v]))
+            .collect();
+        let mut compat = CompatibilitySystem::new(&rest_internal).map_err(|_| {
+            // Report the first degenerate face *inside* the ROI; degenerate faces outside
+            // it are harmless only if we can still build the others, which the operator
+            // construction cannot skip, so name the culprit either way.
+            let bad = mesh.degenerate_faces();
+            let inside: Vec<usize> = bad.iter().copied().filter(|&f| active[f]).collect();
+            Error::InvalidSetup(match inside.first() {
+                Some(f) => format!("face {f} inside the region of interest is degenerate"),
+                None => format!(
+                    "face {} is degenerate (zero area, repeated or collinear vertices)",
+                    bad.first().copied().unwrap_or(0)
+                ),
+            })
+        })?;
+        let mut polygon_vertices: Vec<Vec<usize>> =
+            mesh.faces().iter().map(|f| f.to_vec()).collect();
+
+        // Free-plane curves become pseudo-faces with their own map (§3.4).
+        let mut plane_held = Vec::new();
+        for (k, c) in setup.planar_curves.iter().enumerate() {
+            match c.plane {
+                Some((_, point)) => {
+                    let z = (frame * ((point - centre) / scale)).z;
+                    for &v in &c.vertices {
+                        plane_held.push((v, z));
+                    }
+                }
+                None => {
+                    let pts: Vec<Vec3> = c.vertices.iter().map(|&v| rest_n[v]).collect();
+                    let mut va = Vec3::zeros();
+                    if c.closed {
+                        for i in 0..pts.len() {
+                            va += pts[i].cross(&pts[(i + 1) % pts.len()]) * 0.5;
+                        }
+                    }
+                    compat
+                        .push_polygon(&pts, va, c.closed)
+                        .map_err(|why| Error::InvalidSetup(format!("planar curve {k}: {why}")))?;
+                    polygon_vertices.push(c.vertices.clone());
+                    active.push(c.vertices.iter().any(|&v| setup.in_roi[v]));
+                }
+            }
+        }
+
+        // Weights, normalized as documented above.
+        let areas = &compat.areas;
+        let raw: Vec<f64> = (0..nf)
+            .map(|f| match options.weighting {
+                FaceWeighting::InverseArea => 1.0 / areas[f],
+                FaceWeighting::Area => areas[f],
+                FaceWeighting::Uniform => 1.0,
+            })
+            .collect();
+        let total: f64 = raw.iter().sum();
+        let mut weights: Vec<f64> = (0..nf)
+            .map(|f| if active[f] { raw[f] / total } else { 0.0 })
+            .collect();
+        let mean_w = weights.iter().sum::<f64>() / nf as f64;
+        // Curve maps only need a little energy to fix their normal fibre.
+        for p in nf..polygon_vertices.len() {
+            weights.push(if active[p] { 1e-3 * mean_w } else { 0.0 });
+        }
+        let total_area: f64 = areas[..nf].iter().sum();
+        let mut dirichlet = Vec::new();
+        for e in &topo.edges {
+            if e.is_boundary() {
+                continue;
+            }
+            let (f, g) = (
+                topo.corner_face[e.halfedges[0]],
+                topo.corner_face[e.halfedges[1]],
+            );
+            if f == g || (!active[f] && !active[g]) {
+                continue;
+            }
+            let len = (rest_n[e.vertices[0]] - rest_n[e.vertices[1]]).norm();
+            let dual = (compat.centroids[f] - compat.centroids[g]).norm();
+            if !(dual > 0.0) {
+                continue;
+            }
+            let w = len / dual / total_area;
+            if active[f] && active[g] {
+                dirichlet.push((f, g, w));
+            } else if active[f] {
+                dirichlet.push((f, NONE, w));
+            } else {
+                dirichlet.push((g, NONE, w));
+            }
+        }
+
+        // Held vertices: handles and everything outside the ROI; z also holds prescribed
+        // plane values.
+        let mut held = vec![false; nv];
+        let mut handle_vertices = Vec::new();
+        for h in &setup.handles {
+            for &v in &h.vertices {
+                held[v] = true;
+                handle_vertices.push(v);
+            }
+        }
+        for v in 0..nv {
+            if !setup.in_roi[v] {
+                held[v] = true;
+            }
+        }
+        // Every component with active faces needs a held vertex, or the translation (and
+        // more) is free and the problem has no unique answer.
+        let mut comp_held = vec![false; topo.num_components];
+        let mut comp_active = vec![false; topo.num_components];
+        for f in 0..nf {
+            let c = topo.face_component[f];
+            comp_active[c] |= active[f];
+            comp_held[c] |= mesh.face(f).iter().any(|&v| held[v]);
+        }
+        if let Some(c) = (0..topo.num_components).find(|&c| comp_active[c] && !comp_held[c]) {
+            return Err(Error::InvalidSetup(format!(
+                "connected component {c} has no handle and no vertex outside the region of \
+                 interest, so its position is undetermined"
+            )));
+        }
+        let area_weights: Vec<f64> = areas[..nf].to_vec();
+        let problem = Problem {
+            compat: &compat,
+            polygon_vertices: &polygon_vertices,
+            active: &active,
+            weights: &weights,
+            dirichlet: &dirichlet,
+            lambda: options.lambda,
+        };
+        let mut systems = Vec::new();
+        if plane_held.is_empty() {
+            systems.push(GlobalSystem::new(&problem, vec![0, 1, 2], &held)?);
+        } else {
+            systems.push(GlobalSystem::new(&problem, vec![0, 1], &held)?);
+            let mut held_z = held.clone();
+            for &(v, _) in &plane_held {
+                held_z[v] = true;
+            }
+            systems.push(GlobalSystem::new(&problem, vec![2], &held_z)?);
+        }
+        let factorize_ms = systems.iter().map(|s| s.factorize_ms).sum();
+        let setup_ms = t0.elapsed().as_secs_f64() * 1e3 - factorize_ms;
+        Ok(Deformer {
+            input_planarity: PlanaritySummary::of_mesh(mesh).into(),
+            rest: mesh.clone(),
+            options: options.clone(),
+            centre,
+            scale,
+            frame,
+            rest_n,
+            compat,
+            polygon_vertices,
+            num_faces: nf,
+            active,
+            weights,
+            area_weights,
+            dirichlet,
+            systems,
+            handle_vertices,
+            plane_held,
+            warm: None,
+            setup_ms,
+            factorize_ms,
+        })
+    }
+
+    /// The handle vertices, in the order `solve` expects their targets (handle by handle,
+    /// each handle's vertices in setup order).
+    pub fn handle_vertices(&self) -> &[usize] {
+        &self.handle_vertices
+    }
+
+    /// Targets for `handle_vertices` from the setup's transforms or explicit positions.
+    pub fn targets_from_setup(&self, setup: &ResolvedSetup) -> Vec<Vec3> {
+        setup
+            .handles
+            .iter()
+            .flat_map(|h| h.targets(&self.rest.positions))
+            .collect()
+    }
+
+    pub fn options(&self) -> &DeformOptions {
+        &self.options
+    }
+
+    /// Forgets the warm start: the next solve starts from the rest pose.
+    pub fn reset(&mut self) {
+        self.warm = None;
+    }
+
+    /// Starts the next solve from these positions (e.g. a known solution), mesh units.
+    pub fn set_initial_positions(&mut self, positions: &[Vec3]) -> Result<()> {
+        if positions.len() != self.rest.num_vertices() {
+            return Err(Error::InvalidSetup(format!(
+                "initial positions: expected {}, got {}",
+                self.rest.num_vertices(),
+                positions.len()
+            )));
+        }
+        let q: Vec<Vec3> = positions.iter().map(|&p| self.to_internal(p)).collect();
+        let m = (0..self.polygon_vertices.len())
+            .map(|p| {
+                let pts: Vec<Vec3> = self.polygon_vertices[p].iter().map(|&v| q[v]).collect();
+                self.compat.normal_image_for(p, &pts)
+            })
+            .collect();
+        self.warm = Some((q, m));
+        Ok(())
+    }
+
+    fn to_internal(&self, p: Vec3) -> Vec3 {
+        self.frame * ((p - self.centre) / self.scale)
+    }
+    fn to_mesh_units(&self, p: Vec3) -> Vec3 {
+        self.frame.inverse() * p * self.scale + self.centre
+    }
+
+    /// Runs local/global iterations for the given handle targets (mesh units, ordered as
+    /// [`Deformer::handle_vertices`]).
+    pub fn solve(&mut self, targets: &[Vec3]) -> Result<Solution> {
+        let t0 = Instant::now();
+        if targets.len() != self.handle_vertices.len() {
+            return Err(Error::InvalidSetup(format!(
+                "expected {} handle targets, got {}",
+                self.handle_vertices.len(),
+                targets.len()
+            )));
+        }
+        if let Some(k) = targets
+            .iter()
+            .position(|t| !t.iter().all(|c| c.is_finite()))
+        {
+            return Err(Error::InvalidSetup(format!(
+                "handle target {k} (vertex {}) is not finite",
+                self.handle_vertices[k]
+            )));
+        }
+        let np = self.polygon_vertices.len();
+        // Held positions: rest everywhere, then plane values, then handle targets (handles
+        // take precedence).
+        let mut held = self.rest_n.clone();
+        for &(v, z) in &self.plane_held {
+            held[v].z = z;
+        }
+        for (&v, &t) in self.handle_vertices.iter().zip(targets) {
+            held[v] = self.to_internal(t);
+        }
+        let bases: Vec<_> = self.systems.iter().map(|s| s.held_rhs(&held)).collect();
+
+        // Start: the warm start (with the new held values) or the rest pose with identity
+        // targets for the first global step.
+        let (mut q, m, cold) = match self.warm.take() {
+            Some((q, m)) => (q, m, false),
+            None => (
+                self.rest_n.clone(),
+                (0..np).map(|p| self.compat.rest_normal_image(p)).collect(),
+                true,
+            ),
+        };
+        self.apply_held(&mut q, &held);
+        let energy_kind = self.options.energy;
+        let mut t_maps = if cold {
+            vec![Matrix3::identity(); np]
+        } else {
+            self.local_step(&q, &m, energy_kind)
+        };
+        let mut energy = if cold {
+            f64::INFINITY
+        } else {
+            self.energy(&q, &m, &t_maps)
+        };
+
+        let mut history = Vec::new();
+        let mut aa = Anderson::new(self.options.anderson_depth);
+        let mut accelerated = 0;
+        let mut iterations = 0;
+        let mut converged = false;
+        let iter_start = Instant::now();
+        let mut x = self.pack(&q, &m);
+        let mut gq = q.clone();
+        let mut gm = m.clone();
+        while iterations < self.options.max_iters {
+            iterations += 1;
+            // Plain local-global step G(x).
+            for (s, base) in self.systems.iter_mut().zip(&bases) {
+                s.solve(&t_maps, base, &mut gq, &mut gm, 3);
+            }
+            let g = self.pack(&gq, &gm);
+            let t_g = self.local_step(&gq, &gm, energy_kind);
+            let e_g = self.energy(&gq, &gm, &t_g);
+            // Anderson candidate, accepted only if it does not increase the energy.
+            let mut next = (g.clone(), t_g, e_g);
+            if self.options.anderson_depth > 0 && !cold_first(cold, iterations) {
+                let cand = aa.step(&x, &g);
+                let (cq, cm) = self.unpack(&cand, &held);
+                let t_c = self.local_step(&cq, &cm, energy_kind);
+                let e_c = self.energy(&cq, &cm, &t_c);
+                if e_c.is_finite() && e_c <= e_g {
+                    next = (self.pack(&cq, &cm), t_c, e_c);
+                    accelerated += 1;
+                }
+            }
+            let (nx, nt, ne) = next;
+            let moved = self.max_vertex_move(&x, &nx);
+            x = nx;
+            t_maps = nt;
+            energy = ne;
+            history.push(energy);
+            if moved < self.options.tol {
+                converged = true;
+                break;
+            }
+        }
+        let per_iteration = iter_start.elapsed().as_secs_f64() * 1e3 / iterations.max(1) as f64;
+        let (q, m) = self.unpack(&x, &held);
+        let solution = self.finish(&q, &m, &t_maps, targets, energy, iterations, converged);
+        self.warm = Some((q, m));
+        let mut solution = solution?;
+        solution.report.energy_history = history;
+        solution.report.accelerated_iterations = accelerated;
+        solution.report.timings_ms = Timings {
+            setup: self.setup_ms,
+            factorize: self.factorize_ms,
+            per_iteration,
+            total: t0.elapsed().as_secs_f64() * 1e3,
+        };
+        Ok(solution)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn finish(
+        &self,
+        q: &[Vec3],
+        m: &[Vec3],
+        t_maps: &[Matrix3<f64>],
+        targets: &[Vec3],
+        energy: f64,
+        iterations: usize,
+        converged: bool,
+    ) -> Result<Solution> {
+        let positions: Vec<Vec3> = q.iter().map(|&p| self.to_mesh_units(p)).collect();
+        if positions.iter().any(|p| !p.iter().all(|c| c.is_finite())) {
+            return Err(Error::Numerical(
+                "the solve produced non-finite positions".into(),
+            ));
+        }
+        let rot = *self.frame.matrix();
+        let maps: Vec<Matrix3<f64>> = (0..self.num_faces)
+            .map(|f| {
+                let a = self.polygon_map(f, q, m);
+                // Internal A' relates to mesh units by A = Qᵀ A' Q (row convention).
+                rot.transpose() * a * rot
+            })
+            .collect();
+        let out_mesh = self.rest.with_positions(positions.clone())?;
+        let max_constraint_error =
+            quality::max_constraint_error(&self.rest, &positions, &maps) / self.scale;
+        let max_handle_error = self
+            .handle_vertices
+            .iter()
+            .zip(targets)
+            .map(|(&v, t)| (positions[v] - t).norm())
+            .fold(0.0, f64::max)
+            / self.scale;
+        let (mut num, mut den) = (0.0, 0.0);
+        for f in 0..self.num_faces {
+            if self.active[f] {
+                let a = self.polygon_map(f, q, m);
+                num += self.area_weights[f] * (a - t_maps[f]).norm_squared();
+                den += self.area_weights[f];
+            }
+        }
+        let report = DeformReport {
+            iterations,
+            converged,
+            energy,
+            rigidity_error: if den > 0.0 { (num / den).sqrt() } else { 0.0 },
+            input_planarity: self.input_planarity,
+            output_planarity: PlanaritySummary::of_mesh(&out_mesh).into(),
+            max_constraint_error,
+            max_handle_error,
+            unknowns: self.systems.iter().map(|s| s.num_unknowns()).sum(),
+            constraints: self.systems.iter().map(|s| s.num_constraints()).sum(),
+            ..Default::default()
+        };
+        Ok(Solution {
+            positions,
+            maps,
+            report,
+        })
+    }
+
+    fn polygon_map(&self, p: usize, q: &[Vec3], m: &[Vec3]) -> Matrix3<f64> {
+        if !self.active[p] {
+            return Matrix3::identity();
+        }
+        self.compat
+            .map_from(p, self.polygon_vertices[p].iter().map(|&v| q[v]), m[p])
+    }
+
+    fn local_step(&self, q: &[Vec3], m: &[Vec3], energy: Energy) -> Vec<Matrix3<f64>> {
+        (0..self.polygon_vertices.len())
+            .map(|p| {
+                if !self.active[p] {
+                    return Matrix3::identity();
+                }
+                let a = self.polygon_map(p, q, m);
+                local::best_map(energy, &a, &self.compat.tangents[p])
+            })
+            .collect()
+    }
+
+    /// The objective of eq. 6 at (q, m) with targets t (normalized weights).
+    fn energy(&self, q: &[Vec3], m: &[Vec3], t: &[Matrix3<f64>]) -> f64 {
+        let maps: Vec<Matrix3<f64>> = (0..self.polygon_vertices.len())
+            .map(|p| self.polygon_map(p, q, m))
+            .collect();
+        let mut e = 0.0;
+        for p in 0..maps.len() {
+            if self.active[p] {
+                e += self.weights[p] * (maps[p] - t[p]).norm_squared();
+            }
+        }
+        for &(f, g, w) in &self.dirichlet {
+            let ag = if g == NONE {
+                Matrix3::identity()
+            } else {
+                maps[g]
+            };
+            e += self.options.lambda * w * (maps[f] - ag).norm_squared();
+        }
+        e
+    }
+
+    fn apply_held(&self, q: &mut [Vec3], held: &[Vec3]) {
+        for s in &self.systems {
+            for (v, &i) in s.free.iter().enumerate() {
+                if i == NONE {
+                    for &c in &s.coords {
+                        q[v][c] = held[v][c];
+                    }
+                }
+            }
+        }
+    }
+
+    fn pack(&self, q: &[Vec3], m: &[Vec3]) -> Vec<f64> {
+        let mut x = Vec::with_capacity(3 * (q.len() + m.len()));
+        for p in q.iter().chain(m) {
+            x.extend_from_slice(p.as_slice());
+        }
+        x
+    }
+
+    fn unpack(&self, x: &[f64], held: &[Vec3]) -> (Vec<Vec3>, Vec<Vec3>) {
+        let nv = self.rest_n.len();
+        let v3 = |i: usize| Vec3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+        let mut q: Vec<Vec3> = (0..nv).map(v3).collect();
+        let m = (0..self.polygon_vertices.len())
+            .map(|p| v3(nv + p))
+            .collect();
+        self.apply_held(&mut q, held);
+        (q, m)
+    }
+
+    fn max_vertex_move(&self, a: &[f64], b: &[f64]) -> f64 {
+        let nv = self.rest_n.len();
+        (0..nv)
+            .map(|v| {
+                let d = (0..3)
+                    .map(|c| (a[3 * v + c] - b[3 * v + c]).powi(2))
+                    .sum::<f64>();
+                d.sqrt()
+            })
+            .fold(0.0, f64::max)
+    }
+}
+
+/// The very first cold-start step uses identity targets, not a fixed-point iterate, so it
+/// must not enter the Anderson history.
+fn cold_first(cold: bool, iteration: usize) -> bool {
+    cold && iteration == 1
+}
+
+fn check_options(o: &DeformOptions) -> Result<()> {
+    if !(o.lambda.is_finite() && o.lambda >= 0.0) {
+        return Err(Error::InvalidSetup(format!(
+            "lambda must be a non-negative number, got {}",
+            o.lambda
+        )));
+    }
+    if !(o.tol.is_finite() && o.tol > 0.0) {
+        return Err(Error::InvalidSetup(format!(
+            "tol must be positive, got {}",
+            o.tol
+        )));
+    }
+    if o.max_iters == 0 {
+        return Err(Error::InvalidSetup("max-iters must be at least 1".into()));
+    }
+    Ok(())
+}
