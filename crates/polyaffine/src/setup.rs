@@ -225,7 +225,9 @@ impl Setup {
             }
         };
         if !in_roi.iter().any(|&b| b) {
-            return Err(Error::InvalidSetup("the region of interest is empty".into()));
+            return Err(Error::InvalidSetup(
+                "the region of interest is empty".into(),
+            ));
         }
         let mut owner = vec![usize::MAX; nv];
         let mut handles = Vec::with_capacity(self.handles.len());
@@ -263,11 +265,15 @@ impl Setup {
                     )));
                 }
                 let pos: Vec<Vec3> = pos.iter().map(|p| Vec3::from(*p)).collect();
-                check_finite(&what, "positions", pos.iter().flat_map(|p| p.iter().copied()))?;
+                check_finite(
+                    &what,
+                    "positions",
+                    pos.iter().flat_map(|p| p.iter().copied()),
+                )?;
                 HandleMotion::Positions(pos)
             } else {
-                let centroid =
-                    vertices.iter().map(|&v| mesh.positions[v]).sum::<Vec3>() / vertices.len() as f64;
+                let centroid = vertices.iter().map(|&v| mesh.positions[v]).sum::<Vec3>()
+                    / vertices.len() as f64;
                 let mut t = HandleTransform::identity(centroid);
                 if let Some(s) = h.scale {
                     if !(s.is_finite() && s > 0.0) {
@@ -281,7 +287,9 @@ impl Setup {
                     check_finite(&what, "rotate", r.axis.iter().copied().chain([r.degrees]))?;
                     let axis = Vec3::from(r.axis);
                     if axis.norm() == 0.0 {
-                        return Err(Error::InvalidSetup(format!("{what}: rotation axis is zero")));
+                        return Err(Error::InvalidSetup(format!(
+                            "{what}: rotation axis is zero"
+                        )));
                     }
                     t.rotation = Rotation3::from_axis_angle(
                         &Unit::new_normalize(axis),
@@ -359,7 +367,9 @@ impl Setup {
         what: &str,
     ) -> Result<Vec<usize>> {
         let nv = mesh.num_vertices();
-        let given = sel.vertices.is_some() as u8 + sel.bbox.is_some() as u8 + sel.boundary_loop.is_some() as u8;
+        let given = sel.vertices.is_some() as u8
+            + sel.bbox.is_some() as u8
+            + sel.boundary_loop.is_some() as u8;
         if given != 1 {
             return Err(Error::InvalidSetup(format!(
                 "{what}: give exactly one of \"vertices\", \"box\" or \"boundary_loop\""
@@ -441,12 +451,15 @@ fn check_finite(what: &str, field: &str, values: impl IntoIterator<Item = f64>) 
 }
 
 fn boundary_loop<'a>(topo: &'a Topology, l: usize, what: &str) -> Result<&'a [usize]> {
-    topo.boundary_loops.get(l).map(|v| v.as_slice()).ok_or_else(|| {
-        Error::InvalidSetup(format!(
-            "{what}: boundary loop {l} does not exist (the mesh has {})",
-            topo.boundary_loops.len()
-        ))
-    })
+    topo.boundary_loops
+        .get(l)
+        .map(|v| v.as_slice())
+        .ok_or_else(|| {
+            Error::InvalidSetup(format!(
+                "{what}: boundary loop {l} does not exist (the mesh has {})",
+                topo.boundary_loops.len()
+            ))
+        })
 }
 
 #[cfg(test)]
@@ -466,7 +479,13 @@ mod tests {
         assert_eq!(s.handles.len(), 2);
         assert_eq!(s.handles[1].scale, Some(2.0));
         let s2 = Setup::from_json(r#"{"roi":{"vertices":[1,2]}}"#).unwrap();
-        assert!(matches!(s2.roi, RoiSpec::Select(Selection { vertices: Some(_), .. })));
+        assert!(matches!(
+            s2.roi,
+            RoiSpec::Select(Selection {
+                vertices: Some(_),
+                ..
+            })
+        ));
         assert!(Setup::from_json(r#"{"roi":"none"}"#).is_err());
         assert!(Setup::from_json(r#"{"handles":[{"vertices":[1],"bogus":1}]}"#).is_err());
     }
