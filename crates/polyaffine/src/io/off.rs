@@ -79,7 +79,7 @@ impl<'a> Reader<'a, '_> {
     }
     fn eof(&self, what: &str) -> Error {
         self.err(
-            self.t.line(),
+            self.t.last_line(),
             format!("unexpected end of file: expected {what}"),
         )
     }

@@ -122,16 +122,36 @@ fn parse_header(bytes: &[u8], path: &Path) -> Result<Header> {
     if bytes.is_empty() {
         return Err(Error::parse(path, Location::File, "empty file"));
     }
+    let first_line = bytes.split(|&b| b == b'\n').next().unwrap_or_default();
+    if !first_line.trim_ascii().eq_ignore_ascii_case(b"ply") {
+        return Err(err(
+            1,
+            "not a PLY file: the first line must be 'ply'".into(),
+        ));
+    }
+    // Check for the end of the header next, so that a file cut inside its header is reported
+    // as truncated rather than by whatever its last, partial line looks like.
+    let has_end = bytes
+        .split(|&b| b == b'\n')
+        .any(|l| l.trim_ascii().eq_ignore_ascii_case(b"end_header"));
+    if !has_end {
+        return Err(Error::parse(
+            path,
+            Location::File,
+            "the header has no end_header line (truncated, or not a PLY file)",
+        ));
+    }
     let mut pos = 0;
     let mut line_no = 0;
     let mut encoding = None;
     let mut elements: Vec<Element> = Vec::new();
     loop {
         if pos >= bytes.len() {
+            // Unreachable after the check above, kept so the loop cannot run past the end.
             return Err(Error::parse(
                 path,
                 Location::File,
-                "the header has no end_header line (truncated, or not a PLY file)",
+                "the header has no end_header line",
             ));
         }
         let end = bytes[pos..]
@@ -237,26 +257,28 @@ fn parse_header(bytes: &[u8], path: &Path) -> Result<Header> {
 
 /// A PLY body: a stream of scalars, ASCII tokens or binary values.
 trait Body {
-    /// Where the next value starts.
-    fn location(&self) -> Location;
-    /// Reads one value of type `ty`; integers are exact in f64 (all are at most 32 bits).
-    fn read(&mut self, ty: Scalar) -> std::result::Result<f64, String>;
+    /// Reads one value of type `ty` and returns it with where it starts; integers are exact
+    /// in f64 (all are at most 32 bits). Errors carry the location too.
+    fn read(&mut self, ty: Scalar) -> std::result::Result<(f64, Location), (String, Location)>;
 }
 
 struct AsciiBody<'a>(Tokens<'a>);
 
 impl Body for AsciiBody<'_> {
-    fn location(&self) -> Location {
-        // The next token is on the current line unless a line break follows; peeking keeps
-        // the reported line exact.
-        let line = self.0.clone().next_token().map_or(self.0.line(), |t| t.1);
-        Location::Line(line)
-    }
-    fn read(&mut self, ty: Scalar) -> std::result::Result<f64, String> {
-        let (tok, _) = self.0.next_token().ok_or("unexpected end of file")?;
+    fn read(&mut self, ty: Scalar) -> std::result::Result<(f64, Location), (String, Location)> {
+        let Some((tok, line)) = self.0.next_token() else {
+            return Err((
+                "unexpected end of file".into(),
+                Location::Line(self.0.last_line()),
+            ));
+        };
+        let loc = Location::Line(line);
         if ty.is_integer() {
             let v = parse_i64(tok).ok_or_else(|| {
-                format!("expected an integer ({}), found '{}'", ty.name(), show(tok))
+                (
+                    format!("expected an integer ({}), found '{}'", ty.name(), show(tok)),
+                    loc,
+                )
             })?;
             let (lo, hi) = match ty {
                 Scalar::I8 => (i8::MIN as i64, i8::MAX as i64),
@@ -267,11 +289,16 @@ impl Body for AsciiBody<'_> {
                 _ => (0, u32::MAX as i64),
             };
             if v < lo || v > hi {
-                return Err(format!("{v} does not fit the declared type {}", ty.name()));
+                return Err((
+                    format!("{v} does not fit the declared type {}", ty.name()),
+                    loc,
+                ));
             }
-            Ok(v as f64)
+            Ok((v as f64, loc))
         } else {
-            parse_f64(tok).ok_or_else(|| format!("expected a number, found '{}'", show(tok)))
+            parse_f64(tok)
+                .map(|v| (v, loc))
+                .ok_or_else(|| (format!("expected a number, found '{}'", show(tok)), loc))
         }
     }
 }
@@ -283,16 +310,17 @@ struct BinaryBody<'a> {
 }
 
 impl Body for BinaryBody<'_> {
-    fn location(&self) -> Location {
-        Location::Byte(self.pos as u64)
-    }
-    fn read(&mut self, ty: Scalar) -> std::result::Result<f64, String> {
+    fn read(&mut self, ty: Scalar) -> std::result::Result<(f64, Location), (String, Location)> {
+        let loc = Location::Byte(self.pos as u64);
         let n = ty.size();
         let left = self.data.len() - self.pos;
         if left < n {
-            return Err(format!(
-                "unexpected end of file (truncated): a {} needs {n} bytes, {left} left",
-                ty.name()
+            return Err((
+                format!(
+                    "unexpected end of file (truncated): a {} needs {n} bytes, {left} left",
+                    ty.name()
+                ),
+                loc,
             ));
         }
         let mut b = [0u8; 8];
@@ -302,7 +330,7 @@ impl Body for BinaryBody<'_> {
             b[..n].reverse();
         }
         // `b` now holds the value in little-endian order.
-        Ok(match ty {
+        let v = match ty {
             Scalar::I8 => b[0] as i8 as f64,
             Scalar::U8 => b[0] as f64,
             Scalar::I16 => i16::from_le_bytes([b[0], b[1]]) as f64,
@@ -311,7 +339,8 @@ impl Body for BinaryBody<'_> {
             Scalar::U32 => u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
             Scalar::F32 => f32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
             Scalar::F64 => f64::from_le_bytes(b),
-        })
+        };
+        Ok((v, loc))
     }
 }
 
@@ -418,26 +447,20 @@ fn read_body(
         }
         for n in 0..el.count {
             let mut p = [0.0; 3];
-            let mut p_loc = Location::File;
             if is_face {
                 buf.clear();
             }
             for (pi, prop) in el.props.iter().enumerate() {
                 let mut read = |ty: Scalar, what: &dyn Fn() -> String| -> Result<(f64, Location)> {
-                    let loc = b.location();
-                    let v = b.read(ty).map_err(|m| {
+                    b.read(ty).map_err(|(m, loc)| {
                         Error::parse(path, loc, format!("{m} (reading {})", what()))
-                    })?;
-                    Ok((v, loc))
+                    })
                 };
                 let what = || format!("property '{}' of {} {n}", prop.name, el.name);
                 match prop.kind {
                     Kind::Scalar(ty) => {
                         let (v, loc) = read(ty, &what)?;
                         if let Some(k) = xyz.iter().position(|&i| i == pi) {
-                            if k == 0 {
-                                p_loc = loc;
-                            }
                             if !v.is_finite() {
                                 return Err(Error::parse(
                                     path,
@@ -484,7 +507,6 @@ fn read_body(
                 }
             }
             if is_vertex {
-                let _ = p_loc;
                 positions.push(Vec3::new(p[0], p[1], p[2]));
             }
             if is_face {

@@ -9,6 +9,8 @@ pub(crate) struct Tokens<'a> {
     data: &'a [u8],
     pos: usize,
     line: usize,
+    /// Line of the last token returned (where "unexpected end of file" is reported).
+    last_line: usize,
     hash_comments: bool,
 }
 
@@ -23,6 +25,7 @@ impl<'a> Tokens<'a> {
             data,
             pos: 0,
             line: first_line,
+            last_line: first_line,
             hash_comments,
         }
     }
@@ -56,7 +59,11 @@ impl<'a> Tokens<'a> {
             }
             self.pos += 1;
         }
-        (self.pos > start).then(|| (&self.data[start..self.pos], self.line))
+        if self.pos == start {
+            return None;
+        }
+        self.last_line = self.line;
+        Some((&self.data[start..self.pos], self.line))
     }
 
     /// The next token and the (1-based) line it is on, crossing line breaks.
@@ -71,9 +78,9 @@ impl<'a> Tokens<'a> {
         self.take()
     }
 
-    /// The line the tokenizer is on (the line of the last token, or later).
-    pub fn line(&self) -> usize {
-        self.line
+    /// The line of the last token returned: the place to report a premature end of file.
+    pub fn last_line(&self) -> usize {
+        self.last_line
     }
 }
 
