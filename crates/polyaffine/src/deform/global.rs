@@ -45,6 +45,14 @@ pub(crate) struct Problem<'a> {
     /// (f, g, w_fg) with g = NONE for a neighbour outside the ROI (its map is the identity).
     pub dirichlet: &'a [(usize, usize, f64)],
     pub lambda: f64,
+    /// Regularize the deviation from the targets, Σ w_fg ‖(A_f − T_f) − (A_g − T_g)‖²,
+    /// instead of the plain Dirichlet term ‖A_f − A_g‖² of eq. 5. With compatible targets
+    /// this makes the targets themselves the exact minimizer (needed by interpolation,
+    /// whose endpoints must come back exactly).
+    pub deviation_dirichlet: bool,
+    /// Extra hard linear conditions Σ_v c_v q_v = value (per coordinate), e.g. pinning a
+    /// centroid; their values are passed to `solve`. Held vertices must not appear in them.
+    pub vertex_rows: &'a [Vec<(usize, f64)>],
 }
 
 /// One factored KKT system, shared by the coordinates in `coords` (they have the same held
@@ -66,6 +74,9 @@ pub(crate) struct GlobalSystem {
     held_terms: Vec<(usize, usize, f64)>,
     /// b[row] += coef[c] (the identity map of inactive neighbours)
     const_terms: Vec<(usize, Vec3)>,
+    first_vertex_row: usize,
+    num_vertex_rows: usize,
+    sigma: f64,
     rhs: Mat<f64>,
     sol: Mat<f64>,
     pub factorize_ms: f64,
@@ -188,12 +199,26 @@ impl GlobalSystem {
                     }
                 }
                 add_quadratic(&sl, &ops, w, &mut entries, &mut values, &mut held_terms);
+                if problem.deviation_dirichlet {
+                    // b += w Jᵀ (T_f − T_g)
+                    for (a, sa) in sl.iter().enumerate() {
+                        if let Slot::Free(ia) = *sa {
+                            t_terms.push((ia, f, ops[a] * w));
+                            t_terms.push((ia, g, -ops[a] * w));
+                        }
+                    }
+                }
             } else {
-                // Neighbour outside the ROI keeps A_g = I: w ‖A_f − I‖².
+                // Neighbour outside the ROI keeps A_g = T_g = I: w ‖A_f − I‖², or
+                // w ‖A_f − T_f‖² for the deviation form.
                 add_quadratic(&sl, &ops, w, &mut entries, &mut values, &mut held_terms);
                 for (a, sa) in sl.iter().enumerate() {
                     if let Slot::Free(ia) = *sa {
-                        const_terms.push((ia, ops[a] * w));
+                        if problem.deviation_dirichlet {
+                            t_terms.push((ia, f, ops[a] * w));
+                        } else {
+                            const_terms.push((ia, ops[a] * w));
+                        }
                     }
                 }
             }
@@ -249,6 +274,22 @@ impl GlobalSystem {
                 values.push(-delta);
             }
         }
+        let first_vertex_row = nx + ny;
+        for (k, row) in problem.vertex_rows.iter().enumerate() {
+            let r = nx + ny;
+            ny += 1;
+            for &(v, c) in row {
+                if free[v] == NONE {
+                    return Err(crate::error::Error::InvalidSetup(format!(
+                        "linear condition {k} involves vertex {v}, which is held"
+                    )));
+                }
+                entries.push((r, free[v]));
+                values.push(sigma * c);
+            }
+            entries.push((r, r));
+            values.push(-delta);
+        }
         // Every unknown gets a diagonal entry so the pattern is complete.
         for i in 0..nx {
             entries.push((i, i));
@@ -277,6 +318,9 @@ impl GlobalSystem {
             t_terms,
             held_terms,
             const_terms,
+            first_vertex_row,
+            num_vertex_rows: problem.vertex_rows.len(),
+            sigma,
             rhs: Mat::zeros(n, k),
             sol: Mat::zeros(n, k),
             factorize_ms,
@@ -290,8 +334,10 @@ impl GlobalSystem {
         self.ny
     }
 
-    /// Right-hand-side part that depends only on the held positions (once per solve).
-    pub fn held_rhs(&self, held_positions: &[Vec3]) -> Mat<f64> {
+    /// Right-hand-side part that depends only on the held positions and the values of the
+    /// extra vertex rows (once per solve).
+    pub fn held_rhs(&self, held_positions: &[Vec3], row_values: &[Vec3]) -> Mat<f64> {
+        assert_eq!(row_values.len(), self.num_vertex_rows);
         let n = self.nx + self.ny;
         let mut b = Mat::<f64>::zeros(n, self.coords.len());
         for &(row, v, c) in &self.held_terms {
@@ -302,6 +348,11 @@ impl GlobalSystem {
         for &(row, coef) in &self.const_terms {
             for (k, &coord) in self.coords.iter().enumerate() {
                 b[(row, k)] += coef[coord];
+            }
+        }
+        for (i, val) in row_values.iter().enumerate() {
+            for (k, &coord) in self.coords.iter().enumerate() {
+                b[(self.first_vertex_row + i, k)] += self.sigma * val[coord];
             }
         }
         b

@@ -19,8 +19,11 @@
 //! With these, λ = 1 balances rigidity against smoothness of the maps; see the README table.
 
 mod anderson;
-mod global;
+pub(crate) mod global;
 pub mod local;
+mod weights;
+
+pub use weights::{FaceWeighting, FairnessWeights};
 
 pub use local::Energy;
 
@@ -34,17 +37,6 @@ use global::{GlobalSystem, NONE, Problem};
 use nalgebra::{Matrix3, Rotation3, Unit};
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
-
-/// Face weights w_f of the rigidity term (eq. 4).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum FaceWeighting {
-    /// 1 / area (the paper's choice).
-    #[default]
-    InverseArea,
-    Area,
-    Uniform,
-}
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct DeformOptions {
@@ -261,51 +253,17 @@ impl Deformer {
             }
         }
 
-        // Weights, normalized as documented above.
-        let areas = &compat.areas;
-        let raw: Vec<f64> = (0..nf)
-            .map(|f| match options.weighting {
-                FaceWeighting::InverseArea => 1.0 / areas[f],
-                FaceWeighting::Area => areas[f],
-                FaceWeighting::Uniform => 1.0,
-            })
-            .collect();
-        let total: f64 = raw.iter().sum();
-        let mut weights: Vec<f64> = (0..nf)
-            .map(|f| if active[f] { raw[f] / total } else { 0.0 })
-            .collect();
-        let mean_w = weights.iter().sum::<f64>() / nf as f64;
+        let FairnessWeights {
+            mut faces,
+            dirichlet,
+        } = FairnessWeights::new(&topo, &compat, &rest_n, &active[..nf], options.weighting);
+        let mean_w = faces.iter().sum::<f64>() / nf as f64;
         // Curve maps only need a little energy to fix their normal fibre.
         for p in nf..polygon_vertices.len() {
-            weights.push(if active[p] { 1e-3 * mean_w } else { 0.0 });
+            faces.push(if active[p] { 1e-3 * mean_w } else { 0.0 });
         }
-        let total_area: f64 = areas[..nf].iter().sum();
-        let mut dirichlet = Vec::new();
-        for e in &topo.edges {
-            if e.is_boundary() {
-                continue;
-            }
-            let (f, g) = (
-                topo.corner_face[e.halfedges[0]],
-                topo.corner_face[e.halfedges[1]],
-            );
-            if f == g || (!active[f] && !active[g]) {
-                continue;
-            }
-            let len = (rest_n[e.vertices[0]] - rest_n[e.vertices[1]]).norm();
-            let dual = (compat.centroids[f] - compat.centroids[g]).norm();
-            if !(dual > 0.0) {
-                continue;
-            }
-            let w = len / dual / total_area;
-            if active[f] && active[g] {
-                dirichlet.push((f, g, w));
-            } else if active[f] {
-                dirichlet.push((f, NONE, w));
-            } else {
-                dirichlet.push((g, NONE, w));
-            }
-        }
+        let weights = faces;
+        let areas = &compat.areas;
 
         // Held vertices: handles and everything outside the ROI; z also holds prescribed
         // plane values.
@@ -345,6 +303,8 @@ impl Deformer {
             weights: &weights,
             dirichlet: &dirichlet,
             lambda: options.lambda,
+            deviation_dirichlet: false,
+            vertex_rows: &[],
         };
         let mut systems = Vec::new();
         if plane_held.is_empty() {
@@ -464,7 +424,11 @@ impl Deformer {
         for (&v, &t) in self.handle_vertices.iter().zip(targets) {
             held[v] = self.to_internal(t);
         }
-        let bases: Vec<_> = self.systems.iter().map(|s| s.held_rhs(&held)).collect();
+        let bases: Vec<_> = self
+            .systems
+            .iter()
+            .map(|s| s.held_rhs(&held, &[]))
+            .collect();
 
         // Start: the warm start (with the new held values) or the rest pose with identity
         // targets for the first global step.

@@ -1,0 +1,82 @@
+//! The normalized weights of the fairness energy (eqs. 4–6), shared by deformation,
+//! interpolation and shape-space exploration so that λ means the same everywhere.
+//! See the `deform` module docs for why they are normalized this way.
+
+use super::global::NONE;
+use crate::affine::CompatibilitySystem;
+use crate::mesh::{Topology, Vec3};
+use serde::{Deserialize, Serialize};
+
+/// Face weights w_f of the rigidity term (eq. 4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FaceWeighting {
+    /// 1 / area (the paper's choice).
+    #[default]
+    InverseArea,
+    Area,
+    Uniform,
+}
+
+/// Face weights w_f (summing to 1 over all faces, 0 for inactive ones) and Dirichlet pairs
+/// (f, g, w_fg) with w_fg = (|e| / |e*|) / total area; g = NONE when the neighbour is
+/// inactive (its map is the identity).
+#[derive(Debug, Clone)]
+pub struct FairnessWeights {
+    pub faces: Vec<f64>,
+    pub dirichlet: Vec<(usize, usize, f64)>,
+}
+
+impl FairnessWeights {
+    /// `rest` are the rest positions the `compat` system was built from; `active` has one
+    /// flag per mesh face.
+    pub fn new(
+        topo: &Topology,
+        compat: &CompatibilitySystem,
+        rest: &[Vec3],
+        active: &[bool],
+        weighting: FaceWeighting,
+    ) -> Self {
+        let nf = active.len();
+        let areas = &compat.areas;
+        let raw: Vec<f64> = (0..nf)
+            .map(|f| match weighting {
+                FaceWeighting::InverseArea => 1.0 / areas[f],
+                FaceWeighting::Area => areas[f],
+                FaceWeighting::Uniform => 1.0,
+            })
+            .collect();
+        let total: f64 = raw.iter().sum();
+        let faces: Vec<f64> = (0..nf)
+            .map(|f| if active[f] { raw[f] / total } else { 0.0 })
+            .collect();
+        let total_area: f64 = areas[..nf].iter().sum();
+        let mut dirichlet = Vec::new();
+        for e in &topo.edges {
+            if e.is_boundary() {
+                continue;
+            }
+            let (f, g) = (
+                topo.corner_face[e.halfedges[0]],
+                topo.corner_face[e.halfedges[1]],
+            );
+            if f == g || (!active[f] && !active[g]) {
+                continue;
+            }
+            let len = (rest[e.vertices[0]] - rest[e.vertices[1]]).norm();
+            let dual = (compat.centroids[f] - compat.centroids[g]).norm();
+            if !(dual > 0.0) {
+                continue;
+            }
+            let w = len / dual / total_area;
+            if active[f] && active[g] {
+                dirichlet.push((f, g, w));
+            } else if active[f] {
+                dirichlet.push((f, NONE, w));
+            } else {
+                dirichlet.push((g, NONE, w));
+            }
+        }
+        FairnessWeights { faces, dirichlet }
+    }
+}
