@@ -690,6 +690,7 @@ fn planar_hex_vertex_formula() {
         let topo = Topology::new(mesh.faces(), mesh.num_vertices());
         assert_eq!(topo.num_edges(), p.num_vertices() + p.num_faces() - 1);
         assert_eq!(p.num_vertices(), 2 * (nx * ny + nx + ny));
+        assert_eq!(topo.num_boundary_edges(), 4 * (nx + ny) - 2);
     }
 }
 

@@ -41,6 +41,8 @@ pub use revolution::{
 pub use translational::{TranslationalParams, translational_net};
 
 use crate::error::{Error, Result};
+#[cfg(doc)]
+use crate::mesh::PolyMesh;
 
 /// Upper bound on the faces a generator will build. Far above any benchmark (10^5..10^6),
 /// it turns an absurd request (a typo'd `--nx`) into an error instead of an allocation

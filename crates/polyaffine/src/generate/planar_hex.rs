@@ -48,8 +48,8 @@ pub enum ConvexSurface {
 /// `size` (in lattice units; see the module docs).
 ///
 /// Counts: F = nx·ny hexagons, V = 2(nx·ny + nx + ny), E = V + F − 1. Topology: disk,
-/// χ = 1, one boundary
-/// loop. Every face is convex and oriented with its normal to +z.
+/// χ = 1, one boundary loop of 4(nx + ny) − 2 edges. Every face is convex and oriented
+/// with its normal to +z.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlanarHexParams {
     /// Hexagons per row (>= 1).
