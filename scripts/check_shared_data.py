@@ -1,0 +1,126 @@
+#!/usr/bin/env python3
+"""Acceptance check (issue 2): `polyaffine info --json` on every mesh in ../shared/data must
+reproduce the table in ../shared/data/SOURCES.md: V, F, face degrees, boundary loops, chi and
+components exactly, planarity max/mean within 1 % relative. Files with a "(welded: ...)"
+entry are checked twice, as read and after `--weld TOL`.
+
+Not part of the test suite (CI has no shared folder). Python 3 standard library only.
+
+    cargo build --release && python3 scripts/check_shared_data.py
+
+Exits 1 on any mismatch, 2 if the data or the binary is missing.
+"""
+
+import argparse
+import json
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+
+# Absolute weld tolerances. suzanne.obj: its duplicates are exact, any small tolerance works.
+# catenoid3.off: a polygon soup printed with 6 significant digits, so copies of one point
+# differ by exact multiples of 1e-4 (coordinates of magnitude 10..1000). The vertex count is
+# a cliff at exactly 1e-4 (6693 just below, 5990 just above); SOURCES.md's V=6359 lies on the
+# cliff, so no tolerance reproduces it with our weld; 1e-4 is the closest (6337). Every
+# tolerance >= 1e-2 welds it into the clean catenoid annulus (V=3400, 2 loops, chi 0).
+WELD_TOL = {"catenoid3.off": 1e-4, "suzanne.obj": 1e-6}
+REL_TOL = 0.01
+
+
+def parse_sources(path):
+    """Rows of the SOURCES.md table as dicts of expected figures (one per check)."""
+    checks = []
+    for line in path.read_text().splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) < 6 or not re.search(r"\.(off|obj|ply)$", cells[0]):
+            continue
+        name, v, f, degrees, topo, plan = cells[:6]
+        exp = {
+            "vertices": int(v),
+            "faces": int(f),
+            "face_degrees": {
+                d: int(n) for d, n in (p.split(":") for p in degrees.replace(" ", "").split(","))
+            },
+        }
+        m = re.match(r"(open|closed), (\d+) boundary loops, chi (-?\d+), (\d+) comp", topo)
+        if not m:
+            raise SystemExit(f"cannot parse topology of {name}: {topo!r}")
+        exp.update(boundary_loops=int(m[2]), euler_characteristic=int(m[3]), components=int(m[4]))
+        pm = re.match(r"([-+0-9.eE]+) / ([-+0-9.eE]+)", plan)
+        if pm:
+            exp["planarity_max"], exp["planarity_mean"] = float(pm[1]), float(pm[2])
+        checks.append((name, None, exp))
+        w = re.search(r"welded: V=(\d+), (\d+) loops, chi (-?\d+), (\d+) comp", topo)
+        if w:
+            wexp = dict(exp)
+            wexp.update(
+                vertices=int(w[1]),
+                boundary_loops=int(w[2]),
+                euler_characteristic=int(w[3]),
+                components=int(w[4]),
+            )
+            checks.append((name, WELD_TOL.get(name, 1e-6), wexp))
+    return checks
+
+
+def close(got, want):
+    if want == 0:
+        return abs(got) <= 1e-12
+    return abs(got - want) <= REL_TOL * abs(want)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--bin", default=REPO / "target/release/polyaffine", type=Path)
+    ap.add_argument("--data", default=REPO.parent / "shared/data", type=Path)
+    args = ap.parse_args()
+    sources = args.data / "SOURCES.md"
+    if not sources.is_file():
+        print(f"no {sources}: nothing to check", file=sys.stderr)
+        return 2
+    if not args.bin.is_file():
+        print(f"no binary {args.bin}: run `cargo build --release` first", file=sys.stderr)
+        return 2
+
+    failures = 0
+    header = f"{'file':42} {'weld':>6}  {'V':>6} {'F':>6} {'loops':>5} {'chi':>5} {'comp':>5} {'plan max':>10} {'plan mean':>10}  result"
+    print(header)
+    print("-" * len(header))
+    for name, weld, exp in parse_sources(sources):
+        cmd = [str(args.bin), "info", str(args.data / name), "--json"]
+        if weld is not None:
+            cmd += ["--weld", repr(weld)]
+        run = subprocess.run(cmd, capture_output=True, text=True)
+        label = f"{name:42} {'' if weld is None else f'{weld:g}':>6}"
+        if run.returncode != 0:
+            print(f"{label}  FAILED (exit {run.returncode}): {run.stderr.strip()}")
+            failures += 1
+            continue
+        got = json.loads(run.stdout)
+        bad = []
+        for key in ("vertices", "faces", "face_degrees", "boundary_loops", "euler_characteristic", "components"):
+            if got[key] != exp[key]:
+                bad.append(f"{key} {got[key]} != {exp[key]}")
+        if "planarity_max" in exp:
+            for key in ("max", "mean"):
+                g, w = got["planarity"][key], exp[f"planarity_{key}"]
+                if not close(g, w):
+                    bad.append(f"planarity {key} {g:.4g} vs {w:.4g}")
+        elif got["planarity"]["max"] != 0:
+            bad.append("expected no planarity (triangles only)")
+        p = got["planarity"]
+        print(
+            f"{label}  {got['vertices']:>6} {got['faces']:>6} {got['boundary_loops']:>5} "
+            f"{got['euler_characteristic']:>5} {got['components']:>5} {p['max']:>10.4g} {p['mean']:>10.4g}  "
+            + ("ok" if not bad else "MISMATCH: " + "; ".join(bad))
+        )
+        failures += bool(bad)
+    print(f"\n{failures} mismatching check(s)")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
