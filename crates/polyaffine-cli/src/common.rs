@@ -5,7 +5,6 @@ use std::path::Path;
 
 /// Refuses to write `output` if it is one of the `inputs` (a command never overwrites its
 /// input unless asked).
-#[allow(dead_code)]
 pub fn ensure_not_input(output: &Path, inputs: &[&Path]) -> Result<()> {
     let out = output.canonicalize().ok();
     for input in inputs {
@@ -21,4 +20,11 @@ pub fn ensure_not_input(output: &Path, inputs: &[&Path]) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// Writes a JSON text atomically (temporary file, then rename).
+pub fn write_json(path: &Path, text: &str) -> Result<()> {
+    let mut bytes = text.as_bytes().to_vec();
+    bytes.push(b'\n');
+    polyaffine::io::write_atomic(path, &bytes)
 }

@@ -23,6 +23,8 @@ enum Command {
     Generate(cmd::generate::Args),
     /// Run the main job on an embedded default mesh
     Demo(cmd::demo::Args),
+    /// Handle-driven ARAP/ASAP deformation with exact planarity (paper §3)
+    Deform(cmd::deform::Args),
     /// Release-mode benchmarks (JSON lines)
     Bench(cmd::bench::Args),
 }
@@ -33,6 +35,7 @@ fn main() {
         Command::Info(a) => cmd::info::run(a),
         Command::Generate(a) => cmd::generate::run(a),
         Command::Demo(a) => cmd::demo::run(a),
+        Command::Deform(a) => cmd::deform::run(a),
         Command::Bench(a) => cmd::bench::run(a),
     };
     if let Err(e) = result {

@@ -502,3 +502,49 @@ mod tests {
         assert!((q - Vec3::new(1.0, 2.0, 5.0)).norm() < 1e-15);
     }
 }
+
+impl Setup {
+    /// The benchmark setup used throughout the README: along the longest bounding-box
+    /// axis, the 10 % slab at one end is held and the 10 % slab at the other end is rotated
+    /// by `degrees` about the middle-length axis (through the slab's centroid), i.e. the
+    /// mesh is bent.
+    pub fn slab_bend(mesh: &PolyMesh, degrees: f64) -> Setup {
+        let (lo, hi) = bounding_box(&mesh.positions);
+        let ext = hi - lo;
+        let mut axes = [0usize, 1, 2];
+        axes.sort_by(|&a, &b| ext[b].total_cmp(&ext[a]));
+        let (long, mid) = (axes[0], axes[1]);
+        let slab = |from: f64, to: f64| {
+            let mut min = [0.0; 3];
+            let mut max = [1.0; 3];
+            min[long] = from;
+            max[long] = to;
+            Selection {
+                bbox: Some(BoxSpec { min, max }),
+                ..Default::default()
+            }
+        };
+        let mut axis = [0.0; 3];
+        axis[mid] = 1.0;
+        Setup {
+            roi: RoiSpec::All,
+            handles: vec![
+                HandleSpec {
+                    select: slab(0.0, 0.1),
+                    ..Default::default()
+                },
+                HandleSpec {
+                    select: slab(0.9, 1.0),
+                    rotate: Some(RotateSpec {
+                        axis,
+                        degrees,
+                        center: None,
+                    }),
+                    ..Default::default()
+                },
+            ],
+            planar_curves: Vec::new(),
+            relative: true,
+        }
+    }
+}

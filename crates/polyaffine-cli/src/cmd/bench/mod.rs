@@ -2,6 +2,7 @@
 //! README figures can be reproduced with a single command. Speed is measured here, never in
 //! unit tests.
 
+pub mod deform;
 pub mod load;
 
 #[derive(clap::Args)]
@@ -12,12 +13,15 @@ pub struct Args {
 
 #[derive(clap::Subcommand)]
 pub enum Which {
+    /// Bend benchmark of the deformation solver
+    Deform(deform::Args),
     /// Read a mesh and build its topology
     Load(load::Args),
 }
 
 pub fn run(args: Args) -> polyaffine::Result<()> {
     match args.which {
+        Which::Deform(a) => deform::run(a),
         Which::Load(a) => load::run(a),
     }
 }

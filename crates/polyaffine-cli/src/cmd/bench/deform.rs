@@ -1,0 +1,93 @@
+//! `polyaffine bench deform`: the README's deformation benchmark. For each mesh: hold the
+//! 10 % slab at one end of the longest bbox axis and rotate the opposite 10 % slab by 60°
+//! (`Setup::slab_bend`), then report setup/factor time, time per iteration, iterations,
+//! rigidity and planarity (input vs output), one JSON line per (mesh, λ).
+
+use crate::cmd::deform::{EnergyArg, WeightArg, options};
+use polyaffine::deform::Deformer;
+use polyaffine::generate::TranslationalParams;
+use polyaffine::io::read_mesh;
+use polyaffine::setup::Setup;
+use polyaffine::{PolyMesh, Result, Topology};
+use std::path::PathBuf;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Mesh files
+    pub meshes: Vec<PathBuf>,
+    /// Also benchmark a generated translational planar-quad mesh with about N faces
+    #[arg(long, value_name = "N")]
+    pub generated_pq: Option<usize>,
+    /// Bend angle of the far slab, degrees
+    #[arg(long, default_value_t = 60.0)]
+    pub degrees: f64,
+    #[arg(long, value_enum, default_value = "arap")]
+    pub energy: EnergyArg,
+    /// Comma-separated λ values (one run each)
+    #[arg(long, value_delimiter = ',', default_value = "1")]
+    pub lambda: Vec<f64>,
+    #[arg(long, value_enum, default_value = "inverse-area")]
+    pub weights: WeightArg,
+    #[arg(long, default_value_t = 1e-4)]
+    pub tol: f64,
+    #[arg(long, default_value_t = 50)]
+    pub max_iters: usize,
+    /// Anderson depth (0 = plain local-global)
+    #[arg(long, default_value_t = 5)]
+    pub anderson: usize,
+}
+
+pub fn run(args: Args) -> Result<()> {
+    let mut meshes: Vec<(String, PolyMesh)> = Vec::new();
+    for p in &args.meshes {
+        meshes.push((p.display().to_string(), read_mesh(p)?.mesh));
+    }
+    if let Some(n) = args.generated_pq {
+        let m = TranslationalParams::default()
+            .with_target_faces(n)
+            .build()?;
+        meshes.push((
+            format!("generated translational PQ ({} faces)", m.num_faces()),
+            m,
+        ));
+    }
+    for (name, mesh) in &meshes {
+        let topo = Topology::new(mesh.faces(), mesh.num_vertices());
+        let setup = Setup::slab_bend(mesh, args.degrees).resolve(mesh, &topo)?;
+        for &lambda in &args.lambda {
+            let opts = options(
+                args.energy,
+                lambda,
+                args.tol,
+                args.max_iters,
+                args.weights,
+                args.anderson,
+            );
+            let mut d = Deformer::new(mesh, &setup, &opts)?;
+            let targets = d.targets_from_setup(&setup);
+            let s = d.solve(&targets)?;
+            let r = &s.report;
+            let line = serde_json::json!({
+                "mesh": name,
+                "vertices": mesh.num_vertices(),
+                "faces": mesh.num_faces(),
+                "lambda": lambda,
+                "anderson": args.anderson,
+                "unknowns": r.unknowns,
+                "constraints": r.constraints,
+                "setup_ms": r.timings_ms.setup,
+                "factorize_ms": r.timings_ms.factorize,
+                "per_iteration_ms": r.timings_ms.per_iteration,
+                "iterations": r.iterations,
+                "converged": r.converged,
+                "rigidity_error": r.rigidity_error,
+                "input_planarity": r.input_planarity,
+                "output_planarity": r.output_planarity,
+                "max_constraint_error": r.max_constraint_error,
+                "total_ms": r.timings_ms.total,
+            });
+            println!("{line}");
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,147 @@
+//! `polyaffine deform MESH --setup SETUP.json [...] -o OUT [--report REPORT.json]`:
+//! handle-driven ARAP/ASAP deformation (paper §3). Everything is validated and solved
+//! before anything is written; outputs are written atomically.
+
+use crate::common::{ensure_not_input, write_json};
+use polyaffine::deform::{DeformOptions, Deformer, Energy, FaceWeighting};
+use polyaffine::io::{read_mesh, write_mesh};
+use polyaffine::setup::Setup;
+use polyaffine::{Error, Result, Topology};
+use std::path::PathBuf;
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum EnergyArg {
+    Arap,
+    Asap,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum WeightArg {
+    InverseArea,
+    Area,
+    Uniform,
+}
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Mesh file (.obj, .off or .ply)
+    pub mesh: PathBuf,
+    /// Setup JSON: ROI, handles, planar curves (see README)
+    #[arg(long)]
+    pub setup: PathBuf,
+    /// Fairness energy of the local step
+    #[arg(long, value_enum, default_value = "arap")]
+    pub energy: EnergyArg,
+    /// Weight of the Dirichlet (bending) term; normalized so it means the same on any mesh
+    #[arg(long, default_value_t = 1.0)]
+    pub lambda: f64,
+    /// Stop when the largest vertex move is below TOL × bounding-box diagonal
+    #[arg(long, default_value_t = 1e-4)]
+    pub tol: f64,
+    /// Iteration limit
+    #[arg(long, default_value_t = 50)]
+    pub max_iters: usize,
+    /// Face weights of the rigidity term
+    #[arg(long, value_enum, default_value = "inverse-area")]
+    pub weights: WeightArg,
+    /// Anderson acceleration depth (0 disables it)
+    #[arg(long, default_value_t = 5)]
+    pub anderson: usize,
+    /// Output mesh (.obj, .off or .ply)
+    #[arg(short, long)]
+    pub output: PathBuf,
+    /// Write the solve report as JSON
+    #[arg(long)]
+    pub report: Option<PathBuf>,
+}
+
+pub fn options(
+    energy: EnergyArg,
+    lambda: f64,
+    tol: f64,
+    max_iters: usize,
+    weights: WeightArg,
+    anderson: usize,
+) -> DeformOptions {
+    DeformOptions {
+        energy: match energy {
+            EnergyArg::Arap => Energy::Arap,
+            EnergyArg::Asap => Energy::Asap,
+        },
+        lambda,
+        weighting: match weights {
+            WeightArg::InverseArea => FaceWeighting::InverseArea,
+            WeightArg::Area => FaceWeighting::Area,
+            WeightArg::Uniform => FaceWeighting::Uniform,
+        },
+        tol,
+        max_iters,
+        anderson_depth: anderson,
+    }
+}
+
+pub fn run(args: Args) -> Result<()> {
+    let inputs = [args.mesh.as_path(), args.setup.as_path()];
+    ensure_not_input(&args.output, &inputs)?;
+    if let Some(r) = &args.report {
+        ensure_not_input(r, &inputs)?;
+        if *r == args.output {
+            return Err(Error::InvalidSetup(
+                "the report and the output mesh must be different files".into(),
+            ));
+        }
+    }
+    polyaffine::io::Format::from_path(&args.output)?;
+    let mesh = read_mesh(&args.mesh)?.mesh;
+    let topo = Topology::new(mesh.faces(), mesh.num_vertices());
+    let setup = Setup::load(&args.setup)?
+        .resolve(&mesh, &topo)
+        .map_err(|e| in_file(&args.setup, e))?;
+    let opts = options(
+        args.energy,
+        args.lambda,
+        args.tol,
+        args.max_iters,
+        args.weights,
+        args.anderson,
+    );
+    let mut deformer = Deformer::new(&mesh, &setup, &opts).map_err(|e| in_file(&args.setup, e))?;
+    let targets = deformer.targets_from_setup(&setup);
+    let solution = deformer.solve(&targets)?;
+    let out = mesh.with_positions(solution.positions)?;
+    let r = &solution.report;
+    // Serialize the report before writing anything, so a failure leaves no output.
+    let report_text = args
+        .report
+        .as_ref()
+        .map(|_| serde_json::to_string_pretty(r))
+        .transpose()
+        .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))?;
+    write_mesh(&args.output, &out)?;
+    if let (Some(path), Some(text)) = (&args.report, report_text) {
+        write_json(path, &text)?;
+    }
+    eprintln!(
+        "{} iterations ({}), planarity max {:.3e} % (input {:.3e} %), constraint error {:.2e}, rigidity error {:.3e}, {:.1} ms",
+        r.iterations,
+        if r.converged {
+            "converged"
+        } else {
+            "not converged"
+        },
+        r.output_planarity.max,
+        r.input_planarity.max,
+        r.max_constraint_error,
+        r.rigidity_error,
+        r.timings_ms.total
+    );
+    Ok(())
+}
+
+/// Setup problems are reported against the setup file.
+fn in_file(path: &std::path::Path, e: Error) -> Error {
+    match e {
+        Error::InvalidSetup(msg) => Error::InvalidSetup(format!("{}: {msg}", path.display())),
+        other => other,
+    }
+}
