@@ -17,6 +17,7 @@ pub mod info;
 pub mod io;
 pub mod linalg;
 pub mod mesh;
+pub mod planarize;
 pub mod quality;
 pub mod setup;
 
