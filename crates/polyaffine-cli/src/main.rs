@@ -25,6 +25,8 @@ enum Command {
     Demo(cmd::demo::Args),
     /// Handle-driven ARAP/ASAP deformation with exact planarity (paper §3)
     Deform(cmd::deform::Args),
+    /// Make every face planar (to round-off) with the least vertex movement
+    Planarize(cmd::planarize::Args),
     /// Release-mode benchmarks (JSON lines)
     Bench(cmd::bench::Args),
 }
@@ -36,6 +38,7 @@ fn main() {
         Command::Generate(a) => cmd::generate::run(a),
         Command::Demo(a) => cmd::demo::run(a),
         Command::Deform(a) => cmd::deform::run(a),
+        Command::Planarize(a) => cmd::planarize::run(a),
         Command::Bench(a) => cmd::bench::run(a),
     };
     if let Err(e) = result {

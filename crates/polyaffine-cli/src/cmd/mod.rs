@@ -3,3 +3,4 @@ pub mod deform;
 pub mod demo;
 pub mod generate;
 pub mod info;
+pub mod planarize;

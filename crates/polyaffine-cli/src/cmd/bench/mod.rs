@@ -4,6 +4,7 @@
 
 pub mod deform;
 pub mod load;
+pub mod planarize;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -17,12 +18,15 @@ pub enum Which {
     Deform(deform::Args),
     /// Read a mesh and build its topology
     Load(load::Args),
+    /// Planarize meshes to 1e-8 %
+    Planarize(planarize::Args),
 }
 
 pub fn run(args: Args) -> polyaffine::Result<()> {
     match args.which {
         Which::Deform(a) => deform::run(a),
         Which::Load(a) => load::run(a),
+        Which::Planarize(a) => planarize::run(a),
     }
 }
 

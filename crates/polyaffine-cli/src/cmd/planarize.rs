@@ -1,0 +1,132 @@
+//! `polyaffine planarize MESH -o OUT [--tol PERCENT] [--fixed SETUP.json] [--closeness W]
+//! [--fairness W] [--max-iters N] [--report REPORT.json]`: make every face planar with the
+//! least vertex movement. Everything is validated and solved before anything is written.
+//! An impossible fixed set is not an error: the best least-squares result is written, the
+//! report says `"converged": false`, and the exit code is 0.
+
+use crate::common::{ensure_not_input, write_json};
+use polyaffine::io::{read_mesh, write_mesh};
+use polyaffine::planarize::{PlanarizeOptions, Planarizer};
+use polyaffine::setup::Setup;
+use polyaffine::{Error, Result, Topology, Vec3};
+use std::path::PathBuf;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Mesh file (.obj, .off or .ply)
+    pub mesh: PathBuf,
+    /// Output mesh (.obj, .off or .ply)
+    #[arg(short, long)]
+    pub output: PathBuf,
+    /// Target planarity of every face, in percent (the paper's measure)
+    #[arg(long, default_value_t = 1e-8)]
+    pub tol: f64,
+    /// Setup JSON (same format as `deform`): handle vertices and vertices outside the ROI
+    /// stay fixed; transformed handles move to their targets first
+    #[arg(long)]
+    pub fixed: Option<PathBuf>,
+    /// Weight of the closeness term (vertex movement), on a unit-diagonal copy of the mesh
+    #[arg(long, default_value_t = 1.0)]
+    pub closeness: f64,
+    /// Weight of the fairness term (smoothness of the correction; 0 disables it)
+    #[arg(long, default_value_t = 0.0)]
+    pub fairness: f64,
+    /// Iteration limit
+    #[arg(long, default_value_t = 100)]
+    pub max_iters: usize,
+    /// Write the report as JSON
+    #[arg(long)]
+    pub report: Option<PathBuf>,
+}
+
+pub fn run(args: Args) -> Result<()> {
+    let mut inputs = vec![args.mesh.as_path()];
+    if let Some(f) = &args.fixed {
+        inputs.push(f.as_path());
+    }
+    ensure_not_input(&args.output, &inputs)?;
+    if let Some(r) = &args.report {
+        ensure_not_input(r, &inputs)?;
+        if *r == args.output {
+            return Err(Error::InvalidSetup(
+                "the report and the output mesh must be different files".into(),
+            ));
+        }
+    }
+    polyaffine::io::Format::from_path(&args.output)?;
+    let mesh = read_mesh(&args.mesh)?.mesh;
+    let (fixed, targets) = match &args.fixed {
+        None => (Vec::new(), None),
+        Some(path) => {
+            let topo = Topology::new(mesh.faces(), mesh.num_vertices());
+            let setup = Setup::load(path)?
+                .resolve(&mesh, &topo)
+                .map_err(|e| in_file(path, e))?;
+            let fixed = setup.constrained_vertices();
+            // Handle vertices go to their targets (identity for untransformed handles);
+            // vertices outside the ROI stay where they are.
+            let mut target: Vec<Vec3> = mesh.positions.clone();
+            for (h, t) in setup
+                .handles
+                .iter()
+                .zip(setup.handle_targets(&mesh.positions))
+            {
+                for (&v, p) in h.vertices.iter().zip(t) {
+                    target[v] = p;
+                }
+            }
+            let targets: Vec<Vec3> = fixed.iter().map(|&v| target[v]).collect();
+            (fixed, Some(targets))
+        }
+    };
+    let options = PlanarizeOptions {
+        tolerance: args.tol,
+        closeness: args.closeness,
+        fairness: args.fairness,
+        fixed,
+        max_iterations: args.max_iters,
+    };
+    let mut planarizer = Planarizer::new(&mesh, &options)?;
+    let result = planarizer.solve(&mesh.positions, targets.as_deref())?;
+    let out = mesh.with_positions(result.positions)?;
+    let r = &result.report;
+    // Serialize the report before writing anything, so a failure leaves no output.
+    let report_text = args
+        .report
+        .as_ref()
+        .map(|_| serde_json::to_string_pretty(r))
+        .transpose()
+        .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))?;
+    write_mesh(&args.output, &out)?;
+    if let (Some(path), Some(text)) = (&args.report, report_text) {
+        write_json(path, &text)?;
+    }
+    eprintln!(
+        "{} iterations ({}), planarity max {:.3e} % mean {:.3e} % (input {:.3e} % / {:.3e} %), displacement max {:.3e} mean {:.3e} × diagonal, {:.1} ms",
+        r.iterations,
+        if r.converged {
+            "converged"
+        } else {
+            "NOT converged"
+        },
+        r.output_planarity.max,
+        r.output_planarity.mean,
+        r.input_planarity.max,
+        r.input_planarity.mean,
+        r.max_displacement,
+        r.mean_displacement,
+        r.time_ms
+    );
+    if let Some(m) = &r.message {
+        eprintln!("warning: {m}");
+    }
+    Ok(())
+}
+
+/// Setup problems are reported against the setup file.
+fn in_file(path: &std::path::Path, e: Error) -> Error {
+    match e {
+        Error::InvalidSetup(msg) => Error::InvalidSetup(format!("{}: {msg}", path.display())),
+        other => other,
+    }
+}
