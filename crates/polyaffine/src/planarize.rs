@@ -496,8 +496,9 @@ impl Planarizer {
         let mut iterations = 0;
         let mut stalled = 0;
         let mut last_level: usize = 0;
-        let mut best_max = start_stats.max;
-        let mut prev_max = start_stats.max;
+        let movable_start = self.movable_planarity(&x0).max;
+        let mut best_max = movable_start;
+        let mut prev_max = movable_start;
         // Phase 1 ("optimize") anchors closeness at the input and carries multipliers: it
         // converges to the closest planar mesh. Phase 2 ("snap") starts once the positions
         // have settled or progress has become linear: it anchors closeness at the current
@@ -612,7 +613,9 @@ impl Planarizer {
             for h in 0..self.lambda.len() {
                 self.lambda[h] += alpha * rho * self.lin_residual[h];
             }
-            let stats = PlanarityStats::of_positions(&self.faces, &x);
+            // Progress is judged on the faces that can change: a face whose vertices are
+            // all fixed keeps its planarity, and must not stall the others.
+            let stats = self.movable_planarity(&x);
             let step_max = alpha * step.iter().fold(0.0f64, |a, p| a.max(p.norm()));
             let disp_max = x
                 .iter()
@@ -661,6 +664,28 @@ impl Planarizer {
         let stats = PlanarityStats::of_positions(&self.faces, &out);
         let message = (stats.max > tol).then(|| self.explain_failure(&out, iterations));
         Ok(self.finish(positions, out, iterations, input_planarity, message, start))
+    }
+
+    /// Planarity statistics over the faces that have at least one free vertex.
+    fn movable_planarity(&self, x: &[Vec3]) -> PlanarityStats {
+        let mut buf = Vec::new();
+        let (mut max, mut sum, mut count) = (0.0f64, 0.0, 0usize);
+        for &f in &self.active_faces {
+            let face = self.faces.face(f);
+            if face.iter().all(|&v| self.free_index[v] == NOT_FREE) {
+                continue;
+            }
+            buf.clear();
+            buf.extend(face.iter().map(|&v| x[v]));
+            let p = polygon_planarity(&buf);
+            max = max.max(p);
+            sum += p;
+            count += 1;
+        }
+        PlanarityStats {
+            max,
+            mean: if count > 0 { sum / count as f64 } else { 0.0 },
+        }
     }
 
     fn finish(
