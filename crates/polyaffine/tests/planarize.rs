@@ -225,35 +225,42 @@ fn fixed_vertices_stay_put_exactly() {
 
 #[test]
 fn impossible_fixed_set_is_reported_without_nan() {
-    let mut mesh = translational(6, 6);
-    // Twist one quad and fix its four corners: it cannot become planar.
-    let face = mesh.face(14).to_vec();
-    mesh.positions[face[0]].z += 0.05;
-    let options = PlanarizeOptions {
-        fixed: face.clone(),
-        ..Default::default()
-    };
-    let res = planarize(&mesh, &options);
-    let r = &res.report;
-    assert!(!r.converged);
-    assert!(
-        r.message.as_deref().unwrap_or("").contains("impossible"),
-        "{r:?}"
-    );
-    assert!(r.output_planarity.max.is_finite() && r.max_displacement.is_finite());
-    for &v in &face {
-        assert_eq!(res.positions[v], mesh.positions[v]);
-    }
-    // Every other face is planar: the impossibility stays local.
-    let others = (0..mesh.num_faces()).filter(|&f| f != 14);
-    let mut buf = Vec::new();
-    for f in others {
-        buf.clear();
-        buf.extend(mesh.face(f).iter().map(|&v| res.positions[v]));
+    // An interior face and a corner face (whose neighbours are few, so a stalled worst
+    // face must not stop the others from converging).
+    for frozen in [14, 0] {
+        let mut mesh = translational(6, 6);
+        let mut rng = Lcg(11);
+        for p in &mut mesh.positions {
+            p.z += 0.01 * rng.next();
+        }
+        // Twist one quad and fix its four corners: it cannot become planar.
+        let face = mesh.face(frozen).to_vec();
+        mesh.positions[face[0]].z += 0.05;
+        let options = PlanarizeOptions {
+            fixed: face.clone(),
+            ..Default::default()
+        };
+        let res = planarize(&mesh, &options);
+        let r = &res.report;
+        assert!(!r.converged);
         assert!(
-            polyaffine::quality::polygon_planarity(&buf) <= TOL,
-            "face {f}"
+            r.message.as_deref().unwrap_or("").contains("impossible"),
+            "{r:?}"
         );
+        assert!(r.output_planarity.max.is_finite() && r.max_displacement.is_finite());
+        for &v in &face {
+            assert_eq!(res.positions[v], mesh.positions[v]);
+        }
+        // Every other face is planar: the impossibility stays local.
+        let mut buf = Vec::new();
+        for f in (0..mesh.num_faces()).filter(|&f| f != frozen) {
+            buf.clear();
+            buf.extend(mesh.face(f).iter().map(|&v| res.positions[v]));
+            assert!(
+                polyaffine::quality::polygon_planarity(&buf) <= TOL,
+                "face {f} (frozen {frozen})"
+            );
+        }
     }
 }
 
