@@ -12,11 +12,14 @@
 //! - face term: w_f / Σ_g w_g (inverse area by default, as in the paper; area or uniform
 //!   on request), so it is a weighted *mean* of ‖A_f − T_f‖² and does not grow with the
 //!   face count;
-//! - Dirichlet term: (|e| / |e*|) / (total area), with e* the dual edge between the face
-//!   centroids. This is the standard discretization of (1/Area) ∫ ‖∇A‖² dA, so it converges
-//!   under refinement instead of vanishing (as a count-normalized sum would).
+//! - Dirichlet term: κ (|e| / |e*|) / (total area), with e* the dual edge between the face
+//!   centroids. This is the standard discretization of κ (L²/Area) ∫ ‖∇A‖² dA (L = 1, the
+//!   unit diagonal), so it converges under refinement instead of vanishing (as a
+//!   count-normalized sum would). κ = [`weights::DIRICHLET_STIFFNESS`] = 0.01 is a fixed
+//!   reference bending stiffness (a plate a tenth of the diagonal thick).
 //!
-//! With these, λ = 1 balances rigidity against smoothness of the maps; see the README table.
+//! With these, λ = 1 is a good default (fast convergence, near-rigid faces); smaller λ is
+//! more rigid and slower; see the README table.
 
 mod anderson;
 pub(crate) mod global;
@@ -442,15 +445,10 @@ impl Deformer {
         };
         self.apply_held(&mut q, &held);
         let energy_kind = self.options.energy;
-        let mut t_maps = if cold {
-            vec![Matrix3::identity(); np]
+        let (mut t_maps, mut energy) = if cold {
+            (vec![Matrix3::identity(); np], f64::INFINITY)
         } else {
-            self.local_step(&q, &m, energy_kind)
-        };
-        let mut energy = if cold {
-            f64::INFINITY
-        } else {
-            self.energy(&q, &m, &t_maps)
+            self.evaluate(&q, &m, energy_kind)
         };
 
         let mut history = Vec::new();
@@ -464,26 +462,31 @@ impl Deformer {
         let mut gm = m.clone();
         while iterations < self.options.max_iters {
             iterations += 1;
-            // Plain local-global step G(x).
+            // Plain local-global step: g = G(x) = argmin E(·, T(x)), the global step.
             for (s, base) in self.systems.iter_mut().zip(&bases) {
-                s.solve(&t_maps, base, &mut gq, &mut gm, 3);
+                s.solve(&t_maps, base, &mut gq, &mut gm, REFINEMENTS);
             }
             let g = self.pack(&gq, &gm);
-            let t_g = self.local_step(&gq, &gm, energy_kind);
-            let e_g = self.energy(&gq, &gm, &t_g);
-            // Anderson candidate, accepted only if it does not increase the energy.
-            let mut next = (g.clone(), t_g, e_g);
-            if self.options.anderson_depth > 0 && !cold_first(cold, iterations) {
+            // Anderson candidate, accepted only if its energy does not exceed the current
+            // energy E(x); otherwise fall back to g, for which E(g) ≤ E(g, T(x)) ≤ E(x)
+            // holds by construction, so the energy never increases.
+            let mut next = None;
+            if self.options.anderson_depth > 0 && energy.is_finite() {
                 let cand = aa.step(&x, &g);
                 let (cq, cm) = self.unpack(&cand, &held);
-                let t_c = self.local_step(&cq, &cm, energy_kind);
-                let e_c = self.energy(&cq, &cm, &t_c);
-                if e_c.is_finite() && e_c <= e_g {
-                    next = (self.pack(&cq, &cm), t_c, e_c);
+                let (t_c, e_c) = self.evaluate(&cq, &cm, energy_kind);
+                if e_c <= energy {
                     accelerated += 1;
+                    next = Some((cand, t_c, e_c));
                 }
             }
-            let (nx, nt, ne) = next;
+            let (nx, nt, ne) = match next {
+                Some(n) => n,
+                None => {
+                    let (t_g, e_g) = self.evaluate(&gq, &gm, energy_kind);
+                    (g, t_g, e_g)
+                }
+            };
             let moved = self.max_vertex_move(&x, &nx);
             x = nx;
             t_maps = nt;
@@ -581,29 +584,22 @@ impl Deformer {
             .map_from(p, self.polygon_vertices[p].iter().map(|&v| q[v]), m[p])
     }
 
-    fn local_step(&self, q: &[Vec3], m: &[Vec3], energy: Energy) -> Vec<Matrix3<f64>> {
-        (0..self.polygon_vertices.len())
+    /// Local step (§3.1) and energy at (q, m): returns the targets T_p = best_map(A_p)
+    /// and the objective of eq. 6 with those targets (normalized weights).
+    fn evaluate(&self, q: &[Vec3], m: &[Vec3], kind: Energy) -> (Vec<Matrix3<f64>>, f64) {
+        let np = self.polygon_vertices.len();
+        let maps: Vec<Matrix3<f64>> = (0..np).map(|p| self.polygon_map(p, q, m)).collect();
+        let mut e = 0.0;
+        let targets: Vec<Matrix3<f64>> = (0..np)
             .map(|p| {
                 if !self.active[p] {
                     return Matrix3::identity();
                 }
-                let a = self.polygon_map(p, q, m);
-                local::best_map(energy, &a, &self.compat.tangents[p])
+                let t = local::best_map(kind, &maps[p], &self.compat.tangents[p]);
+                e += self.weights[p] * (maps[p] - t).norm_squared();
+                t
             })
-            .collect()
-    }
-
-    /// The objective of eq. 6 at (q, m) with targets t (normalized weights).
-    fn energy(&self, q: &[Vec3], m: &[Vec3], t: &[Matrix3<f64>]) -> f64 {
-        let maps: Vec<Matrix3<f64>> = (0..self.polygon_vertices.len())
-            .map(|p| self.polygon_map(p, q, m))
             .collect();
-        let mut e = 0.0;
-        for p in 0..maps.len() {
-            if self.active[p] {
-                e += self.weights[p] * (maps[p] - t[p]).norm_squared();
-            }
-        }
         for &(f, g, w) in &self.dirichlet {
             let ag = if g == NONE {
                 Matrix3::identity()
@@ -612,7 +608,7 @@ impl Deformer {
             };
             e += self.options.lambda * w * (maps[f] - ag).norm_squared();
         }
-        e
+        (targets, if e.is_finite() { e } else { f64::INFINITY })
     }
 
     fn apply_held(&self, q: &mut [Vec3], held: &[Vec3]) {
@@ -659,11 +655,9 @@ impl Deformer {
     }
 }
 
-/// The very first cold-start step uses identity targets, not a fixed-point iterate, so it
-/// must not enter the Anderson history.
-fn cold_first(cold: bool, iteration: usize) -> bool {
-    cold && iteration == 1
-}
+/// Refinement steps per global solve (each one back-substitution): enough to bring the
+/// compatibility residual of consistent systems to round-off.
+const REFINEMENTS: usize = 3;
 
 fn check_options(o: &DeformOptions) -> Result<()> {
     if !(o.lambda.is_finite() && o.lambda >= 0.0) {

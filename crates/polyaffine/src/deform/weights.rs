@@ -18,6 +18,14 @@ pub enum FaceWeighting {
     Uniform,
 }
 
+/// Reference bending stiffness: the Dirichlet term is (κ L² / Area) Σ (|e|/|e*|) ‖A_f − A_g‖²
+/// with L the bbox diagonal (1 internally) and κ = 0.01, i.e. the stiffness of a plate whose
+/// thickness is a tenth of the diagonal (thin-shell bending scales with thickness²). The
+/// continuum limit is κ (L²/Area) ∫ ‖∇A‖², so λ means the same at every resolution and in
+/// any units; with κ = 0.01, λ = 1 bends a free triangle plate by 60° in about a dozen
+/// iterations with a rigidity error of ~0.15, and λ → 0 approaches the pure ARAP optimum.
+pub const DIRICHLET_STIFFNESS: f64 = 0.01;
+
 /// Face weights w_f (summing to 1 over all faces, 0 for inactive ones) and Dirichlet pairs
 /// (f, g, w_fg) with w_fg = (|e| / |e*|) / total area; g = NONE when the neighbour is
 /// inactive (its map is the identity).
@@ -68,7 +76,7 @@ impl FairnessWeights {
             if !(dual > 0.0) {
                 continue;
             }
-            let w = len / dual / total_area;
+            let w = DIRICHLET_STIFFNESS * len / dual / total_area;
             if active[f] && active[g] {
                 dirichlet.push((f, g, w));
             } else if active[f] {

@@ -1,0 +1,397 @@
+//! Handle-driven deformation (issue 3): exact identities the solver must reproduce.
+
+use nalgebra::{Matrix3, Rotation3, Unit};
+use polyaffine::deform::{DeformOptions, Deformer, Energy, Solution};
+use polyaffine::generate::{MixedParams, PlanarHexParams, TorusParams, TranslationalParams};
+use polyaffine::quality::{bounding_box_diagonal, face_planarity};
+use polyaffine::setup::{ResolvedSetup, Setup};
+use polyaffine::{PolyMesh, Topology, Vec3};
+
+fn resolve(mesh: &PolyMesh, json: &str) -> ResolvedSetup {
+    let topo = Topology::new(mesh.faces(), mesh.num_vertices());
+    Setup::from_json(json)
+        .unwrap()
+        .resolve(mesh, &topo)
+        .unwrap()
+}
+
+fn solve(mesh: &PolyMesh, setup: &ResolvedSetup, opts: &DeformOptions) -> Solution {
+    let mut d = Deformer::new(mesh, setup, opts).unwrap();
+    let t = d.targets_from_setup(setup);
+    d.solve(&t).unwrap()
+}
+
+fn pq_grid() -> PolyMesh {
+    TranslationalParams {
+        nx: 16,
+        ny: 10,
+        ..Default::default()
+    }
+    .build()
+    .unwrap()
+}
+
+fn max_dist(a: &[Vec3], b: &[Vec3]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(p, q)| (p - q).norm())
+        .fold(0.0, f64::max)
+}
+
+/// Two slabs, both moved by q = c + s R (p − c) + t, with explicit positions (so both
+/// handles get exactly the same similarity).
+fn similarity_setup(mesh: &PolyMesh, s: f64) -> (String, Vec<Vec3>) {
+    let r = Rotation3::from_axis_angle(&Unit::new_normalize(Vec3::new(1.0, 2.0, 0.5)), 1.1);
+    let c = Vec3::new(0.3, -0.2, 0.1);
+    let t = Vec3::new(0.5, 1.0, -0.7);
+    let f = |p: Vec3| c + r * ((p - c) * s) + t;
+    let moved: Vec<Vec3> = mesh.positions.iter().map(|&p| f(p)).collect();
+    let (lo, hi) = polyaffine::quality::bounding_box(&mesh.positions);
+    let left: Vec<usize> = (0..mesh.num_vertices())
+        .filter(|&v| mesh.positions[v].x < lo.x + 0.1 * (hi.x - lo.x))
+        .collect();
+    let right: Vec<usize> = (0..mesh.num_vertices())
+        .filter(|&v| mesh.positions[v].x > hi.x - 0.1 * (hi.x - lo.x))
+        .collect();
+    let group = |vs: &[usize]| {
+        let pos: Vec<[f64; 3]> = vs.iter().map(|&v| moved[v].into()).collect();
+        serde_json::json!({"vertices": vs, "positions": pos})
+    };
+    let json = serde_json::json!({"roi": "all", "handles": [group(&left), group(&right)]});
+    (json.to_string(), moved)
+}
+
+#[test]
+fn rigid_handles_started_at_the_rigid_motion_stay_there() {
+    let mesh = pq_grid();
+    let diag = bounding_box_diagonal(&mesh.positions);
+    let (json, moved) = similarity_setup(&mesh, 1.0);
+    let setup = resolve(&mesh, &json);
+    let opts = DeformOptions {
+        max_iters: 1,
+        ..Default::default()
+    };
+    let mut d = Deformer::new(&mesh, &setup, &opts).unwrap();
+    d.set_initial_positions(&moved).unwrap();
+    let s = d.solve(&d.targets_from_setup(&setup)).unwrap();
+    assert_eq!(s.report.iterations, 1);
+    assert!(
+        max_dist(&s.positions, &moved) <= 1e-12 * diag,
+        "{}",
+        max_dist(&s.positions, &moved)
+    );
+}
+
+fn assert_monotone(history: &[f64]) {
+    assert!(history.len() >= 2, "{history:?}");
+    for w in history.windows(2) {
+        // Round-off only: the energies are sums of O(1) terms in f64.
+        assert!(
+            w[1] <= w[0] + 1e-14 * history[0].abs().max(1e-300),
+            "{history:?}"
+        );
+    }
+}
+
+fn check_reaches_similarity(energy: Energy, scale: f64) {
+    let mesh = pq_grid();
+    let diag = bounding_box_diagonal(&mesh.positions);
+    let (json, moved) = similarity_setup(&mesh, scale);
+    let setup = resolve(&mesh, &json);
+    let opts = DeformOptions {
+        energy,
+        tol: 1e-11,
+        max_iters: 500,
+        ..Default::default()
+    };
+    let s = solve(&mesh, &setup, &opts);
+    assert_monotone(&s.report.energy_history);
+    assert!(s.report.converged, "{:?}", s.report.energy_history);
+    let err = max_dist(&s.positions, &moved) / diag;
+    assert!(
+        err <= 1e-6,
+        "{energy:?}: distance to the common motion {err}"
+    );
+}
+
+#[test]
+fn arap_reaches_the_common_rigid_motion_with_monotone_energy() {
+    check_reaches_similarity(Energy::Arap, 1.0);
+}
+
+#[test]
+fn asap_reaches_the_common_similarity_with_monotone_energy() {
+    check_reaches_similarity(Energy::Asap, 1.5);
+}
+
+#[test]
+fn plain_local_global_is_also_monotone_and_anderson_needs_fewer_iterations() {
+    let mesh = pq_grid();
+    let (json, _) = similarity_setup(&mesh, 1.0);
+    let setup = resolve(&mesh, &json);
+    let base = DeformOptions {
+        tol: 1e-8,
+        max_iters: 2000,
+        ..Default::default()
+    };
+    let plain = solve(
+        &mesh,
+        &setup,
+        &DeformOptions {
+            anderson_depth: 0,
+            ..base.clone()
+        },
+    );
+    let fast = solve(&mesh, &setup, &base);
+    assert_monotone(&plain.report.energy_history);
+    assert!(plain.report.converged && fast.report.converged);
+    assert!(
+        fast.report.iterations < plain.report.iterations,
+        "anderson {} vs plain {}",
+        fast.report.iterations,
+        plain.report.iterations
+    );
+}
+
+fn assert_exactly_planar(s: &Solution, mesh: &PolyMesh) {
+    let out = mesh.with_positions(s.positions.clone()).unwrap();
+    let worst = face_planarity(&out).into_iter().fold(0.0, f64::max);
+    assert!(worst <= 1e-8, "planarity {worst} %");
+    assert!(s.report.output_planarity.max <= 1e-8);
+    assert!(
+        s.report.max_constraint_error <= 1e-10,
+        "constraint error {}",
+        s.report.max_constraint_error
+    );
+}
+
+#[test]
+fn translational_net_under_a_large_deformation_stays_exactly_planar() {
+    // Row j = 0 held, column i = 0 rotated by 90° about the x axis through vertex (0, 0):
+    // the unique compatible answer is q_ij = p_i0 + R (p_0j − p_00), a new translational
+    // net, far from the input.
+    let mesh = pq_grid();
+    let nx = 16;
+    let row: Vec<usize> = (0..=nx).collect();
+    let col: Vec<usize> = (1..=10).map(|j| j * (nx + 1)).collect();
+    let c: [f64; 3] = mesh.positions[0].into();
+    let json = serde_json::json!({"roi": "all", "handles": [
+        {"vertices": row},
+        {"vertices": col, "rotate": {"axis": [1, 0, 0], "degrees": 90, "center": c}}]});
+    let setup = resolve(&mesh, &json.to_string());
+    let s = solve(&mesh, &setup, &DeformOptions::default());
+    assert_exactly_planar(&s, &mesh);
+    let r = Rotation3::from_axis_angle(&Vec3::x_axis(), std::f64::consts::FRAC_PI_2);
+    let diag = bounding_box_diagonal(&mesh.positions);
+    for j in 0..=10 {
+        for i in 0..=nx {
+            let v = j * (nx + 1) + i;
+            let expect = mesh.positions[i] + r * (mesh.positions[j * (nx + 1)] - mesh.positions[0]);
+            assert!((s.positions[v] - expect).norm() <= 1e-9 * diag);
+        }
+    }
+}
+
+#[test]
+fn planar_hexagons_and_mixed_meshes_rotated_by_90_degrees_stay_exactly_planar() {
+    let hex = PlanarHexParams {
+        nx: 8,
+        ny: 8,
+        ..Default::default()
+    }
+    .build()
+    .unwrap();
+    let mixed = MixedParams::default().build().unwrap();
+    for mesh in [hex, mixed, pq_grid()] {
+        let setup = resolve(
+            &mesh,
+            r#"{"roi":"all","relative":true,"handles":[
+                {"box":{"min":[0,0,0],"max":[0.25,1,1]},"rotate":{"axis":[0,1,1],"degrees":90}}]}"#,
+        );
+        let s = solve(&mesh, &setup, &DeformOptions::default());
+        assert_exactly_planar(&s, &mesh);
+        assert!(s.report.converged);
+    }
+}
+
+#[test]
+fn triangle_meshes_work_as_face_based_arap() {
+    // Split every quad of the grid: no compatibility rows remain, every vertex is free.
+    let grid = pq_grid();
+    let mut tris = Vec::new();
+    for f in grid.faces().iter() {
+        tris.push(vec![f[0], f[1], f[2]]);
+        tris.push(vec![f[0], f[2], f[3]]);
+    }
+    let mesh = PolyMesh::from_faces(grid.positions.clone(), &tris).unwrap();
+    let setup = resolve(
+        &mesh,
+        &serde_json::to_string(&Setup::slab_bend(&mesh, 60.0)).unwrap(),
+    );
+    let mut rigidity = Vec::new();
+    for lambda in [0.1, 1.0, 10.0] {
+        let opts = DeformOptions {
+            lambda,
+            ..Default::default()
+        };
+        let s = solve(&mesh, &setup, &opts);
+        assert_eq!(s.report.constraints, 0);
+        assert!(s.report.converged, "λ = {lambda}");
+        assert_monotone(&s.report.energy_history);
+        assert!(s.report.max_constraint_error <= 1e-12);
+        assert!(s.report.max_handle_error <= 1e-14);
+        rigidity.push(s.report.rigidity_error);
+    }
+    // Less bending regularization means more rigid faces; at λ = 0.1 a 60° bend of a free
+    // plate is close to isometric.
+    assert!(
+        rigidity[0] < rigidity[1] && rigidity[1] < rigidity[2],
+        "{rigidity:?}"
+    );
+    assert!(rigidity[0] < 0.1, "{rigidity:?}");
+}
+
+#[test]
+fn inconsistent_handles_on_a_closed_quad_mesh_give_finite_least_squares() {
+    let torus = TorusParams::default().build().unwrap();
+    let setup = resolve(
+        &torus,
+        r#"{"roi":"all","relative":true,"handles":[
+            {"box":{"min":[0,0,0],"max":[0.2,1,1]}},
+            {"box":{"min":[0.8,0,0],"max":[1,1,1]},"translate":[0.7,0.3,0.5],"scale":1.3}]}"#,
+    );
+    let s = solve(&torus, &setup, &DeformOptions::default());
+    assert!(s.positions.iter().all(|p| p.iter().all(|c| c.is_finite())));
+    assert!(s.maps.iter().all(|a| a.iter().all(|c| c.is_finite())));
+    assert!(
+        s.report.max_constraint_error > 1e-6,
+        "{}",
+        s.report.max_constraint_error
+    );
+    assert!(s.report.max_constraint_error.is_finite());
+}
+
+#[test]
+fn handles_that_stay_put_return_the_input() {
+    for mesh in [pq_grid(), TorusParams::default().build().unwrap()] {
+        let setup = resolve(
+            &mesh,
+            r#"{"roi":"all","relative":true,"handles":[
+                {"box":{"min":[0,0,0],"max":[0.2,1,1]}},
+                {"box":{"min":[0.8,0,0],"max":[1,1,1]}}]}"#,
+        );
+        let s = solve(&mesh, &setup, &DeformOptions::default());
+        let diag = bounding_box_diagonal(&mesh.positions);
+        assert!(max_dist(&s.positions, &mesh.positions) <= 1e-12 * diag);
+        for a in &s.maps {
+            assert!((a - Matrix3::identity()).norm() <= 1e-10);
+        }
+    }
+}
+
+/// Largest distance of the points from their best-fit plane, relative to `diag`.
+fn off_plane(points: &[Vec3], diag: f64) -> f64 {
+    let n = polyaffine::affine::best_fit_normal(points).unwrap();
+    let c = points.iter().sum::<Vec3>() / points.len() as f64;
+    points
+        .iter()
+        .map(|p| (p - c).dot(&n).abs())
+        .fold(0.0, f64::max)
+        / diag
+}
+
+#[test]
+fn planar_curves_stay_planar_while_a_neighbouring_handle_leaves_their_plane() {
+    // A free triangle mesh, so only the curve condition keeps the curve planar.
+    let grid = pq_grid();
+    let mut tris = Vec::new();
+    for f in grid.faces().iter() {
+        tris.push(vec![f[0], f[1], f[2]]);
+        tris.push(vec![f[0], f[2], f[3]]);
+    }
+    let mesh = PolyMesh::from_faces(grid.positions.clone(), &tris).unwrap();
+    let diag = bounding_box_diagonal(&mesh.positions);
+    let nx = 16;
+    // Row j = 5 lies in the plane y = y5; row j = 7 is pushed out of (and along) it.
+    let curve: Vec<usize> = (0..=nx).map(|i| 5 * (nx + 1) + i).collect();
+    let pushed: Vec<usize> = (6..=10).map(|i| 7 * (nx + 1) + i).collect();
+    let y5 = mesh.positions[curve[0]].y;
+    let base = off_plane(
+        &curve.iter().map(|&v| mesh.positions[v]).collect::<Vec<_>>(),
+        diag,
+    );
+    assert!(base < 1e-14);
+    for plane in [None, Some(y5)] {
+        let mut c = serde_json::json!({"vertices": curve});
+        if let Some(y) = plane {
+            c["plane"] = serde_json::json!({"normal": [0, 1, 0], "point": [0, y, 0]});
+        }
+        let json = serde_json::json!({"roi": "all", "handles": [
+            {"vertices": (0..=nx).collect::<Vec<_>>()},
+            {"vertices": pushed, "translate": [0.1, 0.4, 0.3]}],
+            "planar_curves": [c]});
+        let setup = resolve(&mesh, &json.to_string());
+        let s = solve(&mesh, &setup, &DeformOptions::default());
+        let pts: Vec<Vec3> = curve.iter().map(|&v| s.positions[v]).collect();
+        assert!(
+            off_plane(&pts, diag) <= 1e-10,
+            "{plane:?}: {}",
+            off_plane(&pts, diag)
+        );
+        if let Some(y) = plane {
+            for p in &pts {
+                assert!((p.y - y).abs() <= 1e-10 * diag);
+            }
+        }
+        // The curve did move (it is not simply held).
+        assert!(
+            max_dist(
+                &pts,
+                &curve.iter().map(|&v| mesh.positions[v]).collect::<Vec<_>>()
+            ) > 1e-3 * diag
+        );
+    }
+}
+
+#[test]
+fn bad_setups_are_rejected_with_clear_messages() {
+    let mesh = pq_grid();
+    let topo = Topology::new(mesh.faces(), mesh.num_vertices());
+    let err = |json: &str| {
+        Setup::from_json(json)
+            .and_then(|s| s.resolve(&mesh, &topo))
+            .and_then(|s| Deformer::new(&mesh, &s, &DeformOptions::default()).map(|_| ()))
+            .unwrap_err()
+            .to_string()
+    };
+    assert!(err(r#"{"handles":[{"vertices":[100000]}]}"#).contains("vertex 100000 does not exist"));
+    assert!(err(r#"{"roi":{"vertices":[]}}"#).contains("region of interest is empty"));
+    assert!(
+        err(r#"{"roi":{"vertices":[1,2,3]},"handles":[{"vertices":[50]}]}"#)
+            .contains("outside the region of interest")
+    );
+    assert!(err(r#"{"roi":"all"}"#).contains("no handle"));
+    // A degenerate face inside the ROI.
+    let mut bad = mesh.positions.clone();
+    bad[1] = bad[0];
+    let degenerate = mesh.with_positions(bad).unwrap();
+    let s = Setup::from_json(r#"{"handles":[{"vertices":[100]}]}"#)
+        .unwrap()
+        .resolve(&degenerate, &topo)
+        .unwrap();
+    let e = Deformer::new(&degenerate, &s, &DeformOptions::default())
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(e.contains("face 0") && e.contains("degenerate"), "{e}");
+    // NaN-free options.
+    let s = Setup::from_json(r#"{"handles":[{"vertices":[0]}]}"#)
+        .unwrap()
+        .resolve(&mesh, &topo)
+        .unwrap();
+    let opts = DeformOptions {
+        lambda: f64::NAN,
+        ..Default::default()
+    };
+    assert!(Deformer::new(&mesh, &s, &opts).is_err());
+}
