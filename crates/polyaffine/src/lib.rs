@@ -20,6 +20,7 @@ pub mod mesh;
 pub mod planarize;
 pub mod quality;
 pub mod setup;
+pub mod shape_space;
 
 pub use error::{Error, Location, Result};
 pub use mesh::{FaceList, PolyMesh, Topology, Vec3};

@@ -1,0 +1,1236 @@
+//! Shape-space exploration (paper §5, App. B): the linear space of meshes whose faces are
+//! affine images of the rest faces, its fairness-energy modes, and navigation in it.
+//!
+//! # Setup and hot calls
+//! [`ShapeSpace::new`] normalizes the mesh (unit bounding-box diagonal, centred), computes
+//! the per-coordinate null basis E of the compatibility rows ([`null_space`]), the energy
+//! Hessian at the origin, the intrinsic Hessian H^I = Ẽᵀ H Ẽ (eq. 7, Ẽ = E ⊗ I₃: the same
+//! basis for x, y and z) and its lowest non-trivial eigenvectors (the modes). Evaluating a
+//! point, [`ShapeSpace::point`] / [`ShapeSpace::at`], is then one |V| × k product or a
+//! combination of two stored mode vectors. [`ShapeSpace::recenter`] moves the expansion
+//! point and recomputes H^I and the modes there; the basis is constant (the space is
+//! linear), only the Hessian changes (for the similarity energy; the Dirichlet energy is
+//! quadratic).
+//!
+//! # The normal fibre
+//! A shape is a set of vertex positions q. Each face's map also has a normal image m_f,
+//! which moves no vertex (§5.1: the fibre). It is not a shape-space coordinate: the
+//! compatibility rows of planar faces do not involve it ([`null_space`]), and the energy of
+//! a shape is F(q) = min_m F(q, m), i.e. m is eliminated at its energy-optimal value. So the
+//! gradient is ∂F/∂q at the optimal m (envelope theorem) and the Hessian is the Schur
+//! complement S = H_qq − H_qm H_mm⁻¹ H_mq, which we never form: H^I = ẼᵀH_qqẼ − YᵀH_mm⁻¹Y
+//! with Y = H_mq Ẽ (k sparse solves), or, in the sparse solver, a solve with the whole
+//! sparse (q, m) matrix. A relative 1e-10 ridge on H_mm keeps the elimination defined where
+//! the energy does not see a fibre direction (a flat region under the Dirichlet energy
+//! alone); it changes eigenvalues by that relative amount at most.
+//!
+//! # Trivial modes
+//! Global affine maps of each connected component, x ↦ xA + t, are always in the space (they
+//! make every A_f equal). [`TrivialFilter`] chooses which of them are filtered out
+//! (translations, rotations and uniform scale about the bounding-box centre, or all 12):
+//! modes are the eigenvectors of H^I restricted to the orthogonal complement of the chosen
+//! fields, so they are orthogonal to them exactly (in ambient positions, since E is
+//! orthonormal).
+//!
+//! # Two eigensolvers
+//! - Dense: eigen-decomposition of the (3k − t)² compressed H^I. Right when k is small
+//!   (architectural quad and hex meshes: k ≈ χ + |B|/2).
+//! - Sparse: when the space is large (a triangle mesh: every displacement is compatible,
+//!   k = |V|), a dense H^I is O(|V|²) memory and O(|V|³) time. We find the lowest modes by
+//!   shift-invert Lanczos with full reorthogonalization on the constrained problem: one
+//!   sparse LDLᵀ of the quasi-definite matrix [[H_qq + δI, H_qm, Ĉᵀ], [H_mq, H_mm, 0],
+//!   [Ĉ, 0, −εI]] gives (S + δI)⁻¹ on {Ĉ q = 0} without forming S or a basis, and the
+//!   trivial fields are deflated exactly by the constrained-inverse formula
+//!   x = Bv − W (TᵀW)⁻¹ Wᵀ v, W = B T. Memory O(nnz(L) + |V| · steps).
+
+pub mod energy;
+pub mod null_space;
+
+pub use energy::{EnergyMix, Fairness};
+pub use null_space::{ConstraintMatrix, NullBasis};
+
+use crate::affine::{CompatibilitySystem, fairness_weights};
+use crate::error::{Error, Result};
+use crate::linalg::{SparseLdlt, SymmetricPattern};
+use crate::mesh::{PolyMesh, Topology, Vec3};
+use crate::quality;
+use faer::linalg::matmul::matmul;
+use faer::sparse::{SparseColMat, Triplet};
+use faer::{Accum, Mat, MatRef, Par, Side};
+use serde::{Deserialize, Serialize};
+use std::time::Instant;
+
+/// Which global affine fields count as trivial modes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct TrivialFilter {
+    pub translations: bool,
+    pub rotations: bool,
+    pub scale: bool,
+    /// All 12 global affine maps (implies the three above).
+    pub affine: bool,
+}
+
+impl TrivialFilter {
+    pub const NONE: TrivialFilter = TrivialFilter {
+        translations: false,
+        rotations: false,
+        scale: false,
+        affine: false,
+    };
+    pub const SIMILARITY: TrivialFilter = TrivialFilter {
+        translations: true,
+        rotations: true,
+        scale: true,
+        affine: false,
+    };
+    pub const AFFINE: TrivialFilter = TrivialFilter {
+        translations: true,
+        rotations: true,
+        scale: true,
+        affine: true,
+    };
+}
+
+impl Default for TrivialFilter {
+    fn default() -> Self {
+        TrivialFilter::AFFINE
+    }
+}
+
+/// Dense or sparse eigensolver (see the module docs); `Auto` picks dense when the compressed
+/// intrinsic Hessian and the basis products fit comfortably in memory.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum EigenSolver {
+    #[default]
+    Auto,
+    Dense,
+    Sparse,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ShapeSpaceOptions {
+    pub energy: EnergyMix,
+    /// Number of non-trivial modes to compute.
+    pub modes: usize,
+    /// Singular-value threshold τ of the null space: keep directions e with ‖C e‖ ≤ τ
+    /// (‖e‖ = 1, C with orthonormal face rows, mesh at unit bbox diagonal). `None`: tied
+    /// to the mesh's own planarity, τ = max(1e-9, 2 ρ) with ρ = ‖C T‖₂ over the orthonormal
+    /// affine fields T — the incompatibility of the input mesh itself, so every kept
+    /// direction is at most twice as non-planar, per unit displacement, as the input is.
+    pub tol: Option<f64>,
+    pub trivial: TrivialFilter,
+    pub solver: EigenSolver,
+}
+
+impl Default for ShapeSpaceOptions {
+    fn default() -> Self {
+        ShapeSpaceOptions {
+            energy: EnergyMix::default(),
+            modes: 8,
+            tol: None,
+            trivial: TrivialFilter::default(),
+            solver: EigenSolver::Auto,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
+pub struct ShapeSpaceTimings {
+    pub null_space: f64,
+    pub hessian: f64,
+    pub eigen: f64,
+    pub total: f64,
+}
+
+/// The report; its JSON keys are a contract (`explore`'s modes.json).
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+pub struct ShapeSpaceReport {
+    /// Per-coordinate dimension of the (approximate) null space.
+    pub dimension: usize,
+    /// False in the sparse solver with constraint rows: `dimension` is then the App. B
+    /// count (a lower bound), not a computed rank.
+    pub dimension_exact: bool,
+    /// App. B count 3|F| + |V| − |H| per coordinate (χ + |B|/2 for pure quad meshes).
+    pub appendix_b_bound: i64,
+    /// dimension − bound when positive: the constraints are dependent by that much.
+    pub dependent_constraints: i64,
+    /// Trivial fields filtered (ambient, all coordinates together).
+    pub trivial_modes: usize,
+    /// Lowest non-trivial eigenvalues of H^I, ascending.
+    pub eigenvalues: Vec<f64>,
+    pub solver: String,
+    pub tolerance: f64,
+    /// ρ = ‖C T‖₂ over the affine fields: the input's own incompatibility.
+    pub input_incompatibility: f64,
+    /// Largest kept and smallest dropped singular value, and their ratio (the gap).
+    pub sigma_kept_max: f64,
+    pub sigma_dropped_min: Option<f64>,
+    pub gap: Option<f64>,
+    /// Compatibility rows per coordinate (incl. pins of unused vertices).
+    pub constraint_rows: usize,
+    pub null_space_iterations: usize,
+    /// Faces whose similarity Hessian block was PSD-projected at the expansion point.
+    pub projected_faces: usize,
+    pub timings_ms: ShapeSpaceTimings,
+}
+
+/// One mode: an ambient displacement (mesh-independent units: max vertex move = 1 bbox
+/// diagonal) and its coordinates in the basis.
+#[derive(Debug, Clone)]
+pub struct Mode {
+    pub eigenvalue: f64,
+    /// Coordinate-major displacement, `3 |V|` (x block, y block, z block), internal units.
+    pub displacement: Vec<f64>,
+    /// Coordinates u in the basis (`3k`, coordinate-major), empty in the sparse solver.
+    pub coefficients: Vec<f64>,
+}
+
+enum Basis {
+    /// Orthonormal |V| × k.
+    Dense(Mat<f64>),
+    /// The whole space (no constraint rows): E = I, u = displacement.
+    Full,
+    /// Not materialized (sparse solver with constraint rows).
+    Implicit,
+}
+
+/// Precomputed shape space of one mesh.
+pub struct ShapeSpace {
+    rest: PolyMesh,
+    centre: Vec3,
+    scale: f64,
+    rest_n: PolyMesh,
+    compat: CompatibilitySystem,
+    face_weights: Vec<f64>,
+    dirichlet: Vec<(usize, usize, f64)>,
+    constraints: ConstraintMatrix,
+    options: ShapeSpaceOptions,
+    basis: Basis,
+    /// Expansion point: internal positions (coordinate-major 3|V|) and normal images (3|F|).
+    origin_q: Vec<f64>,
+    origin_m: Vec<f64>,
+    /// Orthonormal trivial fields, ambient 3|V| × t.
+    trivial: Mat<f64>,
+    modes: Vec<Mode>,
+    report: ShapeSpaceReport,
+}
+
+impl ShapeSpace {
+    pub fn new(mesh: &PolyMesh, options: &ShapeSpaceOptions) -> Result<ShapeSpace> {
+        let t0 = Instant::now();
+        check_options(options)?;
+        let nv = mesh.num_vertices();
+        if mesh.num_faces() == 0 {
+            return Err(Error::InvalidMesh("the mesh has no faces".into()));
+        }
+        let topo = Topology::new(mesh.faces(), nv);
+        let (lo, hi) = quality::bounding_box(&mesh.positions);
+        let centre = (lo + hi) * 0.5;
+        let scale = (hi - lo).norm();
+        if !(scale > 0.0) {
+            return Err(Error::InvalidMesh("the mesh has zero extent".into()));
+        }
+        let rest_n = mesh.with_positions(
+            mesh.positions
+                .iter()
+                .map(|&p| (p - centre) / scale)
+                .collect(),
+        )?;
+        let compat = CompatibilitySystem::new(&rest_n)?;
+        let (face_weights, dirichlet) = fairness_weights(&compat, &topo, &rest_n.positions);
+        let constraints = constraint_matrix(&rest_n, &compat);
+        let bound = topo.affine_dof_lower_bound();
+
+        let mut origin_q = vec![0.0; 3 * nv];
+        for (v, p) in rest_n.positions.iter().enumerate() {
+            for c in 0..3 {
+                origin_q[c * nv + v] = p[c];
+            }
+        }
+        let origin_m: Vec<f64> = {
+            let nf = mesh.num_faces();
+            let mut m = vec![0.0; 3 * nf];
+            for f in 0..nf {
+                let h = compat.rest_normal_image(f);
+                for c in 0..3 {
+                    m[c * nf + f] = h[c];
+                }
+            }
+            m
+        };
+
+        // The input's own incompatibility: ‖C T‖₂ over orthonormal affine fields x, y, z, 1
+        // (per coordinate). Exactly planar meshes give round-off.
+        let affine = {
+            let mut t = Mat::<f64>::zeros(nv, 4);
+            let used = mesh.used_vertices();
+            for v in 0..nv {
+                if used[v] {
+                    let p = rest_n.positions[v];
+                    t[(v, 0)] = p.x;
+                    t[(v, 1)] = p.y;
+                    t[(v, 2)] = p.z;
+                    t[(v, 3)] = 1.0;
+                }
+            }
+            range_basis(t.as_ref(), 1e-9)?
+        };
+        let rho = {
+            let ct = constraints.apply(affine.as_ref());
+            if ct.nrows() == 0 || ct.ncols() == 0 {
+                0.0
+            } else {
+                ct.singular_values()
+                    .map_err(|e| Error::Numerical(format!("SVD failed: {e:?}")))?
+                    .first()
+                    .copied()
+                    .unwrap_or(0.0)
+            }
+        };
+        let tol = options.tol.unwrap_or((2.0 * rho).max(1e-9));
+
+        let expected = bound.max(4) as usize;
+        let solver = match options.solver {
+            EigenSolver::Auto => {
+                // Dense needs about 4 arrays of 3(|V| + |F|) × 3k doubles; k from App. B.
+                let k = expected.min(nv);
+                let doubles = 36.0 * (nv + mesh.num_faces()) as f64 * k as f64;
+                if constraints.num_rows() == 0 && nv > 3000 || doubles > 4e8 || k > 3000 {
+                    EigenSolver::Sparse
+                } else {
+                    EigenSolver::Dense
+                }
+            }
+            s => s,
+        };
+
+        let mut report = ShapeSpaceReport {
+            appendix_b_bound: bound,
+            tolerance: tol,
+            input_incompatibility: rho,
+            constraint_rows: constraints.num_rows(),
+            ..Default::default()
+        };
+        let t_null = Instant::now();
+        let basis = if constraints.num_rows() == 0 {
+            report.dimension = nv;
+            report.dimension_exact = true;
+            if solver == EigenSolver::Dense {
+                Basis::Dense(Mat::identity(nv, nv))
+            } else {
+                Basis::Full
+            }
+        } else if solver == EigenSolver::Dense {
+            let nb = null_space::null_basis(&constraints, tol, expected)?;
+            report.dimension = nb.basis.ncols();
+            report.dimension_exact = true;
+            report.sigma_kept_max = nb.kept_sigma.iter().copied().fold(0.0, f64::max);
+            report.sigma_dropped_min = nb.next_sigma;
+            report.gap = nb
+                .next_sigma
+                .map(|s| s / report.sigma_kept_max.max(f64::MIN_POSITIVE));
+            report.null_space_iterations = nb.iterations;
+            Basis::Dense(nb.basis)
+        } else {
+            report.dimension = bound.max(0) as usize;
+            report.dimension_exact = false;
+            Basis::Implicit
+        };
+        report.dependent_constraints = (report.dimension as i64 - bound).max(0);
+        report.timings_ms.null_space = t_null.elapsed().as_secs_f64() * 1e3;
+        report.solver = match solver {
+            EigenSolver::Sparse => "sparse".into(),
+            _ => "dense".into(),
+        };
+
+        let trivial = trivial_fields(&rest_n, &topo, options.trivial)?;
+        let mut space = ShapeSpace {
+            rest: mesh.clone(),
+            centre,
+            scale,
+            rest_n,
+            compat,
+            face_weights,
+            dirichlet,
+            constraints,
+            options: options.clone(),
+            basis,
+            origin_q,
+            origin_m,
+            trivial,
+            modes: Vec::new(),
+            report,
+        };
+        space.compute_modes()?;
+        space.report.timings_ms.total = t0.elapsed().as_secs_f64() * 1e3;
+        Ok(space)
+    }
+
+    pub fn report(&self) -> &ShapeSpaceReport {
+        &self.report
+    }
+    pub fn modes(&self) -> &[Mode] {
+        &self.modes
+    }
+    pub fn options(&self) -> &ShapeSpaceOptions {
+        &self.options
+    }
+    /// Per-coordinate basis size k (|V| for the full space; 0 if not materialized).
+    pub fn basis_dim(&self) -> usize {
+        match &self.basis {
+            Basis::Dense(e) => e.ncols(),
+            Basis::Full => self.rest.num_vertices(),
+            Basis::Implicit => 0,
+        }
+    }
+    /// Basis vector i (per coordinate, length |V|), if the basis is materialized.
+    pub fn basis_vector(&self, i: usize) -> Option<Vec<f64>> {
+        match &self.basis {
+            Basis::Dense(e) if i < e.ncols() => Some(e.col_as_slice(i).to_vec()),
+            Basis::Full if i < self.rest.num_vertices() => {
+                let mut v = vec![0.0; self.rest.num_vertices()];
+                v[i] = 1.0;
+                Some(v)
+            }
+            _ => None,
+        }
+    }
+    /// The per-coordinate compatibility rows (q part) on the normalized mesh.
+    pub fn constraints(&self) -> &ConstraintMatrix {
+        &self.constraints
+    }
+    /// The orthonormal trivial fields (ambient, coordinate-major, 3|V| × t).
+    pub fn trivial_fields(&self) -> MatRef<'_, f64> {
+        self.trivial.as_ref()
+    }
+
+    /// The fairness energy of this mesh (internal units, ambient (q, m) variables).
+    pub fn energy(&self) -> Fairness<'_> {
+        Fairness {
+            compat: &self.compat,
+            mesh: &self.rest_n,
+            face_weights: &self.face_weights,
+            dirichlet: &self.dirichlet,
+            mix: self.options.energy,
+        }
+    }
+
+    /// x(u) = x0 + Σ u_i e_i with u in basis coordinates (3k, coordinate-major), mesh units.
+    pub fn point(&self, u: &[f64]) -> Result<Vec<Vec3>> {
+        let nv = self.rest.num_vertices();
+        let k = self.basis_dim();
+        if matches!(self.basis, Basis::Implicit) {
+            return Err(Error::InvalidSetup(
+                "the sparse solver does not materialize a basis; navigate along modes".into(),
+            ));
+        }
+        if u.len() != 3 * k {
+            return Err(Error::InvalidSetup(format!(
+                "expected {} basis coordinates (3 × {k}), got {}",
+                3 * k,
+                u.len()
+            )));
+        }
+        check_finite(u)?;
+        let mut x = self.origin_q.clone();
+        match &self.basis {
+            Basis::Dense(e) => {
+                let um = MatRef::from_column_major_slice(u, k, 3);
+                let mut d = Mat::<f64>::zeros(nv, 3);
+                matmul(d.as_mut(), Accum::Replace, e.as_ref(), um, 1.0, Par::Seq);
+                for c in 0..3 {
+                    for v in 0..nv {
+                        x[c * nv + v] += d[(v, c)];
+                    }
+                }
+            }
+            _ => {
+                for (xi, ui) in x.iter_mut().zip(u) {
+                    *xi += ui;
+                }
+            }
+        }
+        Ok(self.to_mesh_units(&x))
+    }
+
+    /// x0 + u·mode_a + v·mode_b, with u, v in units of the bounding-box diagonal (each
+    /// mode's largest vertex displacement is one diagonal). Mesh units.
+    pub fn at(&self, pair: (usize, usize), u: f64, v: f64) -> Result<Vec<Vec3>> {
+        self.along_modes(&[(pair.0, u), (pair.1, v)])
+    }
+
+    /// x0 + Σ a_i · mode_i (amplitudes relative to the bbox diagonal), mesh units.
+    pub fn along_modes(&self, amplitudes: &[(usize, f64)]) -> Result<Vec<Vec3>> {
+        let x = self.internal_along_modes(amplitudes)?;
+        Ok(self.to_mesh_units(&x))
+    }
+
+    fn internal_along_modes(&self, amplitudes: &[(usize, f64)]) -> Result<Vec<f64>> {
+        let mut x = self.origin_q.clone();
+        for &(i, a) in amplitudes {
+            let mode = self.modes.get(i).ok_or_else(|| {
+                Error::InvalidSetup(format!(
+                    "mode {i} does not exist ({} modes were computed)",
+                    self.modes.len()
+                ))
+            })?;
+            if !a.is_finite() {
+                return Err(Error::InvalidSetup(format!(
+                    "amplitude {a} of mode {i} is not finite"
+                )));
+            }
+            for (xi, d) in x.iter_mut().zip(&mode.displacement) {
+                *xi += a * d;
+            }
+        }
+        Ok(x)
+    }
+
+    /// Moves the expansion point to x0 + Σ a_i mode_i and recomputes H^I and the modes
+    /// there (§5.1). The basis is unchanged.
+    pub fn recenter(&mut self, amplitudes: &[(usize, f64)]) -> Result<()> {
+        let t0 = Instant::now();
+        let x = self.internal_along_modes(amplitudes)?;
+        self.origin_q = x;
+        self.relax_normals()?;
+        self.compute_modes()?;
+        self.report.timings_ms.total = t0.elapsed().as_secs_f64() * 1e3;
+        Ok(())
+    }
+
+    /// The mesh at the current expansion point (mesh units).
+    pub fn origin(&self) -> Vec<Vec3> {
+        self.to_mesh_units(&self.origin_q)
+    }
+
+    fn to_mesh_units(&self, x: &[f64]) -> Vec<Vec3> {
+        let nv = self.rest.num_vertices();
+        (0..nv)
+            .map(|v| Vec3::new(x[v], x[nv + v], x[2 * nv + v]) * self.scale + self.centre)
+            .collect()
+    }
+
+    fn ambient(&self) -> Vec<f64> {
+        let mut x = self.origin_q.clone();
+        x.extend_from_slice(&self.origin_m);
+        x
+    }
+
+    /// m at the expansion point: a few Newton steps on F(q, ·) from the area-scaled target
+    /// normals (the energy fixes the fibre; see the module docs).
+    fn relax_normals(&mut self) -> Result<()> {
+        let nv = self.rest.num_vertices();
+        let nf = self.rest.num_faces();
+        let q: Vec<Vec3> = (0..nv)
+            .map(|v| {
+                Vec3::new(
+                    self.origin_q[v],
+                    self.origin_q[nv + v],
+                    self.origin_q[2 * nv + v],
+                )
+            })
+            .collect();
+        for f in 0..nf {
+            let pts: Vec<Vec3> = self.rest.face(f).iter().map(|&v| q[v]).collect();
+            let m = self.compat.normal_image_for(f, &pts);
+            for c in 0..3 {
+                self.origin_m[c * nf + f] = m[c];
+            }
+        }
+        for _ in 0..5 {
+            let x = self.ambient();
+            let energy = self.energy();
+            let g = energy.gradient(&x);
+            let gm = &g[3 * nv..];
+            let gnorm = gm.iter().map(|v| v * v).sum::<f64>().sqrt();
+            if !(gnorm > 1e-13) {
+                break;
+            }
+            let h = energy.hessian(&x);
+            let blocks = split_hessian(&h.triplets, 3 * nv, 3 * nf);
+            let mut mm = factor_mm(&blocks.mm_lower, 3 * nf)?;
+            let mut step = Mat::<f64>::from_fn(3 * nf, 1, |i, _| gm[i]);
+            mm.solve_in_place(step.as_mut());
+            for i in 0..3 * nf {
+                self.origin_m[i] -= step[(i, 0)];
+            }
+        }
+        Ok(())
+    }
+
+    fn compute_modes(&mut self) -> Result<()> {
+        let t_h = Instant::now();
+        let nv = self.rest.num_vertices();
+        let nf = self.rest.num_faces();
+        let x = self.ambient();
+        let h = self.energy().hessian(&x);
+        self.report.projected_faces = h.projected_faces;
+        let blocks = split_hessian(&h.triplets, 3 * nv, 3 * nf);
+        drop(h);
+        let want = self.options.modes;
+        let (values, vectors, coefficients) = match &self.basis {
+            Basis::Dense(e) => {
+                let hi = intrinsic_hessian(e.as_ref(), &blocks, nv, nf)?;
+                self.report.timings_ms.hessian = t_h.elapsed().as_secs_f64() * 1e3;
+                let t_e = Instant::now();
+                let k = e.ncols();
+                // Trivial fields in basis coordinates: Tc = Ẽᵀ T.
+                let t = self.trivial.ncols();
+                let mut tc = Mat::<f64>::zeros(3 * k, t);
+                for c in 0..3 {
+                    let tb = self.trivial.as_ref().subrows(c * nv, nv);
+                    matmul(
+                        tc.as_mut().subrows_mut(c * k, k),
+                        Accum::Replace,
+                        e.as_ref().transpose(),
+                        tb,
+                        1.0,
+                        Par::rayon(0),
+                    );
+                }
+                let (z, nt) = complement(tc.as_ref())?;
+                self.report.trivial_modes = nt;
+                let mut hz = Mat::<f64>::zeros(z.ncols(), z.ncols());
+                let mut tmp = Mat::<f64>::zeros(3 * k, z.ncols());
+                matmul(
+                    tmp.as_mut(),
+                    Accum::Replace,
+                    hi.as_ref(),
+                    z.as_ref(),
+                    1.0,
+                    Par::rayon(0),
+                );
+                matmul(
+                    hz.as_mut(),
+                    Accum::Replace,
+                    z.as_ref().transpose(),
+                    tmp.as_ref(),
+                    1.0,
+                    Par::rayon(0),
+                );
+                let hz = symmetrize(hz);
+                if hz.nrows() == 0 {
+                    // Nothing but trivial fields: the space has no modes to explore.
+                    self.report.timings_ms.eigen = t_e.elapsed().as_secs_f64() * 1e3;
+                    self.modes.clear();
+                    self.report.eigenvalues.clear();
+                    return Ok(());
+                }
+                let eig = hz
+                    .self_adjoint_eigen(Side::Lower)
+                    .map_err(|e| Error::Numerical(format!("eigen-decomposition failed: {e:?}")))?;
+                let s = eig.S().column_vector();
+                let u = eig.U();
+                let n = want.min(z.ncols());
+                let mut vals = Vec::with_capacity(n);
+                let mut vecs = Vec::with_capacity(n);
+                let mut coefs = Vec::with_capacity(n);
+                for i in 0..n {
+                    let mut coef = vec![0.0; 3 * k];
+                    for (r, cf) in coef.iter_mut().enumerate() {
+                        let mut acc = 0.0;
+                        for j in 0..z.ncols() {
+                            acc += z[(r, j)] * u[(j, i)];
+                        }
+                        *cf = acc;
+                    }
+                    let cm = MatRef::from_column_major_slice(&coef, k, 3);
+                    let mut d = Mat::<f64>::zeros(nv, 3);
+                    matmul(d.as_mut(), Accum::Replace, e.as_ref(), cm, 1.0, Par::Seq);
+                    let mut disp = vec![0.0; 3 * nv];
+                    for c in 0..3 {
+                        for v in 0..nv {
+                            disp[c * nv + v] = d[(v, c)];
+                        }
+                    }
+                    vals.push(s[i]);
+                    vecs.push(disp);
+                    coefs.push(coef);
+                }
+                self.report.timings_ms.eigen = t_e.elapsed().as_secs_f64() * 1e3;
+                (vals, vecs, coefs)
+            }
+            Basis::Full | Basis::Implicit => {
+                let (vals, vecs, t_hess, nt) = sparse_modes(
+                    &blocks,
+                    &self.constraints,
+                    self.trivial.as_ref(),
+                    nv,
+                    nf,
+                    want,
+                )?;
+                self.report.trivial_modes = nt;
+                self.report.timings_ms.hessian = t_h.elapsed().as_secs_f64() * 1e3 - t_hess.1;
+                self.report.timings_ms.eigen = t_hess.1;
+                let full = matches!(self.basis, Basis::Full);
+                let coefs = vecs
+                    .iter()
+                    .map(|v| if full { v.clone() } else { Vec::new() })
+                    .collect();
+                (vals, vecs, coefs)
+            }
+        };
+        // Normalize: largest vertex displacement = 1 (one bbox diagonal), sign fixed so the
+        // largest-magnitude coordinate is positive (deterministic output).
+        self.modes = values
+            .into_iter()
+            .zip(vectors)
+            .zip(coefficients)
+            .map(|((eigenvalue, mut d), mut coef)| {
+                let mut best = 0.0f64;
+                let mut sign = 1.0;
+                let mut maxc = 0.0f64;
+                for v in 0..nv {
+                    let n = (d[v].powi(2) + d[nv + v].powi(2) + d[2 * nv + v].powi(2)).sqrt();
+                    best = best.max(n);
+                }
+                for &c in &d {
+                    if c.abs() > maxc {
+                        maxc = c.abs();
+                        sign = c.signum();
+                    }
+                }
+                let s = if best > 0.0 { sign / best } else { 1.0 };
+                d.iter_mut().for_each(|x| *x *= s);
+                coef.iter_mut().for_each(|x| *x *= s);
+                Mode {
+                    eigenvalue,
+                    displacement: d,
+                    coefficients: coef,
+                }
+            })
+            .collect();
+        self.report.eigenvalues = self.modes.iter().map(|m| m.eigenvalue).collect();
+        Ok(())
+    }
+}
+
+fn check_options(o: &ShapeSpaceOptions) -> Result<()> {
+    let e = o.energy;
+    if !(e.similarity.is_finite() && e.similarity >= 0.0)
+        || !(e.dirichlet.is_finite() && e.dirichlet >= 0.0)
+    {
+        return Err(Error::InvalidSetup(format!(
+            "energy weights must be finite and non-negative, got similarity={} dirichlet={}",
+            e.similarity, e.dirichlet
+        )));
+    }
+    if e.similarity + e.dirichlet == 0.0 {
+        return Err(Error::InvalidSetup(
+            "the energy mix is zero: give similarity and/or dirichlet a positive weight".into(),
+        ));
+    }
+    if o.modes == 0 {
+        return Err(Error::InvalidSetup("modes must be at least 1".into()));
+    }
+    if let Some(t) = o.tol
+        && !(t.is_finite() && t > 0.0)
+    {
+        return Err(Error::InvalidSetup(format!(
+            "the null-space tolerance must be a positive number, got {t}"
+        )));
+    }
+    Ok(())
+}
+
+fn check_finite(u: &[f64]) -> Result<()> {
+    if let Some(i) = u.iter().position(|x| !x.is_finite()) {
+        return Err(Error::InvalidSetup(format!(
+            "coordinate {i} ({}) is not finite",
+            u[i]
+        )));
+    }
+    Ok(())
+}
+
+/// The q part of every face row, plus a unit row pinning each unused vertex (otherwise
+/// every unused vertex would be a free, energy-less direction).
+fn constraint_matrix(mesh: &PolyMesh, compat: &CompatibilitySystem) -> ConstraintMatrix {
+    let mut c = ConstraintMatrix {
+        num_cols: mesh.num_vertices(),
+        offsets: vec![0],
+        cols: Vec::new(),
+        vals: Vec::new(),
+    };
+    for f in 0..mesh.num_faces() {
+        let face = mesh.face(f);
+        for r in 0..compat.num_rows(f) {
+            let row = compat.row(f, r);
+            for (j, &v) in face.iter().enumerate() {
+                c.cols.push(v);
+                c.vals.push(row[j]);
+            }
+            c.offsets.push(c.cols.len());
+        }
+    }
+    for v in mesh.unused_vertices() {
+        c.cols.push(v);
+        c.vals.push(1.0);
+        c.offsets.push(c.cols.len());
+    }
+    c
+}
+
+/// Orthonormal basis of the range of `a` (rank cut `rel` × largest singular value).
+fn range_basis(a: MatRef<'_, f64>, rel: f64) -> Result<Mat<f64>> {
+    if a.ncols() == 0 {
+        return Ok(Mat::zeros(a.nrows(), 0));
+    }
+    let svd = a
+        .thin_svd()
+        .map_err(|e| Error::Numerical(format!("SVD failed: {e:?}")))?;
+    let s = svd.S().column_vector();
+    let smax = if s.nrows() > 0 { s[0] } else { 0.0 };
+    let r = (0..s.nrows()).filter(|&i| s[i] > rel * smax).count();
+    Ok(svd.U().subcols(0, r).to_owned())
+}
+
+/// An orthonormal basis of the orthogonal complement of range(t) and the rank of t.
+fn complement(t: MatRef<'_, f64>) -> Result<(Mat<f64>, usize)> {
+    let n = t.nrows();
+    if t.ncols() == 0 {
+        return Ok((Mat::identity(n, n), 0));
+    }
+    let svd = t
+        .svd()
+        .map_err(|e| Error::Numerical(format!("SVD failed: {e:?}")))?;
+    let s = svd.S().column_vector();
+    let smax = if s.nrows() > 0 { s[0] } else { 0.0 };
+    let r = (0..s.nrows()).filter(|&i| s[i] > 1e-8 * smax).count();
+    Ok((svd.U().subcols(r, n - r).to_owned(), r))
+}
+
+fn symmetrize(m: Mat<f64>) -> Mat<f64> {
+    let n = m.nrows();
+    Mat::from_fn(n, n, |i, j| 0.5 * (m[(i, j)] + m[(j, i)]))
+}
+
+/// Trivial fields of every connected component (ambient 3|V|, coordinate-major),
+/// orthonormalized. Rotations and scale are about the component's centroid.
+fn trivial_fields(mesh: &PolyMesh, topo: &Topology, filter: TrivialFilter) -> Result<Mat<f64>> {
+    let nv = mesh.num_vertices();
+    let mut comp = vec![usize::MAX; nv];
+    for f in 0..mesh.num_faces() {
+        for &v in mesh.face(f) {
+            comp[v] = topo.face_component[f];
+        }
+    }
+    let mut cols: Vec<Vec<f64>> = Vec::new();
+    for k in 0..topo.num_components {
+        let verts: Vec<usize> = (0..nv).filter(|&v| comp[v] == k).collect();
+        let c = verts.iter().map(|&v| mesh.positions[v]).sum::<Vec3>() / verts.len() as f64;
+        let field = |g: &dyn Fn(Vec3) -> Vec3| {
+            let mut x = vec![0.0; 3 * nv];
+            for &v in &verts {
+                let d = g(mesh.positions[v] - c);
+                for a in 0..3 {
+                    x[a * nv + v] = d[a];
+                }
+            }
+            x
+        };
+        let unit = |a: usize| {
+            let mut e = Vec3::zeros();
+            e[a] = 1.0;
+            e
+        };
+        if filter.translations || filter.affine {
+            for a in 0..3 {
+                cols.push(field(&|_| unit(a)));
+            }
+        }
+        if filter.rotations && !filter.affine {
+            for a in 0..3 {
+                cols.push(field(&|p| unit(a).cross(&p)));
+            }
+        }
+        if filter.scale && !filter.affine {
+            cols.push(field(&|p| p));
+        }
+        if filter.affine {
+            for a in 0..3 {
+                for b in 0..3 {
+                    cols.push(field(&|p| unit(b) * p[a]));
+                }
+            }
+        }
+    }
+    let t = Mat::from_fn(3 * nv, cols.len(), |i, j| cols[j][i]);
+    range_basis(t.as_ref(), 1e-9)
+}
+
+/// The Hessian split into the blocks the elimination of m needs.
+struct Blocks {
+    /// q–q block, full, as three column blocks (coordinate d: columns d|V|..(d+1)|V|).
+    qq_cols: Vec<SparseColMat<usize, f64>>,
+    /// m–q block (3|F| × 3|V|) as three column blocks.
+    mq_cols: Vec<SparseColMat<usize, f64>>,
+    /// Lower-triangle entries (all blocks) for the sparse solver, and of the m–m block.
+    all_lower: Vec<(usize, usize, f64)>,
+    mm_lower: Vec<(usize, usize, f64)>,
+}
+
+fn split_hessian(t: &[Triplet<usize, usize, f64>], nq: usize, nm: usize) -> Blocks {
+    let nv = nq / 3;
+    let mut qq: Vec<Vec<Triplet<usize, usize, f64>>> = vec![Vec::new(); 3];
+    let mut mq: Vec<Vec<Triplet<usize, usize, f64>>> = vec![Vec::new(); 3];
+    let mut all_lower = Vec::new();
+    let mut mm_lower = Vec::new();
+    for e in t {
+        let (r, c, v) = (e.row, e.col, e.val);
+        if r >= c {
+            all_lower.push((r, c, v));
+        }
+        if c < nq {
+            let d = c / nv;
+            let cl = c - d * nv;
+            if r < nq {
+                qq[d].push(Triplet::new(r, cl, v));
+            } else {
+                mq[d].push(Triplet::new(r - nq, cl, v));
+            }
+        } else if r >= nq && r >= c {
+            mm_lower.push((r - nq, c - nq, v));
+        }
+    }
+    let build = |rows: usize, t: &[Triplet<usize, usize, f64>]| {
+        SparseColMat::try_new_from_triplets(rows, nv, t).expect("indices are in range")
+    };
+    Blocks {
+        qq_cols: qq.iter().map(|t| build(nq, t)).collect(),
+        mq_cols: mq.iter().map(|t| build(nm, t)).collect(),
+        all_lower,
+        mm_lower,
+    }
+}
+
+fn mean_diag(lower: &[(usize, usize, f64)], n: usize) -> f64 {
+    let s: f64 = lower.iter().filter(|e| e.0 == e.1).map(|e| e.2).sum();
+    if n == 0 {
+        1.0
+    } else {
+        (s / n as f64).max(1e-300)
+    }
+}
+
+/// LDLᵀ of H_mm + ridge (see the module docs on the fibre).
+fn factor_mm(lower: &[(usize, usize, f64)], n: usize) -> Result<SparseLdlt> {
+    let ridge = 1e-10 * mean_diag(lower, n);
+    let mut entries: Vec<(usize, usize)> = lower.iter().map(|e| (e.0, e.1)).collect();
+    let mut values: Vec<f64> = lower.iter().map(|e| e.2).collect();
+    for i in 0..n {
+        entries.push((i, i));
+        values.push(ridge);
+    }
+    let pattern = SymmetricPattern::new(n, &entries)?;
+    let mut ldlt = SparseLdlt::analyze(&pattern, vec![1; n])?;
+    ldlt.set_regularization(0.5 * ridge, ridge);
+    ldlt.factorize(&pattern.matrix(&values)?)?;
+    Ok(ldlt)
+}
+
+/// H^I = ẼᵀH_qqẼ − YᵀH_mm⁻¹Y, Y = H_mq Ẽ (3k × 3k, coordinate-major).
+fn intrinsic_hessian(e: MatRef<'_, f64>, b: &Blocks, nv: usize, nf: usize) -> Result<Mat<f64>> {
+    let k = e.ncols();
+    let par = Par::rayon(0);
+    let mut hi = Mat::<f64>::zeros(3 * k, 3 * k);
+    let mut y = Mat::<f64>::zeros(3 * nf, 3 * k);
+    for d in 0..3 {
+        let mut he = Mat::<f64>::zeros(3 * nv, k);
+        faer::sparse::linalg::matmul::sparse_dense_matmul(
+            he.as_mut(),
+            Accum::Replace,
+            b.qq_cols[d].as_ref(),
+            e,
+            1.0,
+            par,
+        );
+        for c in 0..3 {
+            matmul(
+                hi.as_mut().submatrix_mut(c * k, d * k, k, k),
+                Accum::Replace,
+                e.transpose(),
+                he.as_ref().subrows(c * nv, nv),
+                1.0,
+                par,
+            );
+        }
+        faer::sparse::linalg::matmul::sparse_dense_matmul(
+            y.as_mut().subcols_mut(d * k, k),
+            Accum::Replace,
+            b.mq_cols[d].as_ref(),
+            e,
+            1.0,
+            par,
+        );
+    }
+    let mut ldlt = factor_mm(&b.mm_lower, 3 * nf)?;
+    let mut x = y.clone();
+    ldlt.solve_in_place(x.as_mut());
+    matmul(
+        hi.as_mut(),
+        Accum::Add,
+        y.transpose(),
+        x.as_ref(),
+        -1.0,
+        par,
+    );
+    Ok(symmetrize(hi))
+}
+
+type SparseModes = (Vec<f64>, Vec<Vec<f64>>, (f64, f64), usize);
+
+/// Shift-invert Lanczos on the constrained, fibre-eliminated Hessian (module docs).
+/// Returns eigenvalues, ambient q vectors, (factor ms, eigen ms) and the trivial rank.
+fn sparse_modes(
+    b: &Blocks,
+    c: &ConstraintMatrix,
+    trivial: MatRef<'_, f64>,
+    nv: usize,
+    nf: usize,
+    want: usize,
+) -> Result<SparseModes> {
+    let nq = 3 * nv;
+    let nm = 3 * nf;
+    let nr = c.num_rows();
+    let n = nq + nm + 3 * nr;
+    let dq = mean_diag(
+        &b.all_lower
+            .iter()
+            .copied()
+            .filter(|e| e.0 < nq)
+            .collect::<Vec<_>>(),
+        nq,
+    );
+    let dm = mean_diag(&b.mm_lower, nm);
+    let shift = 1e-6 * dq;
+    let ridge = 1e-10 * dm;
+    let eps = 1e-12 * dq;
+    let mut entries: Vec<(usize, usize)> = Vec::with_capacity(b.all_lower.len() + n);
+    let mut values: Vec<f64> = Vec::with_capacity(b.all_lower.len() + n);
+    for &(r, cc, v) in &b.all_lower {
+        entries.push((r, cc));
+        values.push(v);
+    }
+    for i in 0..nq {
+        entries.push((i, i));
+        values.push(shift);
+    }
+    for i in nq..nq + nm {
+        entries.push((i, i));
+        values.push(ridge);
+    }
+    for i in 0..nr {
+        for d in 0..3 {
+            let li = nq + nm + d * nr + i;
+            for (v, val) in c.row(i) {
+                entries.push((li, d * nv + v));
+                values.push(val);
+            }
+            entries.push((li, li));
+            values.push(-eps);
+        }
+    }
+    let mut signs = vec![1i8; nq + nm];
+    signs.extend(std::iter::repeat_n(-1i8, 3 * nr));
+    let pattern = SymmetricPattern::new(n, &entries)?;
+    let mut ldlt = SparseLdlt::analyze(&pattern, signs)?;
+    ldlt.set_regularization(1e-3 * eps.min(ridge), eps.min(ridge));
+    let t_f = Instant::now();
+    ldlt.factorize(&pattern.matrix(&values)?)?;
+    let factor_ms = t_f.elapsed().as_secs_f64() * 1e3;
+    let t_e = Instant::now();
+
+    // B v: the q block of the KKT solve with right-hand side (v, 0, 0).
+    let mut apply = |v: MatRef<'_, f64>| -> Mat<f64> {
+        let mut rhs = Mat::<f64>::zeros(n, v.ncols());
+        rhs.as_mut().subrows_mut(0, nq).copy_from(v);
+        ldlt.solve_in_place(rhs.as_mut());
+        rhs.as_ref().subrows(0, nq).to_owned()
+    };
+    let t = trivial;
+    let nt = t.ncols();
+    let w = apply(t);
+    let mut g = Mat::<f64>::zeros(nt, nt);
+    matmul(
+        g.as_mut(),
+        Accum::Replace,
+        t.transpose(),
+        w.as_ref(),
+        1.0,
+        Par::Seq,
+    );
+    let g = symmetrize(g);
+    let ginv = if nt > 0 {
+        let lu = g.as_ref().partial_piv_lu();
+        use faer::linalg::solvers::DenseSolveCore;
+        lu.inverse()
+    } else {
+        Mat::zeros(0, 0)
+    };
+    // Deflated operator P(v) = Bv − W G⁻¹ Wᵀ v, followed by explicit reorthogonalization
+    // against T (P(v) ⟂ T in exact arithmetic).
+    let mut op = |v: &[f64]| -> Vec<f64> {
+        let vm = MatRef::from_column_major_slice(v, nq, 1);
+        let mut x = apply(vm);
+        if nt > 0 {
+            let mut wtv = Mat::<f64>::zeros(nt, 1);
+            matmul(
+                wtv.as_mut(),
+                Accum::Replace,
+                w.as_ref().transpose(),
+                vm,
+                1.0,
+                Par::Seq,
+            );
+            let mut coef = Mat::<f64>::zeros(nt, 1);
+            matmul(
+                coef.as_mut(),
+                Accum::Replace,
+                ginv.as_ref(),
+                wtv.as_ref(),
+                1.0,
+                Par::Seq,
+            );
+            matmul(
+                x.as_mut(),
+                Accum::Add,
+                w.as_ref(),
+                coef.as_ref(),
+                -1.0,
+                Par::Seq,
+            );
+        }
+        let mut out = x.col_as_slice(0).to_vec();
+        project_out(&mut out, t);
+        out
+    };
+
+    let space = nq.saturating_sub(nt);
+    let want = want.min(space);
+    if want == 0 {
+        return Ok((Vec::new(), Vec::new(), (factor_ms, 0.0), nt));
+    }
+    let mut steps = (3 * want + 30).min(space);
+    loop {
+        let (vals, vecs, converged) = lanczos(&mut op, nq, steps, want, t)?;
+        if converged || steps >= space || steps >= 1200 {
+            let eigen_ms = t_e.elapsed().as_secs_f64() * 1e3;
+            let lambdas: Vec<f64> = vals.iter().map(|th| 1.0 / th - shift).collect();
+            return Ok((lambdas, vecs, (factor_ms, eigen_ms), nt));
+        }
+        steps = (2 * steps).min(space);
+    }
+}
+
+fn project_out(x: &mut [f64], t: MatRef<'_, f64>) {
+    for j in 0..t.ncols() {
+        let col = t.col(j);
+        let d: f64 = (0..x.len()).map(|i| x[i] * col[i]).sum();
+        for i in 0..x.len() {
+            x[i] -= d * col[i];
+        }
+    }
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// Lanczos with full reorthogonalization; returns the `want` largest Ritz values θ
+/// (descending), their vectors, and whether their residuals |β θ-vector tail| are small.
+fn lanczos(
+    op: &mut impl FnMut(&[f64]) -> Vec<f64>,
+    n: usize,
+    steps: usize,
+    want: usize,
+    t: MatRef<'_, f64>,
+) -> Result<(Vec<f64>, Vec<Vec<f64>>, bool)> {
+    let mut v0: Vec<f64> = {
+        let r = null_space_random(n);
+        let mut r = r;
+        project_out(&mut r, t);
+        r
+    };
+    let nrm = dot(&v0, &v0).sqrt();
+    v0.iter_mut().for_each(|x| *x /= nrm);
+    let mut basis: Vec<Vec<f64>> = vec![v0];
+    let mut alpha = Vec::new();
+    let mut beta: Vec<f64> = Vec::new();
+    for j in 0..steps {
+        let mut w = op(&basis[j]);
+        let a = dot(&w, &basis[j]);
+        alpha.push(a);
+        // Full reorthogonalization (twice is enough).
+        for _ in 0..2 {
+            for vb in &basis {
+                let d = dot(&w, vb);
+                for (wi, vi) in w.iter_mut().zip(vb) {
+                    *wi -= d * vi;
+                }
+            }
+        }
+        let bnorm = dot(&w, &w).sqrt();
+        if j + 1 == steps || !(bnorm > 1e-14 * a.abs().max(f64::MIN_POSITIVE)) {
+            beta.push(bnorm);
+            break;
+        }
+        beta.push(bnorm);
+        w.iter_mut().for_each(|x| *x /= bnorm);
+        basis.push(w);
+    }
+    let m = alpha.len();
+    let tri = Mat::<f64>::from_fn(m, m, |i, j| {
+        if i == j {
+            alpha[i]
+        } else if i == j + 1 {
+            beta[j]
+        } else if j == i + 1 {
+            beta[i]
+        } else {
+            0.0
+        }
+    });
+    let eig = tri
+        .self_adjoint_eigen(Side::Lower)
+        .map_err(|e| Error::Numerical(format!("eigen-decomposition failed: {e:?}")))?;
+    let s = eig.S().column_vector();
+    let u = eig.U();
+    let last_beta = beta.last().copied().unwrap_or(0.0);
+    let theta_max = s[m - 1].abs().max(f64::MIN_POSITIVE);
+    let want = want.min(m);
+    let mut vals = Vec::with_capacity(want);
+    let mut vecs = Vec::with_capacity(want);
+    let mut converged = true;
+    for i in 0..want {
+        let col = m - 1 - i;
+        let theta = s[col];
+        let resid = (last_beta * u[(m - 1, col)]).abs();
+        if resid > 1e-10 * theta_max {
+            converged = false;
+        }
+        let mut x = vec![0.0; n];
+        for (jb, vb) in basis.iter().enumerate().take(m) {
+            let cf = u[(jb, col)];
+            for (xi, vi) in x.iter_mut().zip(vb) {
+                *xi += cf * vi;
+            }
+        }
+        vals.push(theta);
+        vecs.push(x);
+    }
+    Ok((vals, vecs, converged))
+}
+
+fn null_space_random(n: usize) -> Vec<f64> {
+    let mut s: u64 = 0x2545_F491_4F6C_DD1D;
+    (0..n)
+        .map(|_| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        })
+        .collect()
+}

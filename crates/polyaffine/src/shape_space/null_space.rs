@@ -1,0 +1,260 @@
+//! The (approximate) null space of the per-coordinate compatibility matrix at the origin.
+//!
+//! # The matrix
+//! With the maps eliminated ([`crate::affine`]), face f contributes its n_f − 3 rows
+//! `row(f, r)` over (q_{v_0..v_{n−1}}, m_f). For an exactly planar face the m_f coefficient
+//! is zero and the rows say "the new face is an affine image of the old one"; we keep only
+//! their q part. That is the phantom condition of App. B made concrete: the normal fibre
+//! is not a shape-space direction (it does not move a vertex), it is fixed afterwards by
+//! the energies (see `ShapeSpace`). For a nearly planar face the dropped coefficient is of
+//! the order of its planarity; the rows then describe affine images of the face's
+//! projection onto its Newell plane, and the rest mesh itself satisfies them only up to
+//! that planarity, which is what the tolerance below absorbs (§5.1).
+//!
+//! The result C is sparse, Σ(n_f − 3) rows over |V| columns, the same for x, y and z, with
+//! orthonormal local rows (so its singular values are dimensionless and O(1) at most).
+//!
+//! # The method
+//! We need the right singular vectors of C with σ ≤ τ: few of them, of a large sparse
+//! matrix. Block inverse (subspace) iteration on K = CᵀC + μI with one sparse LDLᵀ
+//! ([`crate::linalg::SparseLdlt`]) amplifies the directions with σ² ≪ μ... by
+//! (σ_{b+1}² + μ)/(σ_i² + μ) per step, so with μ ≪ τ² the wanted block converges in two or
+//! three steps. Each step orthonormalizes the block and performs the Rayleigh–Ritz step with
+//! a thin SVD of C X (not XᵀKX, whose eigenvalues σ² would lose everything below
+//! √ε ≈ 1e-8). If every vector of the block passes the tolerance, the block was too small
+//! (dependent constraints: the dimension exceeds the App. B count) and it is doubled.
+//! Work and memory are O(nnz(L)·b + |V|·b²); nothing of size |V|² is formed.
+
+use crate::error::{Error, Result};
+use crate::linalg::{SparseLdlt, SymmetricPattern};
+use faer::linalg::matmul::matmul;
+use faer::{Accum, Mat, MatRef, Par};
+
+/// The q part of the compatibility rows, in compressed rows over vertex columns.
+#[derive(Debug, Clone)]
+pub struct ConstraintMatrix {
+    pub num_cols: usize,
+    pub offsets: Vec<usize>,
+    pub cols: Vec<usize>,
+    pub vals: Vec<f64>,
+}
+
+impl ConstraintMatrix {
+    pub fn num_rows(&self) -> usize {
+        self.offsets.len() - 1
+    }
+    pub fn row(&self, i: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
+        let r = self.offsets[i]..self.offsets[i + 1];
+        self.cols[r.clone()]
+            .iter()
+            .copied()
+            .zip(self.vals[r].iter().copied())
+    }
+    /// C x for every column of `x` (|V| × k) into a rows × k matrix.
+    pub fn apply(&self, x: MatRef<'_, f64>) -> Mat<f64> {
+        let mut out = Mat::zeros(self.num_rows(), x.ncols());
+        for j in 0..x.ncols() {
+            let xc = x.col(j);
+            for i in 0..self.num_rows() {
+                let mut s = 0.0;
+                for (c, v) in self.row(i) {
+                    s += v * xc[c];
+                }
+                out[(i, j)] = s;
+            }
+        }
+        out
+    }
+    /// ‖C x‖ for one vector.
+    pub fn residual_norm(&self, x: &[f64]) -> f64 {
+        (0..self.num_rows())
+            .map(|i| self.row(i).map(|(c, v)| v * x[c]).sum::<f64>().powi(2))
+            .sum::<f64>()
+            .sqrt()
+    }
+}
+
+/// What the null-space computation found.
+#[derive(Debug, Clone)]
+pub struct NullBasis {
+    /// Orthonormal basis, |V| × k, ordered by increasing singular value.
+    pub basis: Mat<f64>,
+    /// Singular values ‖C e_i‖ of the kept vectors.
+    pub kept_sigma: Vec<f64>,
+    /// The smallest dropped singular value (None if nothing was dropped within the block,
+    /// i.e. the whole space is kept).
+    pub next_sigma: Option<f64>,
+    pub iterations: usize,
+    pub block_size: usize,
+}
+
+fn orthonormalize(x: &Mat<f64>) -> Mat<f64> {
+    x.qr().compute_thin_Q()
+}
+
+/// Deterministic pseudo-random block (xorshift), entries in [−1, 1].
+fn random_block(n: usize, k: usize, seed: u64) -> Mat<f64> {
+    let mut s = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
+    Mat::from_fn(n, k, |_, _| {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+    })
+}
+
+/// Right singular vectors of `c` with σ ≤ `tol`. `expected` (the App. B count) sizes the
+/// first block.
+pub fn null_basis(c: &ConstraintMatrix, tol: f64, expected: usize) -> Result<NullBasis> {
+    let n = c.num_cols;
+    if n == 0 {
+        return Err(Error::InvalidMesh("the mesh has no vertices".into()));
+    }
+    // K = CᵀC + μI, lower triangle.
+    let mut entries = Vec::new();
+    let mut values = Vec::new();
+    let mut max_diag: f64 = 0.0;
+    let mut diag = vec![0.0; n];
+    for i in 0..c.num_rows() {
+        for (a, va) in c.row(i) {
+            for (b, vb) in c.row(i) {
+                if a >= b {
+                    entries.push((a, b));
+                    values.push(va * vb);
+                }
+                if a == b {
+                    diag[a] += va * vb;
+                }
+            }
+        }
+    }
+    for d in &diag {
+        max_diag = max_diag.max(*d);
+    }
+    let scale = if max_diag > 0.0 { max_diag } else { 1.0 };
+    let floor = 1e-13 * scale;
+    let mu = (1e-4 * tol * tol).max(floor);
+    for v in 0..n {
+        entries.push((v, v));
+        values.push(mu);
+    }
+    let pattern = SymmetricPattern::new(n, &entries)?;
+    let mut ldlt = SparseLdlt::analyze(&pattern, vec![1; n])?;
+    // Pivots that round-off pushes below the shift are replaced by it: the factor is then
+    // of a slightly perturbed K, which only changes the iteration's speed, not its limit
+    // (convergence is judged on C itself).
+    ldlt.set_regularization(0.5 * mu, mu);
+    ldlt.factorize(&pattern.matrix(&values)?)?;
+
+    let mut b = (expected + 16).max(24).min(n);
+    let mut x = random_block(n, b, 1);
+    let mut prev: Option<(usize, f64)> = None;
+    let mut iterations = 0;
+    loop {
+        iterations += 1;
+        ldlt.solve_in_place(x.as_mut());
+        let q = orthonormalize(&x);
+        // Rayleigh–Ritz on C: thin SVD of C Q (rows × b), σ descending.
+        let cq = c.apply(q.as_ref());
+        let (sigma, v) = if cq.nrows() == 0 {
+            (vec![0.0; b], Mat::<f64>::identity(b, b))
+        } else {
+            let svd = cq
+                .thin_svd()
+                .map_err(|e| Error::Numerical(format!("SVD failed: {e:?}")))?;
+            let s = svd.S().column_vector();
+            let mut sig: Vec<f64> = (0..b)
+                .map(|i| if i < s.nrows() { s[i] } else { 0.0 })
+                .collect();
+            let mut vv = Mat::<f64>::zeros(b, b);
+            let vm = svd.V();
+            for j in 0..vm.ncols() {
+                for i in 0..b {
+                    vv[(i, j)] = vm[(i, j)];
+                }
+            }
+            // A wide C Q (fewer rows than b) has b − rows exactly null directions: complete
+            // the basis with the orthogonal complement.
+            if vm.ncols() < b {
+                let full = orthonormalize(&{
+                    let mut m = vv.clone();
+                    let r = random_block(b, b - vm.ncols(), 7);
+                    for j in vm.ncols()..b {
+                        for i in 0..b {
+                            m[(i, j)] = r[(i, j - vm.ncols())];
+                        }
+                    }
+                    m
+                });
+                vv = full;
+                for s in sig.iter_mut().skip(vm.ncols()) {
+                    *s = 0.0;
+                }
+            }
+            (sig, vv)
+        };
+        // Ascending order.
+        let mut order: Vec<usize> = (0..b).collect();
+        order.sort_by(|&i, &j| sigma[i].total_cmp(&sigma[j]));
+        let mut ritz = Mat::<f64>::zeros(n, b);
+        {
+            let mut vs = Mat::<f64>::zeros(b, b);
+            for (new, &old) in order.iter().enumerate() {
+                for i in 0..b {
+                    vs[(i, new)] = v[(i, old)];
+                }
+            }
+            matmul(
+                ritz.as_mut(),
+                Accum::Replace,
+                q.as_ref(),
+                vs.as_ref(),
+                1.0,
+                Par::rayon(0),
+            );
+        }
+        // Exact residuals ‖C e‖ of the Ritz vectors (more accurate than the SVD's).
+        let sig: Vec<f64> = (0..b)
+            .map(|j| c.residual_norm(ritz.col_as_slice(j)))
+            .collect();
+        let kept = sig.iter().filter(|&&s| s <= tol).count();
+        if kept == b && b < n {
+            // The block is all null: the space is larger than the block. Double it.
+            let extra = (2 * b).min(n) - b;
+            let r = random_block(n, extra, 11 + iterations as u64);
+            let mut grown = Mat::<f64>::zeros(n, b + extra);
+            for j in 0..b {
+                grown.col_mut(j).copy_from(ritz.col(j));
+            }
+            for j in 0..extra {
+                grown.col_mut(b + j).copy_from(r.col(j));
+            }
+            b += extra;
+            x = grown;
+            prev = None;
+            continue;
+        }
+        let next = if kept < b { sig[kept] } else { f64::INFINITY };
+        let converged = match prev {
+            Some((k0, n0)) => {
+                k0 == kept && ((n0 - next).abs() <= 1e-6 * next.max(tol) || !next.is_finite())
+            }
+            None => false,
+        };
+        if converged || iterations >= 40 {
+            let mut basis = Mat::<f64>::zeros(n, kept);
+            for j in 0..kept {
+                basis.col_mut(j).copy_from(ritz.col(j));
+            }
+            return Ok(NullBasis {
+                basis,
+                kept_sigma: sig[..kept].to_vec(),
+                next_sigma: next.is_finite().then_some(next),
+                iterations,
+                block_size: b,
+            });
+        }
+        prev = Some((kept, next));
+        x = ritz;
+    }
+}

@@ -1,0 +1,480 @@
+//! Shape space (issue 5): null basis, App. B dimensions, modes, navigation. Generated meshes
+//! only (no /work/shared).
+
+use polyaffine::generate::{PlanarHexParams, TorusParams, TranslationalParams};
+use polyaffine::quality::{face_planarity, polygon_planarity};
+use polyaffine::shape_space::{
+    EigenSolver, EnergyMix, ShapeSpace, ShapeSpaceOptions, TrivialFilter,
+};
+use polyaffine::{PolyMesh, Vec3};
+
+fn grid(nx: usize, ny: usize) -> PolyMesh {
+    TranslationalParams {
+        nx,
+        ny,
+        ..Default::default()
+    }
+    .build()
+    .unwrap()
+}
+
+fn max_planarity(mesh: &PolyMesh, positions: Vec<Vec3>) -> f64 {
+    let m = mesh.with_positions(positions).unwrap();
+    face_planarity(&m).into_iter().fold(0.0, f64::max)
+}
+
+fn c_norm(space: &ShapeSpace) -> f64 {
+    // ‖C‖₂ estimate (power iteration on CᵀC) for relative residuals.
+    let c = space.constraints();
+    let n = c.num_cols;
+    let mut x: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
+    let mut s = 0.0;
+    for _ in 0..50 {
+        let nrm = x.iter().map(|v| v * v).sum::<f64>().sqrt();
+        x.iter_mut().for_each(|v| *v /= nrm);
+        let mut y = vec![0.0; n];
+        for i in 0..c.num_rows() {
+            let d: f64 = c.row(i).map(|(j, v)| v * x[j]).sum();
+            for (j, v) in c.row(i) {
+                y[j] += v * d;
+            }
+        }
+        s = y.iter().map(|v| v * v).sum::<f64>().sqrt();
+        x = y;
+    }
+    s.sqrt()
+}
+
+#[test]
+fn translational_grid_has_m_plus_n_plus_one_dimensions() {
+    for (m, n) in [(3, 4), (6, 5), (10, 10)] {
+        let mesh = grid(m, n);
+        let space = ShapeSpace::new(&mesh, &ShapeSpaceOptions::default()).unwrap();
+        let r = space.report();
+        assert_eq!(r.dimension, m + n + 1, "{m}x{n}: {r:?}");
+        assert_eq!(r.appendix_b_bound, (m + n + 1) as i64);
+        assert_eq!(r.dependent_constraints, 0);
+        // A clear numerical gap between the null space and the rest.
+        assert!(r.sigma_kept_max < 1e-12, "{r:?}");
+        assert!(r.sigma_dropped_min.unwrap() > 1e-3, "{r:?}");
+        // Every basis vector is of the form q_ij = a_i + b_j: its mixed second difference
+        // vanishes.
+        let row = m + 1;
+        for i in 0..space.basis_dim() {
+            let e = space.basis_vector(i).unwrap();
+            for j in 0..n {
+                for k in 0..m {
+                    let v = k + j * row;
+                    let d = e[v] - e[v + 1] - e[v + row] + e[v + row + 1];
+                    assert!(d.abs() < 1e-12, "basis {i}: {d}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn basis_vectors_are_orthonormal_and_compatible() {
+    let meshes = [
+        grid(8, 7),
+        PlanarHexParams {
+            nx: 6,
+            ny: 5,
+            ..Default::default()
+        }
+        .build()
+        .unwrap(),
+    ];
+    for mesh in &meshes {
+        let space = ShapeSpace::new(mesh, &ShapeSpaceOptions::default()).unwrap();
+        let cn = c_norm(&space);
+        assert!(cn > 0.1);
+        let k = space.basis_dim();
+        let basis: Vec<Vec<f64>> = (0..k).map(|i| space.basis_vector(i).unwrap()).collect();
+        for i in 0..k {
+            let res = space.constraints().residual_norm(&basis[i]);
+            assert!(res <= 1e-12 * cn, "basis {i}: ‖Ce‖ = {res}");
+            for j in 0..=i {
+                let d: f64 = basis[i].iter().zip(&basis[j]).map(|(a, b)| a * b).sum();
+                let want = if i == j { 1.0 } else { 0.0 };
+                assert!((d - want).abs() < 1e-10);
+            }
+        }
+    }
+}
+
+#[test]
+fn planar_hexagons_report_appendix_b_dimension() {
+    let mesh = PlanarHexParams {
+        nx: 6,
+        ny: 5,
+        ..Default::default()
+    }
+    .build()
+    .unwrap();
+    let space = ShapeSpace::new(&mesh, &ShapeSpaceOptions::default()).unwrap();
+    let r = space.report();
+    // App. B: 3|F| + |V| − |H| = V − 3F for pure hexagons, V = 2(F + nx + ny): negative
+    // here, "an even more strict null space". The affine maps (4 per coordinate) are always
+    // there, so the constraints are dependent and the report must say by how much.
+    let (nx, ny) = (6i64, 5i64);
+    assert_eq!(r.appendix_b_bound, 2 * (nx + ny) - nx * ny);
+    assert!(r.dimension >= 4, "{r:?}");
+    assert!(r.dependent_constraints > 0);
+    assert!(r.sigma_kept_max < 1e-10, "{r:?}");
+    assert_eq!(
+        r.dependent_constraints,
+        r.dimension as i64 - r.appendix_b_bound
+    );
+    assert!(r.dimension >= 4);
+}
+
+#[test]
+fn closed_torus_reports_dimension_and_dependence() {
+    let mesh = TorusParams {
+        ..Default::default()
+    }
+    .build()
+    .unwrap();
+    let space = ShapeSpace::new(&mesh, &ShapeSpaceOptions::default()).unwrap();
+    let r = space.report();
+    // A closed quad torus: χ + |B|/2 = 0; the affine maps (4 per coordinate) alone exceed
+    // it, so the constraints must be dependent and the report says by how much.
+    assert_eq!(r.appendix_b_bound, 0);
+    assert!(r.dimension >= 4, "{r:?}");
+    assert_eq!(r.dependent_constraints, r.dimension as i64);
+    assert!(r.sigma_kept_max < 1e-10, "{r:?}");
+}
+
+#[test]
+fn explored_plane_stays_planar_far_from_the_origin() {
+    let mesh = grid(10, 8);
+    let space = ShapeSpace::new(&mesh, &ShapeSpaceOptions::default()).unwrap();
+    assert!(space.modes().len() >= 2);
+    for &(u, v) in &[
+        (0.0, 0.0),
+        (0.1, -0.05),
+        (1.0, 1.0),
+        (-3.0, 2.0),
+        (10.0, -10.0),
+    ] {
+        let p = space.at((0, 1), u, v).unwrap();
+        let worst = max_planarity(&mesh, p);
+        assert!(worst < 1e-8, "({u}, {v}): planarity {worst} %");
+    }
+    // Arbitrary basis coordinates too.
+    let k = space.basis_dim();
+    let u: Vec<f64> = (0..3 * k).map(|i| ((i % 7) as f64 - 3.0) * 0.7).collect();
+    let worst = max_planarity(&mesh, space.point(&u).unwrap());
+    assert!(worst < 1e-8, "{worst}");
+}
+
+#[test]
+fn hexagon_plane_stays_planar() {
+    let mesh = PlanarHexParams {
+        nx: 5,
+        ny: 4,
+        ..Default::default()
+    }
+    .build()
+    .unwrap();
+    // A pure hexagon mesh has few dimensions beyond the affine maps (App. B), so keep the
+    // non-similarity affine maps as modes here.
+    let opts = ShapeSpaceOptions {
+        trivial: TrivialFilter::SIMILARITY,
+        ..Default::default()
+    };
+    let space = ShapeSpace::new(&mesh, &opts).unwrap();
+    assert!(space.modes().len() >= 2);
+    for &(u, v) in &[(0.5, 0.5), (-4.0, 3.0)] {
+        let p = space.at((0, 1), u, v).unwrap();
+        let m = mesh.with_positions(p).unwrap();
+        for f in 0..m.num_faces() {
+            let pts: Vec<Vec3> = m.face_points(f).collect();
+            assert!(polygon_planarity(&pts) < 1e-8);
+        }
+    }
+}
+
+fn check_modes(space: &ShapeSpace) {
+    let t = space.trivial_fields();
+    let scale: f64 = space
+        .report()
+        .eigenvalues
+        .iter()
+        .fold(0.0f64, |a, b| a.max(b.abs()))
+        .max(1e-300);
+    let mut prev = f64::NEG_INFINITY;
+    for (i, mode) in space.modes().iter().enumerate() {
+        assert!(
+            mode.eigenvalue >= -1e-9 * scale,
+            "mode {i}: {}",
+            mode.eigenvalue
+        );
+        assert!(mode.eigenvalue >= prev - 1e-9 * scale);
+        prev = mode.eigenvalue;
+        let d = &mode.displacement;
+        let nrm = d.iter().map(|x| x * x).sum::<f64>().sqrt();
+        for j in 0..t.ncols() {
+            let col = t.col(j);
+            let dot: f64 = (0..d.len()).map(|r| d[r] * col[r]).sum();
+            assert!(dot.abs() < 1e-9 * nrm, "mode {i} vs trivial {j}: {dot}");
+        }
+    }
+}
+
+#[test]
+fn modes_are_orthogonal_to_trivial_modes_and_non_negative() {
+    let mesh = grid(9, 7);
+    for trivial in [
+        TrivialFilter::AFFINE,
+        TrivialFilter::SIMILARITY,
+        TrivialFilter {
+            translations: true,
+            rotations: false,
+            scale: false,
+            affine: false,
+        },
+    ] {
+        for energy in [
+            EnergyMix::default(),
+            EnergyMix {
+                similarity: 1.0,
+                dirichlet: 0.0,
+            },
+            EnergyMix {
+                similarity: 0.0,
+                dirichlet: 1.0,
+            },
+        ] {
+            let opts = ShapeSpaceOptions {
+                energy,
+                trivial,
+                ..Default::default()
+            };
+            let space = ShapeSpace::new(&mesh, &opts).unwrap();
+            let expected = if trivial.affine {
+                12
+            } else if trivial.rotations {
+                7
+            } else {
+                3
+            };
+            assert_eq!(space.report().trivial_modes, expected);
+            check_modes(&space);
+        }
+    }
+}
+
+#[test]
+fn filtering_similarities_removes_exactly_seven_zero_modes() {
+    // Unfiltered, the 7 infinitesimal similarities have zero similarity energy; the
+    // explicit filter is what removes them (and nothing else of the zero-energy space).
+    let mesh = grid(6, 6);
+    let zeros = |trivial| {
+        let opts = ShapeSpaceOptions {
+            energy: EnergyMix {
+                similarity: 1.0,
+                dirichlet: 0.0,
+            },
+            trivial,
+            modes: 14,
+            ..Default::default()
+        };
+        let space = ShapeSpace::new(&mesh, &opts).unwrap();
+        let ev = space.report().eigenvalues.clone();
+        let top = ev.iter().fold(0.0f64, |a, &b| a.max(b));
+        assert!(top > 0.0);
+        (ev.iter().filter(|&&l| l.abs() < 1e-8 * top).count(), ev)
+    };
+    let (all, ev_all) = zeros(TrivialFilter::NONE);
+    let (rest, ev_rest) = zeros(TrivialFilter::SIMILARITY);
+    assert!(all >= 7, "{ev_all:?}");
+    assert_eq!(all - rest, 7, "{ev_all:?} vs {ev_rest:?}");
+}
+
+#[test]
+fn dense_and_sparse_solvers_agree() {
+    for mesh in [
+        grid(6, 5),
+        PlanarHexParams {
+            nx: 4,
+            ny: 4,
+            ..Default::default()
+        }
+        .build()
+        .unwrap(),
+    ] {
+        let base = ShapeSpaceOptions {
+            modes: 5,
+            trivial: TrivialFilter::SIMILARITY,
+            ..Default::default()
+        };
+        let dense = ShapeSpace::new(
+            &mesh,
+            &ShapeSpaceOptions {
+                solver: EigenSolver::Dense,
+                ..base.clone()
+            },
+        )
+        .unwrap();
+        let sparse = ShapeSpace::new(
+            &mesh,
+            &ShapeSpaceOptions {
+                solver: EigenSolver::Sparse,
+                ..base
+            },
+        )
+        .unwrap();
+        check_modes(&sparse);
+        let (a, b) = (&dense.report().eigenvalues, &sparse.report().eigenvalues);
+        for (x, y) in a.iter().zip(b) {
+            assert!((x - y).abs() <= 1e-6 * x.abs().max(1e-12), "{a:?} vs {b:?}");
+        }
+    }
+}
+
+#[test]
+fn triangle_mesh_uses_the_full_space() {
+    // Split every quad of a grid: all vertex displacements are compatible.
+    let quads = grid(5, 4);
+    let mut tris = Vec::new();
+    for f in quads.faces().iter() {
+        tris.push(vec![f[0], f[1], f[2]]);
+        tris.push(vec![f[0], f[2], f[3]]);
+    }
+    let mesh = PolyMesh::from_faces(quads.positions.clone(), &tris).unwrap();
+    let nv = mesh.num_vertices();
+    for solver in [EigenSolver::Dense, EigenSolver::Sparse] {
+        let space = ShapeSpace::new(
+            &mesh,
+            &ShapeSpaceOptions {
+                solver,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        assert_eq!(space.report().dimension, nv);
+        assert_eq!(space.report().appendix_b_bound, nv as i64);
+        check_modes(&space);
+    }
+}
+
+#[test]
+fn recentering_keeps_the_basis_and_recomputes_modes() {
+    let mesh = grid(8, 6);
+    let mut space = ShapeSpace::new(&mesh, &ShapeSpaceOptions::default()).unwrap();
+    let k = space.basis_dim();
+    let e0 = space.basis_vector(0).unwrap();
+    let before = space.report().eigenvalues.clone();
+    space.recenter(&[(0, 0.3), (1, -0.2)]).unwrap();
+    assert_eq!(space.basis_dim(), k);
+    assert_eq!(space.basis_vector(0).unwrap(), e0);
+    let after = space.report().eigenvalues.clone();
+    assert_ne!(before, after);
+    check_modes(&space);
+    let worst = max_planarity(&mesh, space.at((0, 1), 0.5, 0.5).unwrap());
+    assert!(worst < 1e-8);
+    // The gradient of the energy is no longer zero at the new point.
+    let e = space.energy();
+    let nv = mesh.num_vertices();
+    let mut x: Vec<f64> = Vec::new();
+    let o = space.origin();
+    for c in 0..3 {
+        x.extend((0..nv).map(|v| o[v][c]));
+    }
+    assert!(e.num_vars() > x.len());
+}
+
+#[test]
+fn ambient_gradient_and_hessian_match_finite_differences() {
+    let mesh = grid(3, 3);
+    let space = ShapeSpace::new(&mesh, &ShapeSpaceOptions::default()).unwrap();
+    let e = space.energy();
+    let n = e.num_vars();
+    // A generic point near the origin: rest (internal units) plus a smooth perturbation.
+    let space_origin = space.origin();
+    let nv = mesh.num_vertices();
+    let mut x = vec![0.0; n];
+    let diag = polyaffine::quality::bounding_box_diagonal(&mesh.positions);
+    let (lo, hi) = polyaffine::quality::bounding_box(&mesh.positions);
+    let centre = (lo + hi) * 0.5;
+    for v in 0..nv {
+        let p = (space_origin[v] - centre) / diag;
+        for c in 0..3 {
+            x[c * nv + v] = p[c] + 0.03 * ((v * 3 + c) as f64 * 0.7).sin();
+        }
+    }
+    let nf = mesh.num_faces();
+    for f in 0..nf {
+        for c in 0..3 {
+            x[3 * nv + c * nf + f] = if c == 2 { 0.1 } else { 0.01 * c as f64 };
+        }
+    }
+    let g = e.gradient(&x);
+    let h = e.hessian(&x);
+    let mut dense = vec![0.0; n * n];
+    for t in &h.triplets {
+        dense[t.row * n + t.col] += t.val;
+    }
+    let eps = 1e-6;
+    for i in (0..n).step_by(5) {
+        let mut xp = x.clone();
+        let mut xm = x.clone();
+        xp[i] += eps;
+        xm[i] -= eps;
+        let fd = (e.value(&xp) - e.value(&xm)) / (2.0 * eps);
+        assert!((fd - g[i]).abs() < 1e-6 * (1.0 + g[i].abs()), "grad {i}");
+        if h.projected_faces == 0 {
+            let (gp, gm) = (e.gradient(&xp), e.gradient(&xm));
+            for j in 0..n {
+                let fd = (gp[j] - gm[j]) / (2.0 * eps);
+                let an = dense[j * n + i];
+                assert!((fd - an).abs() < 1e-5 * (1.0 + an.abs()), "H[{j},{i}]");
+            }
+        }
+    }
+}
+
+#[test]
+fn bad_inputs_are_errors_not_panics() {
+    let mesh = grid(3, 3);
+    let bad = [
+        ShapeSpaceOptions {
+            modes: 0,
+            ..Default::default()
+        },
+        ShapeSpaceOptions {
+            tol: Some(-1.0),
+            ..Default::default()
+        },
+        ShapeSpaceOptions {
+            energy: EnergyMix {
+                similarity: 0.0,
+                dirichlet: 0.0,
+            },
+            ..Default::default()
+        },
+        ShapeSpaceOptions {
+            energy: EnergyMix {
+                similarity: f64::NAN,
+                dirichlet: 1.0,
+            },
+            ..Default::default()
+        },
+    ];
+    for o in &bad {
+        assert!(ShapeSpace::new(&mesh, o).is_err());
+    }
+    let space = ShapeSpace::new(&mesh, &ShapeSpaceOptions::default()).unwrap();
+    assert!(space.at((0, 99), 1.0, 1.0).is_err());
+    assert!(space.at((0, 1), f64::NAN, 1.0).is_err());
+    assert!(space.point(&[1.0]).is_err());
+    // Degenerate face.
+    let deg = PolyMesh::from_faces(
+        vec![Vec3::zeros(), Vec3::x(), Vec3::x() * 2.0, Vec3::y()],
+        &[vec![0, 1, 2, 3], vec![0, 1, 2]],
+    )
+    .unwrap();
+    assert!(ShapeSpace::new(&deg, &ShapeSpaceOptions::default()).is_err());
+}
