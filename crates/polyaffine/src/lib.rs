@@ -14,6 +14,7 @@ pub mod deform;
 pub mod error;
 pub mod generate;
 pub mod info;
+pub mod interp;
 pub mod io;
 pub mod linalg;
 pub mod mesh;
