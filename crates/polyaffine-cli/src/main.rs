@@ -27,6 +27,8 @@ enum Command {
     Deform(cmd::deform::Args),
     /// Make every face planar (to round-off) with the least vertex movement
     Planarize(cmd::planarize::Args),
+    /// Interpolate, extrapolate or blend meshes of the same connectivity (paper §4)
+    Interpolate(cmd::interpolate::Args),
     /// Release-mode benchmarks (JSON lines)
     Bench(cmd::bench::Args),
 }
@@ -39,6 +41,7 @@ fn main() {
         Command::Demo(a) => cmd::demo::run(a),
         Command::Deform(a) => cmd::deform::run(a),
         Command::Planarize(a) => cmd::planarize::run(a),
+        Command::Interpolate(a) => cmd::interpolate::run(a),
         Command::Bench(a) => cmd::bench::run(a),
     };
     if let Err(e) = result {

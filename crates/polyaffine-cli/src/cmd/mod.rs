@@ -3,4 +3,5 @@ pub mod deform;
 pub mod demo;
 pub mod generate;
 pub mod info;
+pub mod interpolate;
 pub mod planarize;

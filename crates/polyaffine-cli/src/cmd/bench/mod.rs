@@ -3,6 +3,7 @@
 //! unit tests.
 
 pub mod deform;
+pub mod interpolate;
 pub mod load;
 pub mod planarize;
 
@@ -16,6 +17,8 @@ pub struct Args {
 pub enum Which {
     /// Bend benchmark of the deformation solver
     Deform(deform::Args),
+    /// Time per interpolation frame vs one deformation iteration
+    Interpolate(interpolate::Args),
     /// Read a mesh and build its topology
     Load(load::Args),
     /// Planarize meshes to 1e-8 %
@@ -25,6 +28,7 @@ pub enum Which {
 pub fn run(args: Args) -> polyaffine::Result<()> {
     match args.which {
         Which::Deform(a) => deform::run(a),
+        Which::Interpolate(a) => interpolate::run(a),
         Which::Load(a) => load::run(a),
         Which::Planarize(a) => planarize::run(a),
     }

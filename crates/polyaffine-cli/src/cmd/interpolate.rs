@@ -1,0 +1,252 @@
+//! `polyaffine interpolate SOURCE TARGET [TARGET2 …] (--t LIST | --weights SETS) [--lambda L]
+//! -o OUTDIR`: interpolation, extrapolation and multi-pose blending (paper §4,
+//! `polyaffine::interp`).
+//!
+//! - `--t -0.5,0,0.5,1,1.5`: one frame per t, with exactly one target (t = 0 is SOURCE,
+//!   t = 1 is TARGET, outside [0, 1] extrapolates).
+//! - `--weights "1,0;0.5,0.5;0.3,0.3"`: one frame per weight set, sets separated by `;` (or
+//!   by repeating `--weights`), one comma-separated weight per target. Works with any number
+//!   of targets; with one target, `--weights 0.5` is `--t 0.5`.
+//!
+//! OUTDIR receives `frame_000.EXT`, `frame_001.EXT`, … in the order given (EXT: `--format`,
+//! by default the source's extension) and `report.json`:
+//! `{ "factorize_ms", "setup_ms", "frames": [ { "t" | "weights", "file",
+//! "output_planarity": {"max", "mean"}, "max_constraint_error", "solve_ms" } ], … }`.
+//! Every input is read and every frame computed before anything is written, so an error
+//! (exit 2) leaves OUTDIR untouched; an output that would overwrite an input is refused.
+
+use crate::common::{ensure_not_input, write_json};
+use polyaffine::deform::{FaceWeighting, MaxMean};
+use polyaffine::interp::{InterpOptions, Interpolator};
+use polyaffine::io::{Format, read_mesh, write_mesh};
+use polyaffine::{Error, PolyMesh, Result};
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum FormatArg {
+    Obj,
+    Off,
+    Ply,
+}
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Source mesh (t = 0)
+    pub source: PathBuf,
+    /// Target mesh(es) with the source's connectivity (t = 1, or one per weight)
+    #[arg(required = true)]
+    pub targets: Vec<PathBuf>,
+    /// Comma-separated parameters, e.g. -0.5,0,0.25,0.5,1,1.5 (one target only)
+    #[arg(long = "t", value_name = "LIST", allow_hyphen_values = true)]
+    pub t: Option<String>,
+    /// Weight sets, one weight per target, sets separated by ';' (e.g. "1,0;0.5,0.5")
+    #[arg(long, value_name = "SETS", allow_hyphen_values = true)]
+    pub weights: Vec<String>,
+    /// Weight of the (deviation) Dirichlet term; the same normalization as in `deform`
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    pub lambda: f64,
+    /// Output format of the frames (default: the source's)
+    #[arg(long, value_enum)]
+    pub format: Option<FormatArg>,
+    /// Output directory (created if missing)
+    #[arg(short, long, value_name = "OUTDIR")]
+    pub output: PathBuf,
+}
+
+/// One frame of `report.json`; the key names are a contract.
+#[derive(Serialize)]
+struct FrameReport {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    t: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    weights: Option<Vec<f64>>,
+    file: String,
+    output_planarity: MaxMean,
+    max_constraint_error: f64,
+    solve_ms: f64,
+}
+
+#[derive(Serialize)]
+struct Report {
+    source: String,
+    targets: Vec<String>,
+    lambda: f64,
+    vertices: usize,
+    faces: usize,
+    setup_ms: f64,
+    factorize_ms: f64,
+    frames: Vec<FrameReport>,
+}
+
+/// What to compute: parameters t (one target) or weight sets.
+enum Plan {
+    T(Vec<f64>),
+    Weights(Vec<Vec<f64>>),
+}
+
+fn parse_list(text: &str, what: &str) -> Result<Vec<f64>> {
+    text.split(',')
+        .map(|s| {
+            let s = s.trim();
+            let v: f64 = s.parse().map_err(|_| {
+                Error::InvalidSetup(format!("{what}: '{s}' is not a number (in '{text}')"))
+            })?;
+            if !v.is_finite() {
+                return Err(Error::InvalidSetup(format!(
+                    "{what}: '{s}' is not a finite number"
+                )));
+            }
+            Ok(v)
+        })
+        .collect()
+}
+
+fn plan(args: &Args) -> Result<Plan> {
+    let k = args.targets.len();
+    match (&args.t, args.weights.is_empty()) {
+        (Some(_), false) => Err(Error::InvalidSetup(
+            "give either --t or --weights, not both".into(),
+        )),
+        (None, true) => Err(Error::InvalidSetup(
+            "give the frames to compute: --t LIST (one target) or --weights SETS".into(),
+        )),
+        (Some(t), true) => {
+            if k != 1 {
+                return Err(Error::InvalidSetup(format!(
+                    "--t interpolates between the source and one target, but {k} targets \
+                     were given; use --weights with one weight per target"
+                )));
+            }
+            Ok(Plan::T(parse_list(t, "--t")?))
+        }
+        (None, false) => {
+            let mut sets = Vec::new();
+            for arg in &args.weights {
+                for set in arg.split(';').filter(|s| !s.trim().is_empty()) {
+                    let w = parse_list(set, "--weights")?;
+                    if w.len() != k {
+                        return Err(Error::InvalidSetup(format!(
+                            "--weights: the set '{}' has {} weights, but there {} {k} \
+                             target{}",
+                            set.trim(),
+                            w.len(),
+                            if k == 1 { "is" } else { "are" },
+                            if k == 1 { "" } else { "s" }
+                        )));
+                    }
+                    sets.push(w);
+                }
+            }
+            if sets.is_empty() {
+                return Err(Error::InvalidSetup("--weights: no weight set given".into()));
+            }
+            Ok(Plan::Weights(sets))
+        }
+    }
+}
+
+fn extension(args: &Args) -> Result<&'static str> {
+    let format = match args.format {
+        Some(FormatArg::Obj) => Format::Obj,
+        Some(FormatArg::Off) => Format::Off,
+        Some(FormatArg::Ply) => Format::Ply,
+        None => Format::from_path(&args.source)?,
+    };
+    Ok(match format {
+        Format::Obj => "obj",
+        Format::Off => "off",
+        Format::Ply => "ply",
+    })
+}
+
+pub fn run(args: Args) -> Result<()> {
+    let plan = plan(&args)?;
+    let ext = extension(&args)?;
+    if args.output.exists() && !args.output.is_dir() {
+        return Err(Error::InvalidSetup(format!(
+            "{} exists and is not a directory",
+            args.output.display()
+        )));
+    }
+    let source = read_mesh(&args.source)?.mesh;
+    let targets: Vec<PolyMesh> = args
+        .targets
+        .iter()
+        .map(|p| read_mesh(p).map(|l| l.mesh))
+        .collect::<Result<_>>()?;
+    let options = InterpOptions {
+        lambda: args.lambda,
+        weighting: FaceWeighting::InverseArea,
+    };
+    let mut interp = Interpolator::new(&source, &targets, &options)?;
+
+    let count = match &plan {
+        Plan::T(ts) => ts.len(),
+        Plan::Weights(ws) => ws.len(),
+    };
+    let mut meshes = Vec::with_capacity(count);
+    let mut frames = Vec::with_capacity(count);
+    for i in 0..count {
+        let (frame, t, weights) = match &plan {
+            Plan::T(ts) => (interp.frame(ts[i])?, Some(ts[i]), None),
+            Plan::Weights(ws) => (interp.blend(&ws[i])?, None, Some(ws[i].clone())),
+        };
+        let file = format!("frame_{i:03}.{ext}");
+        frames.push(FrameReport {
+            t,
+            weights,
+            file: file.clone(),
+            output_planarity: frame.output_planarity,
+            max_constraint_error: frame.max_constraint_error,
+            solve_ms: frame.solve_ms,
+        });
+        meshes.push((file, source.with_positions(frame.positions)?));
+    }
+    let report = Report {
+        source: args.source.display().to_string(),
+        targets: args
+            .targets
+            .iter()
+            .map(|p| p.display().to_string())
+            .collect(),
+        lambda: args.lambda,
+        vertices: source.num_vertices(),
+        faces: source.num_faces(),
+        setup_ms: interp.setup_ms(),
+        factorize_ms: interp.factorize_ms(),
+        frames,
+    };
+    let text = serde_json::to_string_pretty(&report)
+        .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))?;
+
+    // Never overwrite an input (e.g. OUTDIR is the inputs' directory).
+    let inputs: Vec<&Path> = std::iter::once(args.source.as_path())
+        .chain(args.targets.iter().map(|p| p.as_path()))
+        .collect();
+    let report_path = args.output.join("report.json");
+    ensure_not_input(&report_path, &inputs)?;
+    for (file, _) in &meshes {
+        ensure_not_input(&args.output.join(file), &inputs)?;
+    }
+
+    std::fs::create_dir_all(&args.output).map_err(|e| Error::io(&args.output, e))?;
+    for (file, mesh) in &meshes {
+        write_mesh(&args.output.join(file), mesh)?;
+    }
+    write_json(&report_path, &text)?;
+    let worst = report
+        .frames
+        .iter()
+        .map(|f| f.output_planarity.max)
+        .fold(0.0, f64::max);
+    eprintln!(
+        "{} frames in {}, factorize {:.1} ms, solve {:.1} ms per frame, planarity max {:.3e} %",
+        count,
+        args.output.display(),
+        report.factorize_ms,
+        report.frames.iter().map(|f| f.solve_ms).sum::<f64>() / count.max(1) as f64,
+        worst
+    );
+    Ok(())
+}
