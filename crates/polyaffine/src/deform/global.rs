@@ -76,7 +76,8 @@ pub(crate) struct GlobalSystem {
     const_terms: Vec<(usize, Vec3)>,
     first_vertex_row: usize,
     num_vertex_rows: usize,
-    sigma: f64,
+    /// Symmetric diagonal scaling of the KKT system (unknowns, then constraint rows).
+    scale: Vec<f64>,
     rhs: Mat<f64>,
     sol: Mat<f64>,
     pub factorize_ms: f64,
@@ -224,22 +225,32 @@ impl GlobalSystem {
             }
         }
 
-        // Scale of H, to make constraint rows and δ commensurate with it.
+        // Symmetric diagonal (Jacobi) scaling of the KKT matrix, diag(D_x, D_y): unknowns by
+        // 1/√H_ii, constraint rows to unit norm after that. The Dirichlet part of H is
+        // orders of magnitude stiffer than the face part, and m_f differ in scale from q;
+        // without equilibration the refinement below contracts slowly on the weak modes.
         let mut diag = vec![0.0; nx];
         for (&(i, j), &v) in entries.iter().zip(&values) {
             if i == j {
                 diag[i] += v;
             }
         }
-        let sigma = {
-            let s: f64 = diag.iter().sum::<f64>() / nx.max(1) as f64;
-            if s > 0.0 && s.is_finite() { s } else { 1.0 }
-        };
-        let delta = 1e-8 * sigma;
+        let mut scale: Vec<f64> = diag
+            .iter()
+            .map(|&d| {
+                if d > 0.0 && d.is_finite() {
+                    1.0 / d.sqrt()
+                } else {
+                    1.0
+                }
+            })
+            .collect();
+        // δ relative to the unit diagonal of the scaled H.
+        let delta = 1e-8;
 
-        // Compatibility rows (scaled by σ). A row whose unknown part vanishes (every vertex
-        // held and the face planar) carries no information about the unknowns: drop it;
-        // its residual is still reported by the caller.
+        // Compatibility rows. A row whose unknown part vanishes (every vertex held and the
+        // face planar) carries no information about the unknowns: drop it; its residual is
+        // still reported by the caller.
         let mut ny = 0;
         for p in 0..np {
             if !problem.active[p] {
@@ -261,23 +272,27 @@ impl GlobalSystem {
                 }
                 let k = nx + ny;
                 ny += 1;
+                let mut norm = 0.0;
                 for (s, &c) in sl.iter().zip(row) {
                     match *s {
                         Slot::Free(i) => {
                             entries.push((k, i));
-                            values.push(sigma * c);
+                            values.push(c);
+                            norm += (c * scale[i]).powi(2);
                         }
-                        Slot::Held(v) => held_terms.push((k, v, -sigma * c)),
+                        Slot::Held(v) => held_terms.push((k, v, -c)),
                     }
                 }
+                scale.push(1.0 / norm.sqrt());
                 entries.push((k, k));
-                values.push(-delta);
+                values.push(0.0);
             }
         }
         let first_vertex_row = nx + ny;
         for (k, row) in problem.vertex_rows.iter().enumerate() {
             let r = nx + ny;
             ny += 1;
+            let mut norm = 0.0;
             for &(v, c) in row {
                 if free[v] == NONE {
                     return Err(crate::error::Error::InvalidSetup(format!(
@@ -285,10 +300,17 @@ impl GlobalSystem {
                     )));
                 }
                 entries.push((r, free[v]));
-                values.push(sigma * c);
+                values.push(c);
+                norm += (c * scale[free[v]]).powi(2);
             }
+            if !(norm > 0.0) {
+                return Err(crate::error::Error::InvalidSetup(format!(
+                    "linear condition {k} has no non-zero coefficient"
+                )));
+            }
+            scale.push(1.0 / norm.sqrt());
             entries.push((r, r));
-            values.push(-delta);
+            values.push(0.0);
         }
         // Every unknown gets a diagonal entry so the pattern is complete.
         for i in 0..nx {
@@ -296,13 +318,19 @@ impl GlobalSystem {
             values.push(0.0);
         }
         let n = nx + ny;
+        for (&(i, j), v) in entries.iter().zip(values.iter_mut()) {
+            *v *= scale[i] * scale[j];
+            if i == j && i >= nx {
+                *v = -delta;
+            }
+        }
         let pattern = SymmetricPattern::new(n, &entries)?;
         let kkt = pattern.matrix(&values)?;
         let mut signs = vec![1i8; n];
         signs[nx..].fill(-1);
         let t0 = std::time::Instant::now();
         let mut ldlt = SparseLdlt::analyze(&pattern, signs)?;
-        ldlt.set_regularization(1e-13 * sigma, 1e-8 * sigma);
+        ldlt.set_regularization(1e-13, 1e-8);
         ldlt.factorize(&kkt)?;
         let factorize_ms = t0.elapsed().as_secs_f64() * 1e3;
         let k = coords.len();
@@ -320,7 +348,7 @@ impl GlobalSystem {
             const_terms,
             first_vertex_row,
             num_vertex_rows: problem.vertex_rows.len(),
-            sigma,
+            scale,
             rhs: Mat::zeros(n, k),
             sol: Mat::zeros(n, k),
             factorize_ms,
@@ -352,7 +380,7 @@ impl GlobalSystem {
         }
         for (i, val) in row_values.iter().enumerate() {
             for (k, &coord) in self.coords.iter().enumerate() {
-                b[(self.first_vertex_row + i, k)] += self.sigma * val[coord];
+                b[(self.first_vertex_row + i, k)] += val[coord];
             }
         }
         b
@@ -378,20 +406,38 @@ impl GlobalSystem {
                 self.rhs[(row, kk)] += coef.dot(&tp.column(coord));
             }
         }
+        for j in 0..k {
+            for (i, d) in self.scale.iter().enumerate() {
+                self.rhs[(i, j)] *= d;
+            }
+        }
         self.sol.copy_from(&self.rhs);
         self.ldlt.solve_in_place(self.sol.as_mut());
-        // Iterative refinement against the unregularized KKT (δ = 0).
+        // Iterative refinement against the unregularized (δ = 0) KKT system. It converges
+        // to the exact constrained solution when the constraints are consistent; when they
+        // are not, the residual stalls at the least-squares violation and we stop.
         let rhs_norm = self.rhs.norm_l2().max(f64::MIN_POSITIVE);
         let mut resid = Mat::<f64>::zeros(n, k);
-        let mut rel = 0.0;
-        for it in 0..=refinements {
-            self.residual(&mut resid);
-            rel = resid.norm_l2() / rhs_norm;
-            if it == refinements || rel < 1e-15 {
+        self.residual(&mut resid);
+        let mut rel = resid.norm_l2() / rhs_norm;
+        for _ in 0..refinements {
+            if rel < 1e-14 {
                 break;
             }
             self.ldlt.solve_in_place(resid.as_mut());
             self.sol += &resid;
+            self.residual(&mut resid);
+            let new = resid.norm_l2() / rhs_norm;
+            let stalled = new > 0.5 * rel;
+            rel = new;
+            if stalled {
+                break;
+            }
+        }
+        for j in 0..k {
+            for (i, d) in self.scale[..self.nx].iter().enumerate() {
+                self.sol[(i, j)] *= d;
+            }
         }
         for (v, &i) in self.free.iter().enumerate() {
             if i != NONE {
@@ -410,34 +456,54 @@ impl GlobalSystem {
         rel
     }
 
-    /// resid = rhs − K₀ sol, with K₀ the unregularized KKT matrix.
+    /// resid = rhs − K₀ sol (scaled system), with K₀ the unregularized KKT matrix.
     fn residual(&self, resid: &mut Mat<f64>) {
         resid.copy_from(&self.rhs);
-        let k = self.coords.len();
         let a = self.kkt.as_ref();
         let col_ptr = a.symbolic().col_ptr();
         let row_idx = a.symbolic().row_idx();
         let val = a.val();
-        for kk in 0..k {
-            let x = self.sol.col(kk);
-            let mut r = resid.col_mut(kk);
-            for j in 0..a.ncols() {
+        let n = a.ncols();
+        for kk in 0..self.coords.len() {
+            let x = self
+                .sol
+                .col(kk)
+                .try_as_col_major()
+                .expect("contiguous")
+                .as_slice();
+            let r = resid
+                .col_mut(kk)
+                .try_as_col_major_mut()
+                .expect("contiguous")
+                .as_slice_mut();
+            for j in 0..n {
                 let xj = x[j];
                 let mut acc = 0.0;
                 for p in col_ptr[j]..col_ptr[j + 1] {
                     let i = row_idx[p];
                     let v = val[p];
                     r[i] -= v * xj;
-                    if i != j {
-                        acc += v * x[i];
-                    }
+                    acc += v * x[i];
                 }
-                r[j] -= acc;
+                // The diagonal entry was counted twice above.
+                r[j] -= acc - diag_of(col_ptr, row_idx, val, j) * xj;
             }
             // Undo the −δ regularization on the multiplier block.
-            for i in self.nx..self.nx + self.ny {
+            for i in self.nx..n {
                 r[i] -= self.delta * x[i];
             }
         }
+    }
+}
+
+/// The stored diagonal entry of column j of a lower-triangular CSC matrix (rows sorted, so
+/// it is the first entry when present).
+#[inline]
+fn diag_of(col_ptr: &[usize], row_idx: &[usize], val: &[f64], j: usize) -> f64 {
+    let p = col_ptr[j];
+    if p < col_ptr[j + 1] && row_idx[p] == j {
+        val[p]
+    } else {
+        0.0
     }
 }
