@@ -29,6 +29,8 @@ enum Command {
     Planarize(cmd::planarize::Args),
     /// Interpolate, extrapolate or blend meshes of the same connectivity (paper §4)
     Interpolate(cmd::interpolate::Args),
+    /// Explore the shape space of planar meshes: modes, planes, grids (paper §5)
+    Explore(cmd::explore::Args),
     /// Release-mode benchmarks (JSON lines)
     Bench(cmd::bench::Args),
 }
@@ -42,6 +44,7 @@ fn main() {
         Command::Deform(a) => cmd::deform::run(a),
         Command::Planarize(a) => cmd::planarize::run(a),
         Command::Interpolate(a) => cmd::interpolate::run(a),
+        Command::Explore(a) => cmd::explore::run(a),
         Command::Bench(a) => cmd::bench::run(a),
     };
     if let Err(e) = result {

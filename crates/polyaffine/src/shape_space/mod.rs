@@ -586,7 +586,7 @@ impl ShapeSpace {
                         e.as_ref().transpose(),
                         tb,
                         1.0,
-                        Par::rayon(0),
+                        par_for(9 * (nv + nf) * k * k),
                     );
                 }
                 let (z, nt) = complement(tc.as_ref())?;
@@ -599,7 +599,7 @@ impl ShapeSpace {
                     hi.as_ref(),
                     z.as_ref(),
                     1.0,
-                    Par::rayon(0),
+                    par_for(9 * (nv + nf) * k * k),
                 );
                 matmul(
                     hz.as_mut(),
@@ -607,7 +607,7 @@ impl ShapeSpace {
                     z.as_ref().transpose(),
                     tmp.as_ref(),
                     1.0,
-                    Par::rayon(0),
+                    par_for(9 * (nv + nf) * k * k),
                 );
                 let hz = symmetrize(hz);
                 if hz.nrows() == 0 {
@@ -801,6 +801,16 @@ fn complement(t: MatRef<'_, f64>) -> Result<(Mat<f64>, usize)> {
     Ok((svd.U().subcols(r, n - r).to_owned(), r))
 }
 
+/// Threads only pay off for large products on this 2-core machine; small ones run
+/// sequentially (thread hand-off cost more than the product itself).
+fn par_for(size: usize) -> Par {
+    if size > 400_000_000 {
+        Par::rayon(0)
+    } else {
+        Par::Seq
+    }
+}
+
 fn symmetrize(m: Mat<f64>) -> Mat<f64> {
     let n = m.nrows();
     Mat::from_fn(n, n, |i, j| 0.5 * (m[(i, j)] + m[(j, i)]))
@@ -933,7 +943,7 @@ fn factor_mm(lower: &[(usize, usize, f64)], n: usize) -> Result<SparseLdlt> {
 /// H^I = ẼᵀH_qqẼ − YᵀH_mm⁻¹Y, Y = H_mq Ẽ (3k × 3k, coordinate-major).
 fn intrinsic_hessian(e: MatRef<'_, f64>, b: &Blocks, nv: usize, nf: usize) -> Result<Mat<f64>> {
     let k = e.ncols();
-    let par = Par::rayon(0);
+    let par = par_for(9 * (nv + nf) * k * k);
     let mut hi = Mat::<f64>::zeros(3 * k, 3 * k);
     let mut y = Mat::<f64>::zeros(3 * nf, 3 * k);
     for d in 0..3 {

@@ -210,7 +210,11 @@ pub fn null_basis(c: &ConstraintMatrix, tol: f64, expected: usize) -> Result<Nul
                 q.as_ref(),
                 vs.as_ref(),
                 1.0,
-                Par::rayon(0),
+                if n * b > 2_000_000 {
+                    Par::rayon(0)
+                } else {
+                    Par::Seq
+                },
             );
         }
         // Exact residuals ‖C e‖ of the Ritz vectors (more accurate than the SVD's).
@@ -237,7 +241,7 @@ pub fn null_basis(c: &ConstraintMatrix, tol: f64, expected: usize) -> Result<Nul
         let next = if kept < b { sig[kept] } else { f64::INFINITY };
         let converged = match prev {
             Some((k0, n0)) => {
-                k0 == kept && ((n0 - next).abs() <= 1e-6 * next.max(tol) || !next.is_finite())
+                k0 == kept && ((n0 - next).abs() <= 1e-3 * next.max(tol) || !next.is_finite())
             }
             None => false,
         };

@@ -3,6 +3,7 @@
 //! unit tests.
 
 pub mod deform;
+pub mod explore;
 pub mod interpolate;
 pub mod load;
 pub mod planarize;
@@ -17,6 +18,8 @@ pub struct Args {
 pub enum Which {
     /// Bend benchmark of the deformation solver
     Deform(deform::Args),
+    /// Shape-space precomputation (null space, Hessian, modes)
+    Explore(explore::Args),
     /// Time per interpolation frame vs one deformation iteration
     Interpolate(interpolate::Args),
     /// Read a mesh and build its topology
@@ -28,6 +31,7 @@ pub enum Which {
 pub fn run(args: Args) -> polyaffine::Result<()> {
     match args.which {
         Which::Deform(a) => deform::run(a),
+        Which::Explore(a) => explore::run(a),
         Which::Interpolate(a) => interpolate::run(a),
         Which::Load(a) => load::run(a),
         Which::Planarize(a) => planarize::run(a),

@@ -1,0 +1,91 @@
+//! `polyaffine bench explore MESH... [--generated N...]`: time the full shape-space
+//! precomputation (null space, Hessian, modes) and print one JSON line per mesh.
+
+use crate::cmd::explore::{parse_energy, parse_solver, parse_trivial};
+use polyaffine::generate::TranslationalParams;
+use polyaffine::shape_space::{ShapeSpace, ShapeSpaceOptions};
+use polyaffine::{Error, PolyMesh, Result};
+use std::path::PathBuf;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Mesh files (.obj, .off or .ply)
+    pub meshes: Vec<PathBuf>,
+    /// Also benchmark generated translational quad grids with about this many faces
+    #[arg(long, value_delimiter = ',')]
+    pub generated: Vec<usize>,
+    #[arg(long, default_value = "similarity=1,dirichlet=1")]
+    pub energy: String,
+    #[arg(long, default_value_t = 8)]
+    pub modes: usize,
+    #[arg(long)]
+    pub tol: Option<f64>,
+    #[arg(long, default_value = "affine")]
+    pub trivial: String,
+    #[arg(long, default_value = "auto")]
+    pub solver: String,
+    /// Timed runs per mesh (median reported, after one warm-up run)
+    #[arg(long, default_value_t = 3)]
+    pub runs: usize,
+}
+
+pub fn run(args: Args) -> Result<()> {
+    let opts = ShapeSpaceOptions {
+        energy: parse_energy(&args.energy)?,
+        modes: args.modes,
+        tol: args.tol,
+        trivial: parse_trivial(&args.trivial)?,
+        solver: parse_solver(&args.solver)?,
+    };
+    let mut inputs: Vec<(String, PolyMesh)> = Vec::new();
+    for p in &args.meshes {
+        inputs.push((p.display().to_string(), polyaffine::io::read_mesh(p)?.mesh));
+    }
+    for &n in &args.generated {
+        let m = TranslationalParams::default()
+            .with_target_faces(n)
+            .build()?;
+        inputs.push((
+            format!("generated translational {} quads", m.num_faces()),
+            m,
+        ));
+    }
+    if inputs.is_empty() {
+        return Err(Error::InvalidSetup(
+            "give at least one mesh or --generated N".into(),
+        ));
+    }
+    for (name, mesh) in &inputs {
+        let (total_ms, space) = super::median_ms(args.runs.max(1), || ShapeSpace::new(mesh, &opts));
+        let space = space?;
+        let r = space.report();
+        let line = serde_json::json!({
+            "bench": "explore",
+            "file": name,
+            "runs": args.runs.max(1),
+            "vertices": mesh.num_vertices(),
+            "faces": mesh.num_faces(),
+            "solver": r.solver,
+            "dimension": r.dimension,
+            "appendix_b_bound": r.appendix_b_bound,
+            "tolerance": r.tolerance,
+            "sigma_kept_max": r.sigma_kept_max,
+            "sigma_dropped_min": r.sigma_dropped_min,
+            "modes": r.eigenvalues.len(),
+            "eigenvalues": r.eigenvalues,
+            "timings_ms": r.timings_ms,
+            "total_ms_median": total_ms,
+            "peak_rss_mb": peak_rss_mb(),
+        });
+        println!("{line}");
+    }
+    Ok(())
+}
+
+/// Peak resident memory of this process (Linux), for the memory column of the README.
+fn peak_rss_mb() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = s.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb / 1024.0)
+}

@@ -1,0 +1,374 @@
+//! `polyaffine explore MESH ...`: shape-space exploration (paper §5). Three forms:
+//! - `-o OUTDIR`: `OUTDIR/modes.json` plus meshes at −a and +a along every mode;
+//! - `--pair i,j --at u,v -o OUT.obj`: one point of the plane of modes i and j;
+//! - `--pair i,j --grid N -o OUTDIR`: an N×N grid over that plane (paper Figs. 12–13).
+//!
+//! Amplitudes are relative to the bounding-box diagonal (a mode's largest vertex
+//! displacement at amplitude 1 is one diagonal). All maths is `polyaffine::shape_space`.
+//! Nothing is written unless the whole computation succeeded.
+
+use crate::common::ensure_not_input;
+use polyaffine::quality::PlanaritySummary;
+use polyaffine::shape_space::{
+    EigenSolver, EnergyMix, ShapeSpace, ShapeSpaceOptions, ShapeSpaceReport, TrivialFilter,
+};
+use polyaffine::{Error, PolyMesh, Result, Vec3};
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Mesh file (.obj, .off or .ply)
+    pub mesh: PathBuf,
+    /// Energy mix, e.g. `similarity=1,dirichlet=1`
+    #[arg(long, default_value = "similarity=1,dirichlet=1")]
+    pub energy: String,
+    /// Number of non-trivial modes
+    #[arg(long, default_value_t = 8)]
+    pub modes: usize,
+    /// Null-space singular-value tolerance (default: tied to the mesh's own planarity)
+    #[arg(long)]
+    pub tol: Option<f64>,
+    /// Trivial modes to filter: `affine` (all 12 global affine maps), `similarity`,
+    /// `none`, or a list of `translations,rotations,scale`
+    #[arg(long, default_value = "affine")]
+    pub trivial: String,
+    /// Eigensolver: auto, dense or sparse
+    #[arg(long, default_value = "auto")]
+    pub solver: String,
+    /// Mode amplitude relative to the bounding-box diagonal (modes.json meshes and grid
+    /// extent)
+    #[arg(long, default_value_t = 0.05)]
+    pub amplitude: f64,
+    /// Two mode indices spanning the navigation plane
+    #[arg(long, value_name = "I,J")]
+    pub pair: Option<String>,
+    /// One point of the plane (needs --pair), amplitudes relative to the bbox diagonal
+    #[arg(long, value_name = "U,V", allow_hyphen_values = true)]
+    pub at: Option<String>,
+    /// N×N grid over [−a, a]² of the plane (needs --pair)
+    #[arg(long, value_name = "N")]
+    pub grid: Option<usize>,
+    /// Mesh format of the written meshes in OUTDIR (obj, off, ply)
+    #[arg(long, default_value = "obj")]
+    pub format: String,
+    /// Output directory, or the mesh file for --at
+    #[arg(short, long)]
+    pub output: PathBuf,
+}
+
+#[derive(Serialize)]
+struct ModeFiles {
+    index: usize,
+    eigenvalue: f64,
+    minus: String,
+    plus: String,
+    planarity_minus: PlanaritySummary,
+    planarity_plus: PlanaritySummary,
+}
+
+#[derive(Serialize)]
+struct ModesJson<'a> {
+    file: String,
+    vertices: usize,
+    faces: usize,
+    energy: EnergyMix,
+    amplitude: f64,
+    input_planarity: PlanaritySummary,
+    #[serde(flatten)]
+    report: &'a ShapeSpaceReport,
+    modes: Vec<ModeFiles>,
+}
+
+#[derive(Serialize)]
+struct GridJson<'a> {
+    file: String,
+    pair: [usize; 2],
+    amplitude: f64,
+    n: usize,
+    #[serde(flatten)]
+    report: &'a ShapeSpaceReport,
+    points: Vec<GridPoint>,
+}
+
+#[derive(Serialize)]
+struct GridPoint {
+    u: f64,
+    v: f64,
+    file: String,
+    planarity: PlanaritySummary,
+}
+
+pub fn parse_energy(s: &str) -> Result<EnergyMix> {
+    let mut mix = EnergyMix {
+        similarity: 0.0,
+        dirichlet: 0.0,
+    };
+    for part in s.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+        let (name, value) = part.split_once('=').unwrap_or((part, "1"));
+        let w: f64 = value.trim().parse().map_err(|_| {
+            Error::InvalidSetup(format!("--energy: '{value}' is not a number (in '{part}')"))
+        })?;
+        match name.trim() {
+            "similarity" | "asap" => mix.similarity = w,
+            "dirichlet" => mix.dirichlet = w,
+            other => {
+                return Err(Error::InvalidSetup(format!(
+                    "--energy: unknown energy '{other}' (use similarity and/or dirichlet)"
+                )));
+            }
+        }
+    }
+    Ok(mix)
+}
+
+pub fn parse_trivial(s: &str) -> Result<TrivialFilter> {
+    let mut f = TrivialFilter::NONE;
+    for part in s.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+        match part {
+            "none" => {}
+            "affine" => f = TrivialFilter::AFFINE,
+            "similarity" => {
+                f.translations = true;
+                f.rotations = true;
+                f.scale = true;
+            }
+            "translations" => f.translations = true,
+            "rotations" => f.rotations = true,
+            "scale" => f.scale = true,
+            other => {
+                return Err(Error::InvalidSetup(format!(
+                    "--trivial: unknown '{other}' (affine, similarity, none, translations, \
+                     rotations, scale)"
+                )));
+            }
+        }
+    }
+    Ok(f)
+}
+
+pub fn parse_solver(s: &str) -> Result<EigenSolver> {
+    match s {
+        "auto" => Ok(EigenSolver::Auto),
+        "dense" => Ok(EigenSolver::Dense),
+        "sparse" => Ok(EigenSolver::Sparse),
+        other => Err(Error::InvalidSetup(format!(
+            "--solver: unknown '{other}' (auto, dense, sparse)"
+        ))),
+    }
+}
+
+fn parse_pair<T: std::str::FromStr>(s: &str, what: &str) -> Result<(T, T)> {
+    let bad = || {
+        Error::InvalidSetup(format!(
+            "{what}: expected two comma-separated numbers, got '{s}'"
+        ))
+    };
+    let (a, b) = s.split_once(',').ok_or_else(bad)?;
+    Ok((
+        a.trim().parse().map_err(|_| bad())?,
+        b.trim().parse().map_err(|_| bad())?,
+    ))
+}
+
+pub fn options(args: &Args) -> Result<ShapeSpaceOptions> {
+    Ok(ShapeSpaceOptions {
+        energy: parse_energy(&args.energy)?,
+        modes: args.modes,
+        tol: args.tol,
+        trivial: parse_trivial(&args.trivial)?,
+        solver: parse_solver(&args.solver)?,
+    })
+}
+
+fn check_format(f: &str) -> Result<&str> {
+    match f {
+        "obj" | "off" | "ply" => Ok(f),
+        other => Err(Error::InvalidSetup(format!(
+            "--format: unknown '{other}' (obj, off, ply)"
+        ))),
+    }
+}
+
+fn to_json<T: Serialize>(v: &T) -> Result<String> {
+    serde_json::to_string_pretty(v)
+        .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))
+}
+
+/// Creates `dir` (and parents) if needed; it must not be an existing file.
+fn prepare_dir(dir: &Path) -> Result<()> {
+    if dir.exists() && !dir.is_dir() {
+        return Err(Error::InvalidSetup(format!(
+            "{} exists and is not a directory",
+            dir.display()
+        )));
+    }
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))
+}
+
+pub fn run(args: Args) -> Result<()> {
+    // Validate everything cheap before the computation.
+    let opts = options(&args)?;
+    let format = check_format(&args.format)?.to_string();
+    if !(args.amplitude.is_finite() && args.amplitude > 0.0) {
+        return Err(Error::InvalidSetup(format!(
+            "--amplitude must be a positive number, got {}",
+            args.amplitude
+        )));
+    }
+    let pair: Option<(usize, usize)> = args
+        .pair
+        .as_deref()
+        .map(|p| parse_pair(p, "--pair"))
+        .transpose()?;
+    let at: Option<(f64, f64)> = args
+        .at
+        .as_deref()
+        .map(|p| parse_pair(p, "--at"))
+        .transpose()?;
+    if let Some((u, v)) = at
+        && !(u.is_finite() && v.is_finite())
+    {
+        return Err(Error::InvalidSetup("--at: u and v must be finite".into()));
+    }
+    match (pair, at, args.grid) {
+        (None, Some(_), _) | (None, _, Some(_)) => {
+            return Err(Error::InvalidSetup(
+                "--at and --grid need --pair i,j".into(),
+            ));
+        }
+        (Some(_), Some(_), Some(_)) => {
+            return Err(Error::InvalidSetup(
+                "give either --at or --grid, not both".into(),
+            ));
+        }
+        (Some(_), None, None) => {
+            return Err(Error::InvalidSetup(
+                "--pair needs --at u,v or --grid N".into(),
+            ));
+        }
+        (_, _, Some(n)) if !(2..=50).contains(&n) => {
+            return Err(Error::InvalidSetup(format!(
+                "--grid must be between 2 and 50, got {n}"
+            )));
+        }
+        _ => {}
+    }
+    if let Some((i, j)) = pair {
+        let need = i.max(j) + 1;
+        if need > opts.modes {
+            return Err(Error::InvalidSetup(format!(
+                "--pair {i},{j} needs at least {need} modes (--modes {})",
+                opts.modes
+            )));
+        }
+    }
+    ensure_not_input(&args.output, &[args.mesh.as_path()])?;
+    let mesh = polyaffine::io::read_mesh(&args.mesh)?.mesh;
+    let space = ShapeSpace::new(&mesh, &opts)?;
+    let report = space.report();
+    let file = args.mesh.display().to_string();
+    if let Some(pair) = pair
+        && space.modes().len() <= pair.0.max(pair.1)
+    {
+        return Err(Error::InvalidSetup(format!(
+            "the shape space has only {} non-trivial modes (dimension {} per coordinate, \
+             {} trivial fields filtered)",
+            space.modes().len(),
+            report.dimension,
+            report.trivial_modes
+        )));
+    }
+    let with = |p: Vec<Vec3>| -> Result<PolyMesh> { mesh.with_positions(p) };
+
+    match (pair, at, args.grid) {
+        (Some(pair), Some((u, v)), None) => {
+            let out = with(space.at(pair, u, v)?)?;
+            polyaffine::io::write_mesh(&args.output, &out)?;
+            let p = PlanaritySummary::of_mesh(&out);
+            eprintln!(
+                "wrote {} (modes {},{} at {u},{v}; planarity max {:.3e} %, dimension {})",
+                args.output.display(),
+                pair.0,
+                pair.1,
+                p.max,
+                report.dimension
+            );
+        }
+        (Some(pair), None, Some(n)) => {
+            // Build every mesh first, then write: an error leaves nothing behind.
+            let a = args.amplitude;
+            let mut meshes = Vec::new();
+            let mut points = Vec::new();
+            for r in 0..n {
+                for c in 0..n {
+                    let u = -a + 2.0 * a * c as f64 / (n - 1) as f64;
+                    let v = -a + 2.0 * a * r as f64 / (n - 1) as f64;
+                    let m = with(space.at(pair, u, v)?)?;
+                    let name = format!("grid_{r}_{c}.{format}");
+                    points.push(GridPoint {
+                        u,
+                        v,
+                        file: name.clone(),
+                        planarity: PlanaritySummary::of_mesh(&m),
+                    });
+                    meshes.push((name, m));
+                }
+            }
+            let json = to_json(&GridJson {
+                file,
+                pair: [pair.0, pair.1],
+                amplitude: a,
+                n,
+                report,
+                points,
+            })?;
+            prepare_dir(&args.output)?;
+            for (name, m) in &meshes {
+                polyaffine::io::write_mesh(&args.output.join(name), m)?;
+            }
+            polyaffine::io::write_atomic(&args.output.join("grid.json"), json.as_bytes())?;
+            eprintln!("wrote {n}x{n} grid to {}", args.output.display());
+        }
+        _ => {
+            let a = args.amplitude;
+            let mut meshes = Vec::new();
+            let mut files = Vec::new();
+            for (i, mode) in space.modes().iter().enumerate() {
+                let minus = with(space.along_modes(&[(i, -a)])?)?;
+                let plus = with(space.along_modes(&[(i, a)])?)?;
+                let (nm, np) = (
+                    format!("mode_{i}_minus.{format}"),
+                    format!("mode_{i}_plus.{format}"),
+                );
+                files.push(ModeFiles {
+                    index: i,
+                    eigenvalue: mode.eigenvalue,
+                    minus: nm.clone(),
+                    plus: np.clone(),
+                    planarity_minus: PlanaritySummary::of_mesh(&minus),
+                    planarity_plus: PlanaritySummary::of_mesh(&plus),
+                });
+                meshes.push((nm, minus));
+                meshes.push((np, plus));
+            }
+            let json = to_json(&ModesJson {
+                file,
+                vertices: mesh.num_vertices(),
+                faces: mesh.num_faces(),
+                energy: opts.energy,
+                amplitude: a,
+                input_planarity: PlanaritySummary::of_mesh(&mesh),
+                report,
+                modes: files,
+            })?;
+            prepare_dir(&args.output)?;
+            for (name, m) in &meshes {
+                polyaffine::io::write_mesh(&args.output.join(name), m)?;
+            }
+            polyaffine::io::write_atomic(&args.output.join("modes.json"), json.as_bytes())?;
+            println!("{}", serde_json::to_string(report).unwrap_or_default());
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,191 @@
+//! `polyaffine explore`: the three forms and the error contract (exit 2, nothing written).
+
+use polyaffine::generate::TranslationalParams;
+use polyaffine::quality::face_planarity;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_polyaffine"))
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!(
+        "polyaffine-cli-explore-{}-{name}",
+        std::process::id()
+    ));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn grid_mesh(dir: &Path) -> PathBuf {
+    let m = TranslationalParams {
+        nx: 8,
+        ny: 6,
+        ..Default::default()
+    }
+    .build()
+    .unwrap();
+    let p = dir.join("grid.obj");
+    polyaffine::io::write_mesh(&p, &m).unwrap();
+    p
+}
+
+fn max_planarity(p: &Path) -> f64 {
+    let m = polyaffine::io::read_mesh(p).unwrap().mesh;
+    face_planarity(&m).into_iter().fold(0.0, f64::max)
+}
+
+#[test]
+fn modes_json_and_mode_meshes() {
+    let d = tmp("modes");
+    let mesh = grid_mesh(&d);
+    let out = d.join("out");
+    let st = bin()
+        .arg("explore")
+        .arg(&mesh)
+        .args(["--energy", "similarity=1,dirichlet=1", "--modes", "4", "-o"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("modes.json")).unwrap()).unwrap();
+    assert_eq!(json["dimension"], 8 + 6 + 1);
+    assert_eq!(json["appendix_b_bound"], 8 + 6 + 1);
+    assert_eq!(json["trivial_modes"], 12);
+    assert_eq!(json["eigenvalues"].as_array().unwrap().len(), 4);
+    for k in ["null_space", "hessian", "eigen", "total"] {
+        assert!(json["timings_ms"][k].as_f64().unwrap() >= 0.0);
+    }
+    for i in 0..4 {
+        for s in ["minus", "plus"] {
+            let p = out.join(format!("mode_{i}_{s}.obj"));
+            assert!(max_planarity(&p) < 1e-8);
+        }
+    }
+}
+
+#[test]
+fn one_point_of_a_plane() {
+    let d = tmp("at");
+    let mesh = grid_mesh(&d);
+    let out = d.join("p.obj");
+    let st = bin()
+        .arg("explore")
+        .arg(&mesh)
+        .args(["--pair", "0,1", "--at", "-0.5,2", "-o"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    assert!(max_planarity(&out) < 1e-8);
+    let a = polyaffine::io::read_mesh(&out).unwrap().mesh;
+    let b = polyaffine::io::read_mesh(&mesh).unwrap().mesh;
+    assert!(a.same_connectivity(&b));
+    assert_ne!(a.positions, b.positions);
+}
+
+#[test]
+fn grid_of_a_plane() {
+    let d = tmp("grid");
+    let mesh = grid_mesh(&d);
+    let out = d.join("g");
+    let st = bin()
+        .arg("explore")
+        .arg(&mesh)
+        .args(["--pair", "0,2", "--grid", "5", "--amplitude", "0.2", "-o"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let mut n = 0;
+    for r in 0..5 {
+        for c in 0..5 {
+            assert!(max_planarity(&out.join(format!("grid_{r}_{c}.obj"))) < 1e-8);
+            n += 1;
+        }
+    }
+    assert_eq!(n, 25);
+    assert!(out.join("grid.json").exists());
+}
+
+#[test]
+fn bad_input_exits_2_and_writes_nothing() {
+    let d = tmp("bad");
+    let mesh = grid_mesh(&d);
+    let missing = d.join("missing.obj");
+    let cases: Vec<Vec<String>> = vec![
+        vec![
+            missing.display().to_string(),
+            "-o".into(),
+            d.join("o1").display().to_string(),
+        ],
+        vec![
+            mesh.display().to_string(),
+            "--energy".into(),
+            "bogus=1".into(),
+            "-o".into(),
+            d.join("o2").display().to_string(),
+        ],
+        vec![
+            mesh.display().to_string(),
+            "--modes".into(),
+            "2".into(),
+            "--pair".into(),
+            "0,5".into(),
+            "--at".into(),
+            "1,1".into(),
+            "-o".into(),
+            d.join("o3.obj").display().to_string(),
+        ],
+        vec![
+            mesh.display().to_string(),
+            "--tol".into(),
+            "-1".into(),
+            "-o".into(),
+            d.join("o4").display().to_string(),
+        ],
+        vec![
+            mesh.display().to_string(),
+            "--pair".into(),
+            "0,1".into(),
+            "--at".into(),
+            "0,0".into(),
+            "-o".into(),
+            mesh.display().to_string(),
+        ],
+    ];
+    let before = std::fs::read(&mesh).unwrap();
+    for (i, args) in cases.iter().enumerate() {
+        let st = bin().arg("explore").args(args).output().unwrap();
+        assert_eq!(
+            st.status.code(),
+            Some(2),
+            "case {i}: {}",
+            String::from_utf8_lossy(&st.stderr)
+        );
+        assert!(!String::from_utf8_lossy(&st.stderr).is_empty());
+    }
+    for o in ["o1", "o2", "o3.obj", "o4"] {
+        assert!(!d.join(o).exists(), "{o} was written");
+    }
+    assert_eq!(
+        std::fs::read(&mesh).unwrap(),
+        before,
+        "the input was overwritten"
+    );
+}
