@@ -17,35 +17,40 @@
 //! is computed on a copy scaled to a unit bounding-box diagonal, so weights and tolerances
 //! mean the same on every mesh.
 //!
-//! # Method: augmented-Lagrangian Gauss–Newton with eliminated planes
+//! # Method: augmented-Lagrangian SQP with per-face planes eliminated
 //!
-//! Each face's plane is not an unknown: it is the best-fit plane of the face's current
-//! points (centroid `c_f`, normal `n_f` = eigenvector of the smallest eigenvalue of the
-//! scatter matrix). The face is planar iff its residuals `r_{f,i} = n_f · (x_i − c_f)` are
-//! all zero. This is *variable projection*: the plane's own degrees of freedom are
-//! eliminated exactly, and Kaufman's Jacobian `J_f = P_f N_f` (`N_f` puts `n_fᵀ` on each
-//! corner's vertex; `P_f` projects out the residual changes that a plane update can absorb:
-//! the constant vector and the face's two in-plane coordinate vectors) is exact at a planar
-//! face, so Gauss–Newton converges quadratically in feasibility. Compared with keeping
-//! (n_f, d_f) as unknowns in a KKT system, the linear system holds only the 3 coordinates of
-//! the free vertices (about 3|V| instead of 3|V| + 3|F| + |corners|: 69k instead of 230k
-//! unknowns on the 23k-quad dragon) and is symmetric positive definite.
+//! Unknowns are the free vertex positions and one plane per face, n_f·x = d_f with
+//! |n_f| = 1; the constraints c_{f,i} = n_f·x_i − d_f = 0 are bilinear, so their Hessian is
+//! exact and cheap (an identity coupling between x_i and n_f, and the sphere curvature of
+//! n_f). A plane is updated in a local chart, n ← normalize(n + a t₁ + b t₂), with its offset
+//! e taken relative to the face centroid, and starts at the best-fit plane (smallest
+//! eigenvector of the face's scatter matrix). Per face, q = (a, b, e) is eliminated by a 3×3
+//! Schur complement, so the sparse system holds only the 3 coordinates of the free vertices
+//! (69k unknowns on the 23k-quad dragon, instead of 230k for the full KKT system), and it is
+//! symmetric positive definite whenever the step is.
 //!
-//! The constraints r = 0 are enforced with an augmented Lagrangian (equivalently, the
-//! proximal method of multipliers / a regularised SQP step). One iteration solves
+//! The constraints go through an augmented Lagrangian Φ = E + Σ λc + ½ρ Σc² (the proximal
+//! method of multipliers, i.e. a regularised SQP step). One iteration solves
+//! (H_E + Σ_f S_f) Δx = −∇Φ, back-substitutes the plane steps, searches a line on Φ, and
+//! updates λ ← λ + ρ (c + J Δz). S_f uses the Hessian of the Lagrangian with the current
+//! multipliers (SQP). Far from the solution that matrix can be indefinite: large multipliers
+//! arise near flat vertex stars, and hexagon meshes show it. A step then falls back, first
+//! to a proximal shift μI on the positions (μ = w_c, 10 w_c, 100 w_c), then to Gauss–Newton,
+//! which is positive definite by construction. A factorization breakdown, an inaccurate
+//! solve or a failed line search triggers the fallback. The next iteration starts one level
+//! lower, as in Levenberg–Marquardt. None of these shifts moves the fixed point, which meets
+//! the KKT conditions of the problem above: the closest planar mesh.
 //!
-//! ```text
-//!   (w_c I + w_f LᵀL + ρ Σ_f J_fᵀ J_f) Δx = −(∇E + Σ_f J_fᵀ (λ_f + ρ r_f))
-//!   λ_f ← λ_f + ρ (r_f + J_f Δx)
-//! ```
+//! Once the positions settle (step below 1e-3 of the displacement), or progress turns
+//! linear, a **snap** phase starts. Closeness is anchored at the current iterate, the
+//! multipliers are reset to zero, and ρ grows by 1e4. Each step is then a
+//! minimum-displacement Gauss–Newton projection onto the linearised constraints, which
+//! converges quadratically. It moves vertices only by about the remaining non-planarity, so
+//! the result stays the closest planar mesh to that accuracy. On the test and benchmark
+//! meshes, 1e-8 % takes 3–9 iterations. A local/global plane projection (ShapeOp, Kangaroo,
+//! libigl) converges linearly, at a rate near 1, and stalls far above 1e-8 %.
 //!
-//! with a backtracking line search on the augmented-Lagrangian merit. A fixed point has
-//! r = 0 and ∇E + Jᵀλ = 0: the KKT conditions of the problem above, so the result is the
-//! closest planar mesh, not merely *a* planar one. The multipliers make the penalty ρ
-//! moderate (no 1e10-weighted soft constraints, no ill-conditioning), while ρ ≫ w_c keeps
-//! each step close to a full SQP step. A local/global plane projection (ShapeOp, Kangaroo)
-//! converges linearly with a rate near 1 and stalls far above 1e-8 %; this reaches round-off
-//! in a handful of iterations.
+//! `POLYAFFINE_PLANARIZE_TRACE=1` prints one line per iteration to stderr, for tuning.
 //!
 //! The sparsity pattern (vertices sharing a face, plus the Laplacian's 2-ring when fairness
 //! is on) depends only on connectivity and the fixed set, so [`Planarizer::new`] does the
