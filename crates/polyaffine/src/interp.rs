@@ -10,17 +10,21 @@
 //!
 //! 1. **Per-face maps.** For target Q_k and face f, A_f is the least-squares fit of the
 //!    face's rest edges to its target edges, with the rest normal sent to the target face's
-//!    (Newell) normal scaled by √(area ratio) — exactly
-//!    [`CompatibilitySystem::map_from`] with m = [`CompatibilitySystem::normal_image_for`].
+//!    (Newell) normal scaled by √(area ratio) — [`CompatibilitySystem::map_from`] with
+//!    m = [`CompatibilitySystem::normal_image_for`].
 //! 2. **Polar decomposition.** A_f = S_f R_f with R_f = U Vᵀ the closest rotation
 //!    ([`closest_rotation`], det R > 0) and S_f = A_f R_fᵀ = U Σ Uᵀ symmetric. This is the
 //!    paper's A_f = Q_f R_f (§4) in the row convention: the stretch acts first, in the rest
 //!    frame, then the rotation. Transposed into the column convention (x' = A_fᵀ x) it is
 //!    the familiar ACL00 form A = R S, so "A = R S, T(t) = R(t)((1−t)I + tS)" in the
 //!    column-vector literature is the same formula as the one used here.
-//! 3. **Desired maps.** T_f(t) = ((1 − t) I + t S_f) R_f(t), where R_f(t) = exp(t ω_f) is
-//!    the rotation about R_f's axis by t times its angle (ω_f: axis × angle). Any real t is
-//!    allowed; t outside [0, 1] extrapolates (paper Figs. 10–11).
+//! 3. **Desired maps.** T_f(t) = ((1 − t) I + t S_f) R_f(t) + t D_f, where
+//!    R_f(t) = exp(t ω_f) is the rotation about R_f's axis by t times its angle (ω_f: axis ×
+//!    angle). Any real t is allowed; t outside [0, 1] extrapolates (paper Figs. 10–11).
+//!    D_f is zero except on non-planar rest faces whose target is an exact affine image only
+//!    with a different normal image than the target's normal (typically `deform` outputs
+//!    of non-planar meshes): there D_f = A_f^exact − A_f corrects the normal fibre, so that
+//!    T_f(1) is the exact map (see `exact_normal_image`).
 //! 4. **One solve.** The global step of §3.3 for the targets T_f(t), with the Dirichlet
 //!    term applied to the *deviation* from the targets, Σ w_fg ‖(A_f − T_f) − (A_g − T_g)‖²
 //!    ([`Problem::deviation_dirichlet`]). With the paper's plain ‖A_f − A_g‖² term, t = 1
@@ -42,7 +46,7 @@
 //! # Blending several poses
 //! With targets Q_1..Q_k and weights w_1..w_k (beyond the paper): the rotation vectors are
 //! averaged in the log domain and the stretches linearly,
-//! T_f = ((1 − Σ w) I + Σ_k w_k S_kf) exp(Σ_k w_k ω_kf), and the centroid is pinned to
+//! T_f = ((1 − Σ w) I + Σ_k w_k S_kf) exp(Σ_k w_k ω_kf) + Σ_k w_k D_kf, and the centroid is pinned to
 //! (1 − Σ w) c(P) + Σ w_k c(Q_k). With one target and weight t this is exactly `frame(t)`;
 //! weights (1, 0, …) reproduce Q_1. Weights need not sum to one (extrapolation).
 //!
@@ -75,7 +79,7 @@
 //!   passes through a singular map.
 
 use crate::affine::CompatibilitySystem;
-use crate::deform::global::{GlobalSystem, Problem};
+use crate::deform::global::{Accuracy, GlobalSystem, Problem};
 use crate::deform::local::closest_rotation;
 use crate::deform::{FaceWeighting, FairnessWeights, MaxMean};
 use crate::error::{Error, Result};
@@ -87,9 +91,6 @@ use std::collections::VecDeque;
 use std::f64::consts::TAU;
 use std::time::Instant;
 
-/// Iterative-refinement steps per frame (as in `deform`'s global step): enough for the
-/// endpoints to come back to round-off.
-const REFINEMENTS: usize = 3;
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct InterpOptions {
@@ -129,6 +130,9 @@ struct TargetMaps {
     omega: Vec<Vec3>,
     /// Stretches S_f (A_f = S_f R_f).
     stretch: Vec<Matrix3<f64>>,
+    /// Normal-fibre corrections D_f = A_f^exact − A_f (see `exact_normal_image`), if any
+    /// face needed one.
+    fibre: Option<Vec<Matrix3<f64>>>,
     /// Pinned-centroid value of each component (internal units).
     centroids: Vec<Vec3>,
     /// Positions (internal units), for vertices no face uses.
@@ -241,20 +245,26 @@ impl Interpolator {
             let q_n: Vec<Vec3> = q.positions.iter().map(to_internal).collect();
             let mut omega = Vec::with_capacity(nf);
             let mut stretch = Vec::with_capacity(nf);
+            let mut fibre: Option<Vec<Matrix3<f64>>> = None;
             for (f, face) in polygon_vertices.iter().enumerate() {
                 pts.clear();
                 pts.extend(face.iter().map(|&v| q_n[v]));
-                let m = compat.normal_image_for(f, &pts);
-                let a = compat.map_from(f, pts.iter().copied(), m);
+                let m_n = compat.normal_image_for(f, &pts);
+                let a = compat.map_from(f, pts.iter().copied(), m_n);
                 let r = closest_rotation(&a);
                 // A = S R with S = A Rᵀ (row convention; see the module docs).
                 stretch.push(a * r.transpose());
                 omega.push(log_rotation(&r));
+                if let Some(m) = exact_normal_image(&compat, f, &pts, m_n) {
+                    let d = compat.map_from(f, pts.iter().copied(), m) - a;
+                    fibre.get_or_insert_with(|| vec![Matrix3::zeros(); nf])[f] = d;
+                }
             }
             unwrap_rotations(&mut omega, &adjacency);
             decomposed.push(TargetMaps {
                 omega,
                 stretch,
+                fibre,
                 centroids: centroid_of(&q_n),
                 positions: q_n,
             });
@@ -351,8 +361,8 @@ impl Interpolator {
         let t0 = Instant::now();
         let nf = self.rest.num_faces();
         let w0 = 1.0 - weights.iter().sum::<f64>();
-        // T_f = ((1 − Σw) I + Σ w_k S_kf) exp(Σ w_k ω_kf)  (row convention: stretch, then
-        // rotate).
+        // T_f = ((1 − Σw) I + Σ w_k S_kf) exp(Σ w_k ω_kf) + Σ w_k D_kf  (row convention:
+        // stretch, then rotate).
         let t_maps: Vec<Matrix3<f64>> = (0..nf)
             .map(|f| {
                 let mut s = Matrix3::identity() * w0;
@@ -361,7 +371,13 @@ impl Interpolator {
                     s += tk.stretch[f] * wk;
                     w += tk.omega[f] * wk;
                 }
-                s * exp_rotation(w)
+                let mut t = s * exp_rotation(w);
+                for (tk, &wk) in self.targets.iter().zip(weights) {
+                    if let Some(d) = &tk.fibre {
+                        t += d[f] * wk;
+                    }
+                }
+                t
             })
             .collect();
         let row_values: Vec<Vec3> = (0..self.source_centroids.len())
@@ -377,7 +393,7 @@ impl Interpolator {
         let mut q = self.rest_n.clone();
         let mut m = vec![Vec3::zeros(); nf];
         self.system
-            .solve(&t_maps, &base, &mut q, &mut m, REFINEMENTS);
+            .solve(&t_maps, &base, &mut q, &mut m, Accuracy::Exact);
         // Vertices no face uses carry no map: interpolate them linearly.
         for v in 0..q.len() {
             if !self.used[v] {
@@ -415,6 +431,66 @@ impl Interpolator {
             solve_ms,
         })
     }
+}
+
+/// An exact fit may move the normal image by at most this multiple of the face's normal
+/// scale h_f (≈ its edge length) away from the target's normal (measured on YasIsland.off:
+/// up to 1.9 h_f in `deform` outputs, whose normal fibre is only weakly determined).
+const EXACT_FIT_MAX_NORMAL_CHANGE: f64 = 4.0;
+/// Compatibility-row residual (× h_f) below which a fit counts as exact.
+const EXACT_FIT_TOL: f64 = 1e-9;
+
+/// The normal image that makes the fit of face f to `pts` exact, when the default one,
+/// `m_n` = [`CompatibilitySystem::normal_image_for`], does not; None if `m_n` is already
+/// exact or no plausible exact fit exists.
+///
+/// Why: for an exactly planar rest face the compatibility rows do not involve m_f, so the
+/// default fit is exact whenever the target is an affine image of the face. For a
+/// *non-planar* rest face they do, with a small coefficient c_r (≈ the face's
+/// non-planarity): a `deform` output is an exact affine image only with the normal image
+/// the solver chose, which can differ from the target's Newell normal by ~h_f (the energies
+/// barely see the normal fibre, paper §5.1). Without this, t = 1 missed Q by 2e-3 ×
+/// diagonal on YasIsland.off (0.13 % non-planar). We solve the rows for m in least squares
+/// (per coordinate: min Σ_r (c_r m + b_r)², b_r the row's vertex part) and accept the result
+/// if it is exact and within `EXACT_FIT_MAX_NORMAL_CHANGE` · h_f of `m_n`; a target that is
+/// not an affine image of the face, or would need an absurd normal, keeps the default.
+///
+/// The caller uses the difference only as a linearly blended correction t (A^exact − A):
+/// the rotation and stretch still come from the default fit, so the weakly determined
+/// normal fibre never tilts the interpolated rotations, while t = 1 gets the exact map.
+fn exact_normal_image(
+    compat: &CompatibilitySystem,
+    f: usize,
+    pts: &[Vec3],
+    m_n: Vec3,
+) -> Option<Vec3> {
+    let rows = compat.num_rows(f);
+    let n = pts.len();
+    let h = compat.normal_scale[f];
+    let mut c2 = 0.0;
+    let mut cb = Vec3::zeros();
+    let mut worst_at_target: f64 = 0.0;
+    let mut parts = Vec::with_capacity(rows);
+    for r in 0..rows {
+        let row = compat.row(f, r);
+        let b: Vec3 = (0..n).map(|j| pts[j] * row[j]).sum();
+        let c = row[n];
+        worst_at_target = worst_at_target.max((b + m_n * c).amax());
+        c2 += c * c;
+        cb += b * c;
+        parts.push((c, b));
+    }
+    if rows == 0 || worst_at_target <= EXACT_FIT_TOL * h || !(c2 > 0.0) {
+        return None;
+    }
+    let m = -cb / c2;
+    let worst_at_fit = parts
+        .iter()
+        .map(|(c, b)| (b + m * *c).amax())
+        .fold(0.0, f64::max);
+    let plausible = (m - m_n).norm() <= EXACT_FIT_MAX_NORMAL_CHANGE * h;
+    (worst_at_fit <= EXACT_FIT_TOL * h && plausible && m.iter().all(|x| x.is_finite()))
+        .then_some(m)
 }
 
 fn check_same_connectivity(source: &PolyMesh, target: &PolyMesh, k: usize) -> Result<()> {

@@ -32,6 +32,17 @@ use nalgebra::Matrix3;
 
 pub(crate) const NONE: usize = usize::MAX;
 
+/// How far the refinement of a global solve goes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Accuracy {
+    /// For intermediate iterates: a relative KKT residual of 1e-10 keeps the energy
+    /// monotone to round-off (its error is quadratic in the residual).
+    Iterate,
+    /// For results: refine to round-off (or until the residual stalls at the least-squares
+    /// violation of inconsistent constraints).
+    Exact,
+}
+
 /// Everything the global system needs to know about the polygons (faces, then planar-curve
 /// pseudo-faces) and their couplings.
 pub(crate) struct Problem<'a> {
@@ -395,9 +406,8 @@ impl GlobalSystem {
         base: &Mat<f64>,
         q: &mut [Vec3],
         m: &mut [Vec3],
-        refinements: usize,
+        accuracy: Accuracy,
     ) -> f64 {
-        let n = self.nx + self.ny;
         let k = self.coords.len();
         self.rhs.copy_from(base);
         for &(row, p, coef) in &self.t_terms {
@@ -416,12 +426,30 @@ impl GlobalSystem {
         // Iterative refinement against the unregularized (δ = 0) KKT system. It converges
         // to the exact constrained solution when the constraints are consistent; when they
         // are not, the residual stalls at the least-squares violation and we stop.
+        let rel = self.refine(accuracy);
+        for j in 0..k {
+            for (i, d) in self.scale[..self.nx].iter().enumerate() {
+                self.sol[(i, j)] *= d;
+            }
+        }
+        self.scatter(q, m);
+        rel
+    }
+
+    /// Refines `sol` until the relative KKT residual is below the target, stalls (the
+    /// constraints are inconsistent) or the step limit is reached; returns the residual.
+    fn refine(&mut self, accuracy: Accuracy) -> f64 {
+        let (target, steps) = match accuracy {
+            Accuracy::Iterate => (1e-10, 3),
+            Accuracy::Exact => (1e-15, 6),
+        };
+        let (n, k) = (self.nx + self.ny, self.coords.len());
         let rhs_norm = self.rhs.norm_l2().max(f64::MIN_POSITIVE);
         let mut resid = Mat::<f64>::zeros(n, k);
         self.residual(&mut resid);
         let mut rel = resid.norm_l2() / rhs_norm;
-        for _ in 0..refinements {
-            if rel < 1e-14 {
+        for _ in 0..steps {
+            if rel < target {
                 break;
             }
             self.ldlt.solve_in_place(resid.as_mut());
@@ -434,11 +462,10 @@ impl GlobalSystem {
                 break;
             }
         }
-        for j in 0..k {
-            for (i, d) in self.scale[..self.nx].iter().enumerate() {
-                self.sol[(i, j)] *= d;
-            }
-        }
+        rel
+    }
+
+    fn scatter(&self, q: &mut [Vec3], m: &mut [Vec3]) {
         for (v, &i) in self.free.iter().enumerate() {
             if i != NONE {
                 for (kk, &coord) in self.coords.iter().enumerate() {
@@ -453,7 +480,6 @@ impl GlobalSystem {
                 }
             }
         }
-        rel
     }
 
     /// resid = rhs − K₀ sol (scaled system), with K₀ the unregularized KKT matrix.

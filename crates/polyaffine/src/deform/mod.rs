@@ -36,7 +36,7 @@ use crate::mesh::{PolyMesh, Topology, Vec3};
 use crate::quality::{self, PlanaritySummary};
 use crate::setup::ResolvedSetup;
 use anderson::Anderson;
-use global::{GlobalSystem, NONE, Problem};
+use global::{Accuracy, GlobalSystem, NONE, Problem};
 use nalgebra::{Matrix3, Rotation3, Unit};
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
@@ -464,7 +464,7 @@ impl Deformer {
             iterations += 1;
             // Plain local-global step: g = G(x) = argmin E(·, T(x)), the global step.
             for (s, base) in self.systems.iter_mut().zip(&bases) {
-                s.solve(&t_maps, base, &mut gq, &mut gm, REFINEMENTS);
+                s.solve(&t_maps, base, &mut gq, &mut gm, Accuracy::Iterate);
             }
             let g = self.pack(&gq, &gm);
             // Anderson candidate, accepted only if its energy does not exceed the current
@@ -497,8 +497,18 @@ impl Deformer {
                 break;
             }
         }
+        // Polish: one exact global step (with iterative refinement) from the final targets,
+        // so the result satisfies the compatibility conditions to round-off whenever they
+        // are consistent. Like every global step it does not increase the energy.
+        let (mut q, mut m) = self.unpack(&x, &held);
+        for (s, base) in self.systems.iter_mut().zip(&bases) {
+            s.solve(&t_maps, base, &mut q, &mut m, Accuracy::Exact);
+        }
+        let (t_final, e_final) = self.evaluate(&q, &m, energy_kind);
+        t_maps = t_final;
+        energy = e_final;
+        history.push(energy);
         let per_iteration = iter_start.elapsed().as_secs_f64() * 1e3 / iterations.max(1) as f64;
-        let (q, m) = self.unpack(&x, &held);
         let solution = self.finish(&q, &m, &t_maps, targets, energy, iterations, converged);
         self.warm = Some((q, m));
         let mut solution = solution?;
@@ -654,10 +664,6 @@ impl Deformer {
             .fold(0.0, f64::max)
     }
 }
-
-/// Refinement steps per global solve (each one back-substitution): enough to bring the
-/// compatibility residual of consistent systems to round-off.
-const REFINEMENTS: usize = 3;
 
 fn check_options(o: &DeformOptions) -> Result<()> {
     if !(o.lambda.is_finite() && o.lambda >= 0.0) {
