@@ -462,47 +462,6 @@ fn boundary_loop<'a>(topo: &'a Topology, l: usize, what: &str) -> Result<&'a [us
         })
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn parses_the_documented_format() {
-        let s = Setup::from_json(
-            r#"{"roi":"all","relative":true,
-                "handles":[{"box":{"min":[0,0,0],"max":[0.1,1,1]}},
-                           {"vertices":[3,4],"rotate":{"axis":[0,0,1],"degrees":90},"scale":2,"translate":[1,0,0]}],
-                "planar_curves":[{"boundary_loop":0,"plane":{"normal":[0,0,1],"point":[0,0,0]}}]}"#,
-        )
-        .unwrap();
-        assert_eq!(s.roi, RoiSpec::All);
-        assert_eq!(s.handles.len(), 2);
-        assert_eq!(s.handles[1].scale, Some(2.0));
-        let s2 = Setup::from_json(r#"{"roi":{"vertices":[1,2]}}"#).unwrap();
-        assert!(matches!(
-            s2.roi,
-            RoiSpec::Select(Selection {
-                vertices: Some(_),
-                ..
-            })
-        ));
-        assert!(Setup::from_json(r#"{"roi":"none"}"#).is_err());
-        assert!(Setup::from_json(r#"{"handles":[{"vertices":[1],"bogus":1}]}"#).is_err());
-    }
-
-    #[test]
-    fn transform_is_scale_then_rotate_then_translate_about_centre() {
-        let t = HandleTransform {
-            center: Vec3::new(1.0, 0.0, 0.0),
-            scale: 2.0,
-            rotation: Rotation3::from_axis_angle(&Vec3::z_axis(), std::f64::consts::FRAC_PI_2),
-            translation: Vec3::new(0.0, 0.0, 5.0),
-        };
-        let q = t.apply(Vec3::new(2.0, 0.0, 0.0));
-        assert!((q - Vec3::new(1.0, 2.0, 5.0)).norm() < 1e-15);
-    }
-}
-
 impl Setup {
     /// The benchmark setup used throughout the README: along the longest bounding-box
     /// axis, the 10 % slab at one end is held and the 10 % slab at the other end is rotated
@@ -546,5 +505,46 @@ impl Setup {
             planar_curves: Vec::new(),
             relative: true,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_the_documented_format() {
+        let s = Setup::from_json(
+            r#"{"roi":"all","relative":true,
+                "handles":[{"box":{"min":[0,0,0],"max":[0.1,1,1]}},
+                           {"vertices":[3,4],"rotate":{"axis":[0,0,1],"degrees":90},"scale":2,"translate":[1,0,0]}],
+                "planar_curves":[{"boundary_loop":0,"plane":{"normal":[0,0,1],"point":[0,0,0]}}]}"#,
+        )
+        .unwrap();
+        assert_eq!(s.roi, RoiSpec::All);
+        assert_eq!(s.handles.len(), 2);
+        assert_eq!(s.handles[1].scale, Some(2.0));
+        let s2 = Setup::from_json(r#"{"roi":{"vertices":[1,2]}}"#).unwrap();
+        assert!(matches!(
+            s2.roi,
+            RoiSpec::Select(Selection {
+                vertices: Some(_),
+                ..
+            })
+        ));
+        assert!(Setup::from_json(r#"{"roi":"none"}"#).is_err());
+        assert!(Setup::from_json(r#"{"handles":[{"vertices":[1],"bogus":1}]}"#).is_err());
+    }
+
+    #[test]
+    fn transform_is_scale_then_rotate_then_translate_about_centre() {
+        let t = HandleTransform {
+            center: Vec3::new(1.0, 0.0, 0.0),
+            scale: 2.0,
+            rotation: Rotation3::from_axis_angle(&Vec3::z_axis(), std::f64::consts::FRAC_PI_2),
+            translation: Vec3::new(0.0, 0.0, 5.0),
+        };
+        let q = t.apply(Vec3::new(2.0, 0.0, 0.0));
+        assert!((q - Vec3::new(1.0, 2.0, 5.0)).norm() < 1e-15);
     }
 }
