@@ -81,16 +81,15 @@
 use crate::affine::CompatibilitySystem;
 use crate::deform::global::{Accuracy, GlobalSystem, Problem};
 use crate::deform::local::closest_rotation;
-use crate::deform::{FaceWeighting, FairnessWeights, MaxMean};
+use crate::deform::{FaceWeighting, FairnessWeights};
 use crate::error::{Error, Result};
 use crate::mesh::{PolyMesh, Topology, Vec3};
-use crate::quality::{self, PlanaritySummary};
+use crate::quality::{self, PlanarityStats};
 use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
 use std::f64::consts::TAU;
 use std::time::Instant;
-
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct InterpOptions {
@@ -116,7 +115,7 @@ pub struct Frame {
     /// Per-face affine maps of the frame (row convention, q = p A_f + t_f).
     pub maps: Vec<Matrix3<f64>>,
     /// Planarity (percent) of the faces of degree ≥ 4.
-    pub output_planarity: MaxMean,
+    pub output_planarity: PlanarityStats,
     /// Largest |(p_i − p_j) A_f − (q_i − q_j)| over all halfedges / bbox diagonal of the
     /// source.
     pub max_constraint_error: f64,
@@ -422,7 +421,7 @@ impl Interpolator {
         let max_constraint_error =
             quality::max_constraint_error(&self.rest, &positions, &maps) / self.scale;
         let out = self.rest.with_positions(positions)?;
-        let output_planarity = PlanaritySummary::of_mesh(&out).into();
+        let output_planarity = PlanarityStats::of_mesh(&out);
         Ok(Frame {
             positions: out.positions,
             maps,
@@ -489,8 +488,7 @@ fn exact_normal_image(
         .map(|(c, b)| (b + m * *c).amax())
         .fold(0.0, f64::max);
     let plausible = (m - m_n).norm() <= EXACT_FIT_MAX_NORMAL_CHANGE * h;
-    (worst_at_fit <= EXACT_FIT_TOL * h && plausible && m.iter().all(|x| x.is_finite()))
-        .then_some(m)
+    (worst_at_fit <= EXACT_FIT_TOL * h && plausible && m.iter().all(|x| x.is_finite())).then_some(m)
 }
 
 fn check_same_connectivity(source: &PolyMesh, target: &PolyMesh, k: usize) -> Result<()> {

@@ -113,34 +113,7 @@ impl Default for PlanarizeOptions {
     }
 }
 
-/// Maximum and mean planarity (percent) over faces of degree ≥ 4.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
-pub struct PlanarityStats {
-    pub max: f64,
-    pub mean: f64,
-}
-
-impl PlanarityStats {
-    pub fn of_positions(faces: &FaceList, positions: &[Vec3]) -> Self {
-        let mut buf = Vec::new();
-        let (mut max, mut sum, mut count) = (0.0f64, 0.0, 0usize);
-        for face in faces.iter() {
-            if face.len() < 4 {
-                continue;
-            }
-            buf.clear();
-            buf.extend(face.iter().map(|&v| positions[v]));
-            let p = polygon_planarity(&buf);
-            max = max.max(p);
-            sum += p;
-            count += 1;
-        }
-        PlanarityStats {
-            max,
-            mean: if count > 0 { sum / count as f64 } else { 0.0 },
-        }
-    }
-}
+pub use crate::quality::PlanarityStats;
 
 /// What one [`Planarizer::solve`] did. The JSON key names are a contract.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -103,6 +103,40 @@ impl PlanaritySummary {
     }
 }
 
+/// Maximum and mean planarity (percent) over faces of degree ≥ 4: the pair every report
+/// (deform, planarize, interpolate, explore) carries.
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct PlanarityStats {
+    pub max: f64,
+    pub mean: f64,
+}
+
+impl PlanarityStats {
+    pub fn of_mesh(mesh: &PolyMesh) -> Self {
+        Self::of_positions(mesh.faces(), &mesh.positions)
+    }
+    /// Planarity of `faces` placed at `positions` (any pose of a mesh).
+    pub fn of_positions(faces: &crate::mesh::FaceList, positions: &[Vec3]) -> Self {
+        let mut buf = Vec::new();
+        let (mut max, mut sum, mut count) = (0.0f64, 0.0, 0usize);
+        for face in faces.iter() {
+            if face.len() < 4 {
+                continue;
+            }
+            buf.clear();
+            buf.extend(face.iter().map(|&v| positions[v]));
+            let p = polygon_planarity(&buf);
+            max = max.max(p);
+            sum += p;
+            count += 1;
+        }
+        PlanarityStats {
+            max,
+            mean: if count > 0 { sum / count as f64 } else { 0.0 },
+        }
+    }
+}
+
 /// Newell's vector area of face `f`: its direction is a robust normal even for non-planar
 /// or non-convex polygons, and its length is the (projected) area.
 pub fn face_vector_area(mesh: &PolyMesh, f: usize) -> Vec3 {

@@ -16,9 +16,10 @@
 //! (exit 2) leaves OUTDIR untouched; an output that would overwrite an input is refused.
 
 use crate::common::{ensure_not_input, write_json};
-use polyaffine::deform::{FaceWeighting, MaxMean};
+use polyaffine::deform::FaceWeighting;
 use polyaffine::interp::{InterpOptions, Interpolator};
 use polyaffine::io::{Format, read_mesh, write_mesh};
+use polyaffine::quality::PlanarityStats;
 use polyaffine::{Error, PolyMesh, Result};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -62,7 +63,7 @@ struct FrameReport {
     #[serde(skip_serializing_if = "Option::is_none")]
     weights: Option<Vec<f64>>,
     file: String,
-    output_planarity: MaxMean,
+    output_planarity: PlanarityStats,
     max_constraint_error: f64,
     solve_ms: f64,
 }

@@ -33,7 +33,7 @@ pub use local::Energy;
 use crate::affine::CompatibilitySystem;
 use crate::error::{Error, Result};
 use crate::mesh::{PolyMesh, Topology, Vec3};
-use crate::quality::{self, PlanaritySummary};
+use crate::quality::{self, PlanarityStats};
 use crate::setup::ResolvedSetup;
 use anderson::Anderson;
 use global::{Accuracy, GlobalSystem, NONE, Problem};
@@ -67,21 +67,6 @@ impl Default for DeformOptions {
     }
 }
 
-#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize, PartialEq)]
-pub struct MaxMean {
-    pub max: f64,
-    pub mean: f64,
-}
-
-impl From<PlanaritySummary> for MaxMean {
-    fn from(s: PlanaritySummary) -> Self {
-        MaxMean {
-            max: s.max,
-            mean: s.mean,
-        }
-    }
-}
-
 #[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
 pub struct Timings {
     pub setup: f64,
@@ -98,8 +83,8 @@ pub struct DeformReport {
     pub energy: f64,
     /// Area-weighted RMS of ‖A_f − T_f‖_F over the faces in the ROI, T_f from the energy.
     pub rigidity_error: f64,
-    pub input_planarity: MaxMean,
-    pub output_planarity: MaxMean,
+    pub input_planarity: PlanarityStats,
+    pub output_planarity: PlanarityStats,
     /// Largest |(p_i − p_j) A_f − (q_i − q_j)| over all halfedges / bbox diagonal.
     pub max_constraint_error: f64,
     pub max_handle_error: f64,
@@ -142,7 +127,7 @@ pub struct Deformer {
     handle_vertices: Vec<usize>,
     /// Held coordinates from prescribed curve planes: (vertex, internal z).
     plane_held: Vec<(usize, f64)>,
-    input_planarity: MaxMean,
+    input_planarity: PlanarityStats,
     /// Warm start: last solution's internal positions and normal images.
     warm: Option<(Vec<Vec3>, Vec<Vec3>)>,
     setup_ms: f64,
@@ -323,7 +308,7 @@ impl Deformer {
         let factorize_ms = systems.iter().map(|s| s.factorize_ms).sum();
         let setup_ms = t0.elapsed().as_secs_f64() * 1e3 - factorize_ms;
         Ok(Deformer {
-            input_planarity: PlanaritySummary::of_mesh(mesh).into(),
+            input_planarity: PlanarityStats::of_mesh(mesh),
             rest: mesh.clone(),
             options: options.clone(),
             centre,
@@ -572,7 +557,7 @@ impl Deformer {
             energy,
             rigidity_error: if den > 0.0 { (num / den).sqrt() } else { 0.0 },
             input_planarity: self.input_planarity,
-            output_planarity: PlanaritySummary::of_mesh(&out_mesh).into(),
+            output_planarity: PlanarityStats::of_mesh(&out_mesh),
             max_constraint_error,
             max_handle_error,
             unknowns: self.systems.iter().map(|s| s.num_unknowns()).sum(),
