@@ -62,6 +62,9 @@ pub struct MeshInfo {
     pub bbox_diagonal: f64,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub weld: Option<WeldInfo>,
+    /// How many faces are above the planarizer's default tolerance (1e-8 %) and whether
+    /// `polyaffine planarize` can bring the mesh to it.
+    pub planarize: crate::planarize::Diagnosis,
 }
 
 impl MeshInfo {
@@ -100,6 +103,7 @@ impl MeshInfo {
             orientable,
             bbox_diagonal: quality::bounding_box_diagonal(&mesh.positions),
             weld: None,
+            planarize: crate::planarize::diagnose(mesh),
         }
     }
 }

@@ -124,6 +124,13 @@ fn human(name: &str, i: &MeshInfo) -> String {
             p.max, p.mean, p.p95, p.over_1_percent, i.planarity_faces
         );
     }
+    let d = &i.planarize;
+    let verdict = match (&d.reason, d.non_planar_faces) {
+        (Some(why), _) => format!("planarize cannot run: {why}"),
+        (None, 0) => "all faces planar to 1e-8 %".to_string(),
+        (None, n) => format!("{n} faces above 1e-8 %; `polyaffine planarize` makes them exact"),
+    };
+    let _ = writeln!(s, "  planarize      {verdict}");
     let _ = writeln!(
         s,
         "  affine shape-space dimension >= {} per coordinate (3F + V - H)",
