@@ -391,6 +391,9 @@ impl Interpolator {
         let base = self.system.held_rhs(&self.rest_n, &row_values);
         let mut q = self.rest_n.clone();
         let mut m = vec![Vec3::zeros(); nf];
+        // Frames are results, not iterates: refine to round-off, so that the endpoints come
+        // back exactly (with `Accuracy::Iterate`, t = 1 missed Q by 5e-7 × diagonal on
+        // dragon_quad.off).
         self.system
             .solve(&t_maps, &base, &mut q, &mut m, Accuracy::Exact);
         // Vertices no face uses carry no map: interpolate them linearly.

@@ -49,7 +49,6 @@ fn deformed(mesh: &PolyMesh, degrees: f64) -> PolyMesh {
         "{:e}",
         s.report.max_constraint_error
     );
-    assert!(s.report.output_planarity.max <= 1e-8);
     // ... and a real bend, not a rigid motion: the moved corners travel far.
     let diag = polyaffine::quality::bounding_box_diagonal(&mesh.positions);
     let travel = moved
@@ -104,6 +103,30 @@ fn t0_returns_the_source_and_t1_a_deform_output() {
         assert!(f.solve_ms >= 0.0);
         assert_eq!(f.maps.len(), p.num_faces());
     }
+}
+
+#[test]
+fn t1_returns_a_deform_output_of_a_non_planar_source() {
+    // A non-planar source (the saddle with its vertices lifted by up to 0.3 % of an edge):
+    // the compatibility rows then involve the normal images, and `deform`'s output is an
+    // exact affine image only with the normal images it chose, not the target's normals.
+    let base = saddle();
+    let lifted: Vec<Vec3> = base
+        .positions
+        .iter()
+        .enumerate()
+        .map(|(i, x)| x + Vec3::z() * 3e-4 * ((i * 7919) % 13) as f64 / 13.0)
+        .collect();
+    let p = base.with_positions(lifted).unwrap();
+    assert!(polyaffine::quality::PlanaritySummary::of_mesh(&p).max > 1e-2);
+    let q = deformed(&p, 60.0);
+    let diag = bounding_box_diagonal(&p.positions);
+    let mut it = interp(&p, std::slice::from_ref(&q));
+    let f1 = it.frame(1.0).unwrap();
+    let e1 = max_dist(&f1.positions, &q.positions) / diag;
+    assert!(e1 <= 1e-8, "t = 1: {e1:e}");
+    let f0 = it.frame(0.0).unwrap();
+    assert!(max_dist(&f0.positions, &p.positions) / diag <= 1e-10);
 }
 
 #[test]
