@@ -5,6 +5,7 @@
 use crate::common::{ensure_not_input, write_json};
 use polyaffine::deform::{DeformOptions, Deformer, Energy, FaceWeighting};
 use polyaffine::io::{read_mesh, write_mesh};
+use polyaffine::planarize::{PlanarizeOptions, Planarizer};
 use polyaffine::setup::Setup;
 use polyaffine::{Error, Result, Topology};
 use std::path::PathBuf;
@@ -53,6 +54,20 @@ pub struct Args {
     /// Write the solve report as JSON
     #[arg(long)]
     pub report: Option<PathBuf>,
+    /// After the affine solve, planarize every face exactly (to 1e-8 %), keeping handles
+    /// and vertices outside the ROI fixed: hexagon-heavy and closed meshes, whose handle
+    /// edits the affine space can only meet in least squares, then end exactly planar too
+    #[arg(long)]
+    pub planarize: bool,
+}
+
+/// The deform report, plus the planarize report when `--planarize` is given.
+#[derive(serde::Serialize)]
+struct Report<'a> {
+    #[serde(flatten)]
+    deform: &'a polyaffine::deform::DeformReport,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    planarize: Option<&'a polyaffine::planarize::PlanarizeReport>,
 }
 
 pub fn options(
@@ -108,13 +123,33 @@ pub fn run(args: Args) -> Result<()> {
     let mut deformer = Deformer::new(&mesh, &setup, &opts).map_err(|e| in_file(&args.setup, e))?;
     let targets = deformer.targets_from_setup(&setup);
     let solution = deformer.solve(&targets)?;
-    let out = mesh.with_positions(solution.positions)?;
     let r = &solution.report;
+    let mut positions = solution.positions.clone();
+    let mut planarized = None;
+    if args.planarize {
+        let fixed = setup.constrained_vertices();
+        let fixed_targets: Vec<_> = fixed.iter().map(|&v| positions[v]).collect();
+        let mut planarizer = Planarizer::new(
+            &mesh,
+            &PlanarizeOptions {
+                fixed,
+                ..Default::default()
+            },
+        )?;
+        let result = planarizer.solve(&positions, Some(&fixed_targets))?;
+        positions = result.positions;
+        planarized = Some(result.report);
+    }
+    let out = mesh.with_positions(positions)?;
+    let report = Report {
+        deform: r,
+        planarize: planarized.as_ref(),
+    };
     // Serialize the report before writing anything, so a failure leaves no output.
     let report_text = args
         .report
         .as_ref()
-        .map(|_| serde_json::to_string_pretty(r))
+        .map(|_| serde_json::to_string_pretty(&report))
         .transpose()
         .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))?;
     write_mesh(&args.output, &out)?;
@@ -135,6 +170,24 @@ pub fn run(args: Args) -> Result<()> {
         r.rigidity_error,
         r.timings_ms.total
     );
+    if let Some(p) = &planarized {
+        eprintln!(
+            "planarize: {} iterations ({}), planarity max {:.3e} %, max displacement {:.2e} of the diagonal, {:.1} ms{}",
+            p.iterations,
+            if p.converged {
+                "converged"
+            } else {
+                "not converged"
+            },
+            p.output_planarity.max,
+            p.max_displacement,
+            p.time_ms,
+            p.message
+                .as_deref()
+                .map(|m| format!(" ({m})"))
+                .unwrap_or_default()
+        );
+    }
     Ok(())
 }
 
