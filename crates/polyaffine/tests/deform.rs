@@ -384,6 +384,14 @@ fn bad_setups_are_rejected_with_clear_messages() {
         .unwrap()
         .to_string();
     assert!(e.contains("face 0") && e.contains("degenerate"), "{e}");
+    // ... but outside the ROI it is harmless: it keeps the identity map.
+    let far = Setup::from_json(r#"{"roi":{"box":{"min":[0.5,0,0],"max":[1,1,1]}},"relative":true,"handles":[{"box":{"min":[0.9,0,0],"max":[1,1,1]},"translate":[0,0,0.1]}]}"#)
+        .unwrap()
+        .resolve(&degenerate, &topo)
+        .unwrap();
+    let mut d = Deformer::new(&degenerate, &far, &DeformOptions::default()).unwrap();
+    let s = d.solve(&d.targets_from_setup(&far)).unwrap();
+    assert!(s.positions.iter().all(|p| p.iter().all(|c| c.is_finite())));
     // NaN-free options.
     let s = Setup::from_json(r#"{"handles":[{"vertices":[0]}]}"#)
         .unwrap()

@@ -60,6 +60,16 @@ impl CompatibilitySystem {
     /// Builds the operators for the rest positions of `mesh`. Fails on a face whose rest
     /// geometry has no well-defined affine frame (repeated vertex, zero area, collinear).
     pub fn new(mesh: &PolyMesh) -> Result<Self> {
+        Self::build(mesh, None).map_err(|(f, why)| Error::InvalidMesh(format!("face {f}: {why}")))
+    }
+
+    /// Like `new`, but a failure gives the offending face and the reason separately, and
+    /// faces with `required[f] == false` may be degenerate: they get an inert placeholder
+    /// (zero operator, no rows, zero area) and must not be used as map unknowns.
+    pub(crate) fn build(
+        mesh: &PolyMesh,
+        required: Option<&[bool]>,
+    ) -> std::result::Result<Self, (usize, String)> {
         let nf = mesh.num_faces();
         let faces = mesh.faces();
         let mut sys = CompatibilitySystem {
@@ -81,8 +91,12 @@ impl CompatibilitySystem {
             pts.clear();
             pts.extend(mesh.face_points(f));
             let va = face_vector_area(mesh, f);
-            sys.push_polygon(&pts, va, true)
-                .map_err(|why| Error::InvalidMesh(format!("face {f}: {why}")))?;
+            if let Err(why) = sys.push_polygon(&pts, va, true) {
+                if required.is_none_or(|r| r[f]) {
+                    return Err((f, why));
+                }
+                sys.push_placeholder(pts.len());
+            }
             sys.centroids.push(face_centroid(mesh, f));
         }
         Ok(sys)
@@ -212,6 +226,17 @@ impl CompatibilitySystem {
         self.normal_scale.push(h);
         self.areas.push(area);
         Ok(())
+    }
+
+    fn push_placeholder(&mut self, n: usize) {
+        self.op.extend(std::iter::repeat_n(Vec3::zeros(), n + 1));
+        self.row_offset.push(self.rows.len());
+        self.face_offset.push(self.op.len());
+        self.degree.push(n);
+        self.tangents.push([Vec3::x(), Vec3::y()]);
+        self.normals.push(Vec3::z());
+        self.normal_scale.push(0.0);
+        self.areas.push(0.0);
     }
 
     /// Number of polygons (faces, then any curves appended after construction).

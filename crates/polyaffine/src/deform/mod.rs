@@ -197,20 +197,18 @@ impl Deformer {
         let mut active: Vec<bool> = (0..nf)
             .map(|f| mesh.face(f).iter().any(|&v| setup.in_roi[v]))
             .collect();
-        let mut compat = CompatibilitySystem::new(&rest_internal).map_err(|_| {
-            // Report the first degenerate face *inside* the ROI; degenerate faces outside
-            // it are harmless only if we can still build the others, which the operator
-            // construction cannot skip, so name the culprit either way.
-            let bad = mesh.degenerate_faces();
-            let inside: Vec<usize> = bad.iter().copied().filter(|&f| active[f]).collect();
-            Error::InvalidSetup(match inside.first() {
-                Some(f) => format!("face {f} inside the region of interest is degenerate"),
-                None => format!(
-                    "face {} is degenerate (zero area, repeated or collinear vertices)",
-                    bad.first().copied().unwrap_or(0)
-                ),
-            })
-        })?;
+        if !active.iter().any(|&a| a) {
+            return Err(Error::InvalidSetup(
+                "the region of interest touches no face".into(),
+            ));
+        }
+        let mut compat =
+            CompatibilitySystem::build(&rest_internal, Some(&active)).map_err(|(f, why)| {
+                // Faces outside the ROI keep the identity map and may be degenerate.
+                Error::InvalidSetup(format!(
+                    "face {f} inside the region of interest is degenerate: {why}"
+                ))
+            })?;
         let mut polygon_vertices: Vec<Vec<usize>> =
             mesh.faces().iter().map(|f| f.to_vec()).collect();
 

@@ -47,11 +47,18 @@ impl FairnessWeights {
     ) -> Self {
         let nf = active.len();
         let areas = &compat.areas;
+        // Degenerate faces (zero area: placeholders outside the ROI) carry no weight.
         let raw: Vec<f64> = (0..nf)
-            .map(|f| match weighting {
-                FaceWeighting::InverseArea => 1.0 / areas[f],
-                FaceWeighting::Area => areas[f],
-                FaceWeighting::Uniform => 1.0,
+            .map(|f| {
+                if !(areas[f] > 0.0) {
+                    0.0
+                } else {
+                    match weighting {
+                        FaceWeighting::InverseArea => 1.0 / areas[f],
+                        FaceWeighting::Area => areas[f],
+                        FaceWeighting::Uniform => 1.0,
+                    }
+                }
             })
             .collect();
         let total: f64 = raw.iter().sum();
@@ -68,7 +75,7 @@ impl FairnessWeights {
                 topo.corner_face[e.halfedges[0]],
                 topo.corner_face[e.halfedges[1]],
             );
-            if f == g || (!active[f] && !active[g]) {
+            if f == g || (!active[f] && !active[g]) || !(areas[f] > 0.0 && areas[g] > 0.0) {
                 continue;
             }
             let len = (rest[e.vertices[0]] - rest[e.vertices[1]]).norm();

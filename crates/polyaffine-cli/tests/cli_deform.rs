@@ -1,0 +1,178 @@
+//! Runs `polyaffine deform`: the report contract, `--planarize`, and bad setups giving exit
+//! code 2 with a clear message and no output file.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn temp_dir(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("cli-deform")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn run(args: &[&Path]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_polyaffine"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn p(s: &str) -> &Path {
+    Path::new(s)
+}
+
+/// A generated planar-hexagon mesh and a PQ grid written into `dir`.
+fn meshes(dir: &Path) -> (PathBuf, PathBuf) {
+    let hex = dir.join("hex.obj");
+    let grid = dir.join("grid.off");
+    for (kind, path, extra) in [
+        ("planar-hex", &hex, ["--nx", "6", "--ny", "6"]),
+        ("translational", &grid, ["--nx", "8", "--ny", "6"]),
+    ] {
+        let mut args: Vec<&Path> = vec![p("generate"), p(kind)];
+        args.extend(extra.iter().map(|s| p(s)));
+        args.extend([p("-o"), path.as_path()]);
+        let out = run(&args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    (hex, grid)
+}
+
+const BEND: &str = r#"{"roi":"all","relative":true,"handles":[
+    {"box":{"min":[0,0,0],"max":[0.2,1,1]}},
+    {"box":{"min":[0.8,0,0],"max":[1,1,1]},"rotate":{"axis":[0,1,0],"degrees":40}}]}"#;
+
+#[test]
+fn report_contract_and_planarize() {
+    let dir = temp_dir("report");
+    let (hex, _) = meshes(&dir);
+    let setup = dir.join("bend.json");
+    std::fs::write(&setup, BEND).unwrap();
+    let out_mesh = dir.join("out.ply");
+    let report = dir.join("report.json");
+    let out = run(&[
+        p("deform"),
+        &hex,
+        p("--setup"),
+        &setup,
+        p("--planarize"),
+        p("-o"),
+        &out_mesh,
+        p("--report"),
+        &report,
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    for key in [
+        "iterations",
+        "converged",
+        "energy",
+        "rigidity_error",
+        "input_planarity",
+        "output_planarity",
+        "max_constraint_error",
+        "max_handle_error",
+        "timings_ms",
+    ] {
+        assert!(r.get(key).is_some(), "missing {key}");
+    }
+    for key in ["setup", "factorize", "per_iteration", "total"] {
+        assert!(r["timings_ms"][key].as_f64().is_some(), "timings_ms.{key}");
+    }
+    // Pure hexagons are affinely rigid: the bend is met in least squares, and planarize
+    // then makes every face exact.
+    assert!(r["output_planarity"]["max"].as_f64().unwrap() > 1e-3);
+    assert!(r["planarize"]["converged"].as_bool().unwrap());
+    assert!(r["planarize"]["output_planarity"]["max"].as_f64().unwrap() <= 1e-8);
+    assert!(out_mesh.exists());
+}
+
+#[test]
+fn bad_setups_exit_2_and_write_nothing() {
+    let dir = temp_dir("bad");
+    let (_, grid) = meshes(&dir);
+    let mut degenerate = std::fs::read_to_string(&grid).unwrap();
+    // Collapse vertex 1 onto vertex 0: face 0 repeats a position (zero-length edge).
+    let lines: Vec<String> = degenerate.lines().map(String::from).collect();
+    let (v0, _) = (lines[2].clone(), lines[3].clone());
+    let mut l = lines.clone();
+    l[3] = v0;
+    degenerate = l.join("\n");
+    let degenerate_path = dir.join("degenerate.off");
+    std::fs::write(&degenerate_path, degenerate).unwrap();
+    let cases: [(&Path, &str, &str); 6] = [
+        (
+            &grid,
+            r#"{"handles":[{"vertices":[99999]}]}"#,
+            "vertex 99999 does not exist",
+        ),
+        (
+            &grid,
+            r#"{"roi":{"vertices":[]},"handles":[]}"#,
+            "region of interest is empty",
+        ),
+        (
+            &grid,
+            r#"{"roi":{"vertices":[0,1,2]},"handles":[{"vertices":[40]}]}"#,
+            "outside the region of interest",
+        ),
+        (
+            &degenerate_path,
+            r#"{"handles":[{"vertices":[60]}]}"#,
+            "degenerate",
+        ),
+        (
+            &grid,
+            r#"{"handles":[{"vertices":[1]}], "unknown": 3}"#,
+            "unknown field",
+        ),
+        (
+            &grid,
+            r#"{"handles":[{"vertices":[1],"rotate":{"axis":[0,0,0],"degrees":3}}]}"#,
+            "rotation axis is zero",
+        ),
+    ];
+    for (k, (mesh, json, expect)) in cases.iter().enumerate() {
+        let setup = dir.join(format!("setup{k}.json"));
+        std::fs::write(&setup, json).unwrap();
+        let out_mesh = dir.join(format!("out{k}.obj"));
+        let report = dir.join(format!("report{k}.json"));
+        let out = run(&[
+            p("deform"),
+            mesh,
+            p("--setup"),
+            &setup,
+            p("-o"),
+            &out_mesh,
+            p("--report"),
+            &report,
+        ]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "case {k}: {err}");
+        assert!(err.contains(expect), "case {k}: {err}");
+        assert!(!err.contains("panicked"), "case {k}: {err}");
+        assert!(
+            !out_mesh.exists() && !report.exists(),
+            "case {k} wrote output"
+        );
+    }
+    // Refuses to overwrite its input.
+    let setup = dir.join("bend.json");
+    std::fs::write(&setup, BEND).unwrap();
+    let before = std::fs::read(&grid).unwrap();
+    let out = run(&[p("deform"), &grid, p("--setup"), &setup, p("-o"), &grid]);
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(std::fs::read(&grid).unwrap(), before);
+}
