@@ -20,13 +20,13 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
 
-# Absolute weld tolerances. suzanne.obj: its duplicates are exact, any small tolerance works.
-# catenoid3.off: a polygon soup printed with 6 significant digits, so copies of one point
-# differ by exact multiples of 1e-4 (coordinates of magnitude 10..1000). The vertex count is
-# a cliff at exactly 1e-4 (6693 just below, 5990 just above); SOURCES.md's V=6359 lies on the
-# cliff, so no tolerance reproduces it with our weld; 1e-4 is the closest (6337). Every
-# tolerance >= 1e-2 welds it into the clean catenoid annulus (V=3400, 2 loops, chi 0).
-WELD_TOL = {"catenoid3.off": 1e-4, "suzanne.obj": 1e-6}
+# Weld tolerances, as fractions of the bounding-box diagonal (`info --weld` snaps to a grid
+# of that cell size). SOURCES.md's welded catenoid3.off figures (V=6359, 52 loops, chi -600,
+# 37 components) are those of a 1e-7 snap: the soup's copies of one point differ in their
+# 6th significant digit, so that small a cell merges only part of them. A cell of 1e-4 or more
+# welds it into the clean catenoid annulus (V=3400, 2 loops, chi 0). suzanne.obj's duplicates
+# are exact.
+WELD_TOL = {"catenoid3.off": 1e-7, "suzanne.obj": 1e-7}
 REL_TOL = 0.01
 
 

@@ -205,7 +205,7 @@ fn bad_weld_tolerance_exits_2() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{stderr}");
     assert!(
-        stderr.contains("--weld needs a finite, non-negative distance"),
+        stderr.contains("--weld needs a finite, non-negative fraction of the diagonal"),
         "{stderr}"
     );
 }

@@ -13,7 +13,8 @@ pub struct Args {
     /// Print the report as JSON (stable key names)
     #[arg(long)]
     pub json: bool,
-    /// Weld vertices closer than TOL (absolute distance) before the analysis
+    /// Weld duplicate positions before the analysis: snap coordinates to a grid of
+    /// TOL × bounding-box diagonal and merge vertices that coincide (e.g. 1e-7)
     #[arg(long, value_name = "TOL")]
     pub weld: Option<f64>,
 }
@@ -35,13 +36,14 @@ fn analyse(args: &Args) -> Result<MeshInfo> {
         && !(tol.is_finite() && tol >= 0.0)
     {
         return Err(Error::InvalidSetup(format!(
-            "--weld needs a finite, non-negative distance, got {tol}"
+            "--weld needs a finite, non-negative fraction of the diagonal, got {tol}"
         )));
     }
     let loaded = polyaffine::io::read_mesh(&args.mesh)?;
     let mut mesh = loaded.mesh;
     let weld = args.weld.map(|tol| {
-        let r = mesh.weld(tol);
+        let diag = polyaffine::quality::bounding_box_diagonal(&mesh.positions);
+        let r = mesh.weld(tol * diag);
         WeldInfo {
             tolerance: tol,
             vertices_before: r.vertices_before,

@@ -72,52 +72,39 @@ impl PolyMesh {
         }
     }
 
-    /// Merges vertices closer than `tol` (absolute distance) and renumbers faces. Faces that
-    /// collapse to fewer than 3 distinct vertices are kept as they are (repeated indices),
-    /// so that face numbering is preserved; `degenerate_faces` reports them.
-    pub fn weld(&mut self, tol: f64) -> WeldReport {
+    /// Welds duplicate positions by snapping: vertices whose coordinates round to the same
+    /// multiple of `cell` (per axis) are merged into the first of them, and faces are
+    /// renumbered. Faces that collapse keep their repeated indices (so face numbering is
+    /// preserved); `degenerate_faces` reports them.
+    ///
+    /// Snapping is deterministic and order-independent, and it is the convention of the
+    /// reference figures in shared/data/SOURCES.md (catenoid3.off welded with a cell of
+    /// 1e-7 × its diagonal). Two points closer than `cell` can stay apart when they straddle a
+    /// cell boundary; a larger cell then merges them.
+    pub fn weld(&mut self, cell: f64) -> WeldReport {
         let n = self.num_vertices();
         let before = n;
-        // Grid hashing with cell size tol: any two points within tol lie in the same or
-        // adjacent cells.
-        let cell = if tol > 0.0 { tol } else { f64::MIN_POSITIVE };
-        let key = |p: &Vec3| {
-            [
-                (p.x / cell).floor() as i64,
-                (p.y / cell).floor() as i64,
-                (p.z / cell).floor() as i64,
-            ]
+        let key = |p: &Vec3| -> [i64; 3] {
+            if cell > 0.0 {
+                [
+                    (p.x / cell).round() as i64,
+                    (p.y / cell).round() as i64,
+                    (p.z / cell).round() as i64,
+                ]
+            } else {
+                [p.x.to_bits() as i64, p.y.to_bits() as i64, p.z.to_bits() as i64]
+            }
         };
-        let mut grid: std::collections::HashMap<[i64; 3], Vec<usize>> =
+        let mut first: std::collections::HashMap<[i64; 3], usize> =
             std::collections::HashMap::with_capacity(n);
-        let mut remap = vec![usize::MAX; n];
+        let mut remap = vec![0; n];
         let mut kept: Vec<Vec3> = Vec::new();
         for v in 0..n {
             let p = self.positions[v];
-            let k = key(&p);
-            let mut found = None;
-            'search: for dx in -1..=1 {
-                for dy in -1..=1 {
-                    for dz in -1..=1 {
-                        if let Some(list) = grid.get(&[k[0] + dx, k[1] + dy, k[2] + dz]) {
-                            for &w in list {
-                                if (kept[w] - p).norm() <= tol {
-                                    found = Some(w);
-                                    break 'search;
-                                }
-                            }
-                        }
-                    }
-                }
-            }
-            remap[v] = match found {
-                Some(w) => w,
-                None => {
-                    kept.push(p);
-                    grid.entry(k).or_default().push(kept.len() - 1);
-                    kept.len() - 1
-                }
-            };
+            remap[v] = *first.entry(key(&p)).or_insert_with(|| {
+                kept.push(p);
+                kept.len() - 1
+            });
         }
         for i in self.faces.indices_mut() {
             *i = remap[*i];

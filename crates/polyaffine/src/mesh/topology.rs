@@ -232,8 +232,17 @@ impl Topology {
         if boundary_edges.is_empty() {
             return Vec::new();
         }
+        // One loop per connected component of the boundary-edge graph: a closed walk
+        // through all of its edges (Hierholzer). On a manifold boundary that is the simple
+        // ordered loop; where boundaries pinch at a vertex (degree 4, 6, ...) the loop passes
+        // the vertex more than once instead of breaking into arbitrary pieces.
         let mut used = vec![false; self.edges.len()];
         let mut loops = Vec::new();
+        let mut next_slot = vec![0usize; adj.len()];
+        let other = |e: usize, v: usize| {
+            let [a, b] = self.edges[e].vertices;
+            if a == v { b } else { a }
+        };
         // Scan halfedges in face order so loop numbering is stable and intuitive.
         for h in 0..idx.len() {
             let e0 = self.corner_edge[h];
@@ -242,21 +251,31 @@ impl Topology {
             }
             used[e0] = true;
             let start = self.edges[e0].vertices[0];
-            let mut lp = vec![start];
-            let mut cur = self.edges[e0].vertices[1];
-            while cur != start {
-                lp.push(cur);
-                let next = adj[slot[cur]].iter().copied().find(|&e| !used[e]);
-                match next {
-                    Some(e) => {
-                        used[e] = true;
-                        let [a, b] = self.edges[e].vertices;
-                        cur = if a == cur { b } else { a };
-                    }
-                    None => break, // open chain at a non-manifold configuration
+            // Start along e0, in its halfedge's direction.
+            let mut stack = vec![start, self.edges[e0].vertices[1]];
+            let mut circuit = Vec::new();
+            while let Some(&v) = stack.last() {
+                let list = &adj[slot[v]];
+                let k = &mut next_slot[slot[v]];
+                while *k < list.len() && used[list[*k]] {
+                    *k += 1;
+                }
+                if *k < list.len() {
+                    let e = list[*k];
+                    used[e] = true;
+                    stack.push(other(e, v));
+                } else {
+                    circuit.push(v);
+                    stack.pop();
                 }
             }
-            loops.push(lp);
+            circuit.reverse();
+            // A closed walk ends where it began; an open chain (odd-degree vertices, only
+            // at non-manifold configurations) is kept whole.
+            if circuit.len() > 1 && circuit.first() == circuit.last() {
+                circuit.pop();
+            }
+            loops.push(circuit);
         }
         loops
     }
