@@ -365,3 +365,43 @@ impl Topology {
         out
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn loops(faces: &[Vec<usize>], nv: usize) -> Vec<Vec<usize>> {
+        let list: FaceList = faces.iter().map(|f| f.as_slice()).collect();
+        Topology::new(&list, nv).boundary_loops
+    }
+
+    #[test]
+    fn simple_boundary_loop_follows_the_halfedges() {
+        // Two quads side by side: one loop of 6 vertices in face-winding order.
+        let l = loops(&[vec![0, 1, 4, 3], vec![1, 2, 5, 4]], 6);
+        assert_eq!(l, vec![vec![0, 1, 2, 5, 4, 3]]);
+    }
+
+    #[test]
+    fn pinched_boundary_is_one_closed_walk_through_the_pinch() {
+        // Two triangles touching at vertex 0 (a bow tie): one boundary component, walked
+        // once, passing vertex 0 twice.
+        let l = loops(&[vec![0, 1, 2], vec![0, 3, 4]], 5);
+        assert_eq!(l.len(), 1);
+        assert_eq!(l[0].len(), 6);
+        assert_eq!(l[0].iter().filter(|&&v| v == 0).count(), 2);
+    }
+
+    #[test]
+    fn annulus_has_two_loops() {
+        // A ring of 4 quads around a square hole.
+        let outer = [0, 1, 2, 3];
+        let inner = [4, 5, 6, 7];
+        let faces: Vec<Vec<usize>> = (0..4)
+            .map(|k| vec![outer[k], outer[(k + 1) % 4], inner[(k + 1) % 4], inner[k]])
+            .collect();
+        let l = loops(&faces, 8);
+        assert_eq!(l.len(), 2);
+        assert!(l.iter().all(|lp| lp.len() == 4));
+    }
+}
