@@ -440,7 +440,7 @@ impl GlobalSystem {
     /// constraints are inconsistent) or the step limit is reached; returns the residual.
     fn refine(&mut self, accuracy: Accuracy) -> f64 {
         let (target, steps) = match accuracy {
-            Accuracy::Iterate => (1e-10, 3),
+            Accuracy::Iterate => (1e-10, 1),
             Accuracy::Exact => (1e-15, 6),
         };
         let (n, k) = (self.nx + self.ny, self.coords.len());
@@ -448,12 +448,16 @@ impl GlobalSystem {
         let mut resid = Mat::<f64>::zeros(n, k);
         self.residual(&mut resid);
         let mut rel = resid.norm_l2() / rhs_norm;
-        for _ in 0..steps {
+        for step in 0..steps {
             if rel < target {
                 break;
             }
             self.ldlt.solve_in_place(resid.as_mut());
             self.sol += &resid;
+            if step + 1 == steps && accuracy == Accuracy::Iterate {
+                // An iterate needs no report of its final residual: skip the product.
+                break;
+            }
             self.residual(&mut resid);
             let new = resid.norm_l2() / rhs_norm;
             let stalled = new > 0.5 * rel;

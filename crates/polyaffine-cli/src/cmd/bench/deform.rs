@@ -35,6 +35,9 @@ pub struct Args {
     /// Anderson depth (0 = plain local-global)
     #[arg(long, default_value_t = 5)]
     pub anderson: usize,
+    /// Solves per configuration (cold start each time); times are medians
+    #[arg(long, default_value_t = 3)]
+    pub runs: usize,
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -65,8 +68,22 @@ pub fn run(args: Args) -> Result<()> {
             );
             let mut d = Deformer::new(mesh, &setup, &opts)?;
             let targets = d.targets_from_setup(&setup);
-            let s = d.solve(&targets)?;
+            let mut per_iter = Vec::new();
+            let mut totals = Vec::new();
+            let mut s = None;
+            for _ in 0..args.runs.max(1) {
+                d.reset();
+                let sol = d.solve(&targets)?;
+                per_iter.push(sol.report.timings_ms.per_iteration);
+                totals.push(sol.report.timings_ms.total);
+                s = Some(sol);
+            }
+            let s = s.expect("at least one run");
             let r = &s.report;
+            let median = |v: &mut Vec<f64>| {
+                v.sort_by(f64::total_cmp);
+                v[v.len() / 2]
+            };
             let line = serde_json::json!({
                 "mesh": name,
                 "vertices": mesh.num_vertices(),
@@ -77,14 +94,14 @@ pub fn run(args: Args) -> Result<()> {
                 "constraints": r.constraints,
                 "setup_ms": r.timings_ms.setup,
                 "factorize_ms": r.timings_ms.factorize,
-                "per_iteration_ms": r.timings_ms.per_iteration,
+                "per_iteration_ms": median(&mut per_iter),
                 "iterations": r.iterations,
                 "converged": r.converged,
                 "rigidity_error": r.rigidity_error,
                 "input_planarity": r.input_planarity,
                 "output_planarity": r.output_planarity,
                 "max_constraint_error": r.max_constraint_error,
-                "total_ms": r.timings_ms.total,
+                "solve_ms": median(&mut totals),
             });
             println!("{line}");
         }
