@@ -37,11 +37,12 @@
 //!   (architectural quad and hex meshes: k ≈ χ + |B|/2).
 //! - Sparse: when the space is large (a triangle mesh: every displacement is compatible,
 //!   k = |V|), a dense H^I is O(|V|²) memory and O(|V|³) time. We find the lowest modes by
-//!   shift-invert Lanczos with full reorthogonalization on the constrained problem: one
+//!   block shift-invert subspace iteration (Rayleigh–Ritz; a block method because symmetric
+//!   meshes have repeated eigenvalues) on the constrained problem: one
 //!   sparse LDLᵀ of the quasi-definite matrix [[H_qq + δI, H_qm, Ĉᵀ], [H_mq, H_mm, 0],
 //!   [Ĉ, 0, −εI]] gives (S + δI)⁻¹ on {Ĉ q = 0} without forming S or a basis, and the
 //!   trivial fields are deflated exactly by the constrained-inverse formula
-//!   x = Bv − W (TᵀW)⁻¹ Wᵀ v, W = B T. Memory O(nnz(L) + |V| · steps).
+//!   x = Bv − W (TᵀW)⁻¹ Wᵀ v, W = B T. Memory O(nnz(L) + |V| · block).
 
 pub mod energy;
 pub mod null_space;
@@ -708,9 +709,8 @@ impl ShapeSpace {
 
 fn check_options(o: &ShapeSpaceOptions) -> Result<()> {
     let e = o.energy;
-    if !(e.similarity.is_finite() && e.similarity >= 0.0)
-        || !(e.dirichlet.is_finite() && e.dirichlet >= 0.0)
-    {
+    let ok = |w: f64| w.is_finite() && w >= 0.0;
+    if !ok(e.similarity) || !ok(e.dirichlet) {
         return Err(Error::InvalidSetup(format!(
             "energy weights must be finite and non-negative, got similarity={} dirichlet={}",
             e.similarity, e.dirichlet
@@ -991,7 +991,7 @@ fn intrinsic_hessian(e: MatRef<'_, f64>, b: &Blocks, nv: usize, nf: usize) -> Re
 
 type SparseModes = (Vec<f64>, Vec<Vec<f64>>, (f64, f64), usize);
 
-/// Shift-invert Lanczos on the constrained, fibre-eliminated Hessian (module docs).
+/// Block shift-invert iteration on the constrained, fibre-eliminated Hessian (module docs).
 /// Returns eigenvalues, ambient q vectors, (factor ms, eigen ms) and the trivial rank.
 fn sparse_modes(
     b: &Blocks,
@@ -1079,22 +1079,22 @@ fn sparse_modes(
     } else {
         Mat::zeros(0, 0)
     };
-    // Deflated operator P(v) = Bv − W G⁻¹ Wᵀ v, followed by explicit reorthogonalization
-    // against T (P(v) ⟂ T in exact arithmetic).
-    let mut op = |v: &[f64]| -> Vec<f64> {
-        let vm = MatRef::from_column_major_slice(v, nq, 1);
-        let mut x = apply(vm);
+    // Deflated operator P(V) = BV − W G⁻¹ Wᵀ V, followed by explicit reorthogonalization
+    // against T (P(V) ⟂ T in exact arithmetic). Applied to a whole block at once, so the
+    // triangular solves run with many right-hand sides.
+    let mut op = |v: MatRef<'_, f64>| -> Mat<f64> {
+        let mut x = apply(v);
         if nt > 0 {
-            let mut wtv = Mat::<f64>::zeros(nt, 1);
+            let mut wtv = Mat::<f64>::zeros(nt, v.ncols());
             matmul(
                 wtv.as_mut(),
                 Accum::Replace,
                 w.as_ref().transpose(),
-                vm,
+                v,
                 1.0,
                 Par::Seq,
             );
-            let mut coef = Mat::<f64>::zeros(nt, 1);
+            let mut coef = Mat::<f64>::zeros(nt, v.ncols());
             matmul(
                 coef.as_mut(),
                 Accum::Replace,
@@ -1112,9 +1112,10 @@ fn sparse_modes(
                 Par::Seq,
             );
         }
-        let mut out = x.col_as_slice(0).to_vec();
-        project_out(&mut out, t);
-        out
+        for j in 0..x.ncols() {
+            project_out(x.col_as_slice_mut(j), t);
+        }
+        x
     };
 
     let space = nq.saturating_sub(nt);
@@ -1122,16 +1123,88 @@ fn sparse_modes(
     if want == 0 {
         return Ok((Vec::new(), Vec::new(), (factor_ms, 0.0), nt));
     }
-    let mut steps = (3 * want + 30).min(space);
-    loop {
-        let (vals, vecs, converged) = lanczos(&mut op, nq, steps, want, t)?;
-        if converged || steps >= space || steps >= 1200 {
-            let eigen_ms = t_e.elapsed().as_secs_f64() * 1e3;
-            let lambdas: Vec<f64> = vals.iter().map(|th| 1.0 / th - shift).collect();
-            return Ok((lambdas, vecs, (factor_ms, eigen_ms), nt));
+    // Block shift-invert subspace iteration with Rayleigh–Ritz. A block method, not
+    // single-vector Lanczos: symmetric meshes have exactly repeated eigenvalues, which a
+    // single Krylov sequence only finds through round-off. Convergence per iteration is
+    // (λ_i + δ)/(λ_{b+1} + δ) for the wanted i.
+    let b = (2 * want + 8).min(space);
+    let mut x = {
+        let r = null_space::random_block(nq, b, 3);
+        let mut r = r;
+        for j in 0..b {
+            project_out(r.col_as_slice_mut(j), t);
         }
-        steps = (2 * steps).min(space);
+        r.qr().compute_thin_Q()
+    };
+    let mut result = None;
+    for _ in 0..200 {
+        let y = op(x.as_ref());
+        let mut g = Mat::<f64>::zeros(b, b);
+        matmul(
+            g.as_mut(),
+            Accum::Replace,
+            x.as_ref().transpose(),
+            y.as_ref(),
+            1.0,
+            Par::Seq,
+        );
+        let g = symmetrize(g);
+        let eig = g
+            .self_adjoint_eigen(Side::Lower)
+            .map_err(|e| Error::Numerical(format!("eigen-decomposition failed: {e:?}")))?;
+        let s = eig.S().column_vector();
+        // Descending θ = 1/(λ + δ): the lowest λ first.
+        let order: Vec<usize> = (0..b).rev().collect();
+        let mut sv = Mat::<f64>::zeros(b, b);
+        for (new, &old) in order.iter().enumerate() {
+            sv.col_mut(new).copy_from(eig.U().col(old));
+        }
+        let mut xr = Mat::<f64>::zeros(nq, b);
+        let mut yr = Mat::<f64>::zeros(nq, b);
+        matmul(
+            xr.as_mut(),
+            Accum::Replace,
+            x.as_ref(),
+            sv.as_ref(),
+            1.0,
+            Par::Seq,
+        );
+        matmul(
+            yr.as_mut(),
+            Accum::Replace,
+            y.as_ref(),
+            sv.as_ref(),
+            1.0,
+            Par::Seq,
+        );
+        let theta: Vec<f64> = order.iter().map(|&i| s[i]).collect();
+        let converged = (0..want).all(|i| {
+            let (xc, yc) = (xr.col_as_slice(i), yr.col_as_slice(i));
+            let r: f64 = xc
+                .iter()
+                .zip(yc)
+                .map(|(a, bb)| (bb - theta[i] * a).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            // Ritz values are accurate to the square of this (relative): ~1e-12.
+            r <= 1e-6 * theta[i].abs()
+        });
+        if converged {
+            result = Some((theta, xr));
+            break;
+        }
+        let mut next = yr;
+        for j in 0..b {
+            project_out(next.col_as_slice_mut(j), t);
+        }
+        x = next.qr().compute_thin_Q();
+        result = Some((theta, xr));
     }
+    let (theta, xr) = result.ok_or_else(|| Error::Numerical("no eigen iteration ran".into()))?;
+    let eigen_ms = t_e.elapsed().as_secs_f64() * 1e3;
+    let lambdas: Vec<f64> = theta[..want].iter().map(|th| 1.0 / th - shift).collect();
+    let vecs = (0..want).map(|i| xr.col_as_slice(i).to_vec()).collect();
+    Ok((lambdas, vecs, (factor_ms, eigen_ms), nt))
 }
 
 fn project_out(x: &mut [f64], t: MatRef<'_, f64>) {
@@ -1142,105 +1215,4 @@ fn project_out(x: &mut [f64], t: MatRef<'_, f64>) {
             x[i] -= d * col[i];
         }
     }
-}
-
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
-}
-
-/// Lanczos with full reorthogonalization; returns the `want` largest Ritz values θ
-/// (descending), their vectors, and whether their residuals |β θ-vector tail| are small.
-fn lanczos(
-    op: &mut impl FnMut(&[f64]) -> Vec<f64>,
-    n: usize,
-    steps: usize,
-    want: usize,
-    t: MatRef<'_, f64>,
-) -> Result<(Vec<f64>, Vec<Vec<f64>>, bool)> {
-    let mut v0: Vec<f64> = {
-        let r = null_space_random(n);
-        let mut r = r;
-        project_out(&mut r, t);
-        r
-    };
-    let nrm = dot(&v0, &v0).sqrt();
-    v0.iter_mut().for_each(|x| *x /= nrm);
-    let mut basis: Vec<Vec<f64>> = vec![v0];
-    let mut alpha = Vec::new();
-    let mut beta: Vec<f64> = Vec::new();
-    for j in 0..steps {
-        let mut w = op(&basis[j]);
-        let a = dot(&w, &basis[j]);
-        alpha.push(a);
-        // Full reorthogonalization (twice is enough).
-        for _ in 0..2 {
-            for vb in &basis {
-                let d = dot(&w, vb);
-                for (wi, vi) in w.iter_mut().zip(vb) {
-                    *wi -= d * vi;
-                }
-            }
-        }
-        let bnorm = dot(&w, &w).sqrt();
-        if j + 1 == steps || !(bnorm > 1e-14 * a.abs().max(f64::MIN_POSITIVE)) {
-            beta.push(bnorm);
-            break;
-        }
-        beta.push(bnorm);
-        w.iter_mut().for_each(|x| *x /= bnorm);
-        basis.push(w);
-    }
-    let m = alpha.len();
-    let tri = Mat::<f64>::from_fn(m, m, |i, j| {
-        if i == j {
-            alpha[i]
-        } else if i == j + 1 {
-            beta[j]
-        } else if j == i + 1 {
-            beta[i]
-        } else {
-            0.0
-        }
-    });
-    let eig = tri
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|e| Error::Numerical(format!("eigen-decomposition failed: {e:?}")))?;
-    let s = eig.S().column_vector();
-    let u = eig.U();
-    let last_beta = beta.last().copied().unwrap_or(0.0);
-    let theta_max = s[m - 1].abs().max(f64::MIN_POSITIVE);
-    let want = want.min(m);
-    let mut vals = Vec::with_capacity(want);
-    let mut vecs = Vec::with_capacity(want);
-    let mut converged = true;
-    for i in 0..want {
-        let col = m - 1 - i;
-        let theta = s[col];
-        let resid = (last_beta * u[(m - 1, col)]).abs();
-        if resid > 1e-10 * theta_max {
-            converged = false;
-        }
-        let mut x = vec![0.0; n];
-        for (jb, vb) in basis.iter().enumerate().take(m) {
-            let cf = u[(jb, col)];
-            for (xi, vi) in x.iter_mut().zip(vb) {
-                *xi += cf * vi;
-            }
-        }
-        vals.push(theta);
-        vecs.push(x);
-    }
-    Ok((vals, vecs, converged))
-}
-
-fn null_space_random(n: usize) -> Vec<f64> {
-    let mut s: u64 = 0x2545_F491_4F6C_DD1D;
-    (0..n)
-        .map(|_| {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-        })
-        .collect()
 }

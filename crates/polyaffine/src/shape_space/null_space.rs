@@ -93,7 +93,7 @@ fn orthonormalize(x: &Mat<f64>) -> Mat<f64> {
 }
 
 /// Deterministic pseudo-random block (xorshift), entries in [−1, 1].
-fn random_block(n: usize, k: usize, seed: u64) -> Mat<f64> {
+pub(crate) fn random_block(n: usize, k: usize, seed: u64) -> Mat<f64> {
     let mut s = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
     Mat::from_fn(n, k, |_, _| {
         s ^= s << 13;
