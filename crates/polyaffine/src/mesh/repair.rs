@@ -92,7 +92,11 @@ impl PolyMesh {
                     (p.z / cell).round() as i64,
                 ]
             } else {
-                [p.x.to_bits() as i64, p.y.to_bits() as i64, p.z.to_bits() as i64]
+                [
+                    p.x.to_bits() as i64,
+                    p.y.to_bits() as i64,
+                    p.z.to_bits() as i64,
+                ]
             }
         };
         let mut first: std::collections::HashMap<[i64; 3], usize> =
