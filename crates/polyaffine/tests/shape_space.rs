@@ -381,7 +381,7 @@ fn recentering_keeps_the_basis_and_recomputes_modes() {
     let mut x: Vec<f64> = Vec::new();
     let o = space.origin();
     for c in 0..3 {
-        x.extend((0..nv).map(|v| o[v][c]));
+        x.extend(o.iter().take(nv).map(|p| p[c]));
     }
     assert!(e.num_vars() > x.len());
 }
