@@ -28,3 +28,20 @@ pub fn write_json(path: &Path, text: &str) -> Result<()> {
     bytes.push(b'\n');
     polyaffine::io::write_atomic(path, &bytes)
 }
+
+/// The checks every command that writes a mesh (and optionally a JSON report) makes before
+/// doing any work: neither output may be an input, the two outputs must differ, and the
+/// mesh format must be known from the extension.
+pub fn check_outputs(output: &Path, report: Option<&Path>, inputs: &[&Path]) -> Result<()> {
+    ensure_not_input(output, inputs)?;
+    if let Some(r) = report {
+        ensure_not_input(r, inputs)?;
+        if r == output {
+            return Err(Error::InvalidSetup(
+                "the report and the output mesh must be different files".into(),
+            ));
+        }
+    }
+    polyaffine::io::Format::from_path(output)?;
+    Ok(())
+}

@@ -646,24 +646,12 @@ impl Planarizer {
 
     /// Planarity statistics over the faces that have at least one free vertex.
     fn movable_planarity(&self, x: &[Vec3]) -> PlanarityStats {
-        let mut buf = Vec::new();
-        let (mut max, mut sum, mut count) = (0.0f64, 0.0, 0usize);
-        for &f in &self.active_faces {
-            let face = self.faces.face(f);
-            if face.iter().all(|&v| self.free_index[v] == NOT_FREE) {
-                continue;
-            }
-            buf.clear();
-            buf.extend(face.iter().map(|&v| x[v]));
-            let p = polygon_planarity(&buf);
-            max = max.max(p);
-            sum += p;
-            count += 1;
-        }
-        PlanarityStats {
-            max,
-            mean: if count > 0 { sum / count as f64 } else { 0.0 },
-        }
+        let movable = self
+            .active_faces
+            .iter()
+            .map(|&f| self.faces.face(f))
+            .filter(|face| face.iter().any(|&v| self.free_index[v] != NOT_FREE));
+        PlanarityStats::of_faces(movable, x)
     }
 
     fn finish(

@@ -117,9 +117,13 @@ impl PlanarityStats {
     }
     /// Planarity of `faces` placed at `positions` (any pose of a mesh).
     pub fn of_positions(faces: &crate::mesh::FaceList, positions: &[Vec3]) -> Self {
+        Self::of_faces(faces.iter(), positions)
+    }
+    /// Planarity of a subset of faces (vertex lists) placed at `positions`.
+    pub fn of_faces<'a>(faces: impl IntoIterator<Item = &'a [usize]>, positions: &[Vec3]) -> Self {
         let mut buf = Vec::new();
         let (mut max, mut sum, mut count) = (0.0f64, 0.0, 0usize);
-        for face in faces.iter() {
+        for face in faces {
             if face.len() < 4 {
                 continue;
             }

@@ -2,7 +2,7 @@
 //! handle-driven ARAP/ASAP deformation (paper §3). Everything is validated and solved
 //! before anything is written; outputs are written atomically.
 
-use crate::common::{ensure_not_input, write_json};
+use crate::common::{check_outputs, write_json};
 use polyaffine::deform::{DeformOptions, Deformer, Energy, FaceWeighting};
 use polyaffine::io::{read_mesh, write_mesh};
 use polyaffine::planarize::{PlanarizeOptions, Planarizer};
@@ -97,16 +97,7 @@ pub fn options(
 
 pub fn run(args: Args) -> Result<()> {
     let inputs = [args.mesh.as_path(), args.setup.as_path()];
-    ensure_not_input(&args.output, &inputs)?;
-    if let Some(r) = &args.report {
-        ensure_not_input(r, &inputs)?;
-        if *r == args.output {
-            return Err(Error::InvalidSetup(
-                "the report and the output mesh must be different files".into(),
-            ));
-        }
-    }
-    polyaffine::io::Format::from_path(&args.output)?;
+    check_outputs(&args.output, args.report.as_deref(), &inputs)?;
     let mesh = read_mesh(&args.mesh)?.mesh;
     let topo = Topology::new(mesh.faces(), mesh.num_vertices());
     let setup = Setup::load(&args.setup)?

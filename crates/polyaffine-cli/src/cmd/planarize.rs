@@ -4,7 +4,7 @@
 //! An impossible fixed set is not an error: the best least-squares result is written, the
 //! report says `"converged": false`, and the exit code is 0.
 
-use crate::common::{ensure_not_input, write_json};
+use crate::common::{check_outputs, write_json};
 use polyaffine::io::{read_mesh, write_mesh};
 use polyaffine::planarize::{PlanarizeOptions, Planarizer};
 use polyaffine::setup::Setup;
@@ -44,16 +44,7 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(f) = &args.fixed {
         inputs.push(f.as_path());
     }
-    ensure_not_input(&args.output, &inputs)?;
-    if let Some(r) = &args.report {
-        ensure_not_input(r, &inputs)?;
-        if *r == args.output {
-            return Err(Error::InvalidSetup(
-                "the report and the output mesh must be different files".into(),
-            ));
-        }
-    }
-    polyaffine::io::Format::from_path(&args.output)?;
+    check_outputs(&args.output, args.report.as_deref(), &inputs)?;
     let mesh = read_mesh(&args.mesh)?.mesh;
     let (fixed, targets) = match &args.fixed {
         None => (Vec::new(), None),
