@@ -1,0 +1,143 @@
+//! Runs `polyaffine planarize`: the report contract on a noisy mesh, an impossible fixed set
+//! (exit 0, converged false), and bad input (exit 2, nothing written).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn temp_dir(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("cli-planarize")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn run(args: &[&Path]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_polyaffine"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn p(s: &str) -> &Path {
+    Path::new(s)
+}
+
+/// A 3×3 quad grid with its centre vertices lifted: 9 non-planar quads.
+fn bumpy_grid(dir: &Path) -> PathBuf {
+    let mut off = String::from("OFF\n16 9 0\n");
+    for j in 0..4 {
+        for i in 0..4 {
+            let z = if (1..3).contains(&i) && (1..3).contains(&j) {
+                0.3
+            } else {
+                0.0
+            };
+            off += &format!("{i} {j} {z}\n");
+        }
+    }
+    for j in 0..3 {
+        for i in 0..3 {
+            let a = j * 4 + i;
+            off += &format!("4 {} {} {} {}\n", a, a + 1, a + 5, a + 4);
+        }
+    }
+    let path = dir.join("bumpy.off");
+    std::fs::write(&path, off).unwrap();
+    path
+}
+
+fn report(path: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+#[test]
+fn planarize_reaches_the_tolerance_and_reports() {
+    let dir = temp_dir("ok");
+    let mesh = bumpy_grid(&dir);
+    let (out, rep) = (dir.join("flat.obj"), dir.join("r.json"));
+    let o = run(&[p("planarize"), &mesh, p("-o"), &out, p("--report"), &rep]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let r = report(&rep);
+    for key in [
+        "iterations",
+        "input_planarity",
+        "output_planarity",
+        "max_displacement",
+        "mean_displacement",
+        "time_ms",
+        "converged",
+    ] {
+        assert!(r.get(key).is_some(), "missing {key}");
+    }
+    assert!(r["input_planarity"]["max"].as_f64().unwrap() > 1.0);
+    assert!(r["output_planarity"]["max"].as_f64().unwrap() <= 1e-8);
+    assert!(r["converged"].as_bool().unwrap());
+    assert!(out.exists());
+}
+
+#[test]
+fn impossible_fixed_set_exits_0_unconverged() {
+    let dir = temp_dir("impossible");
+    let mesh = bumpy_grid(&dir);
+    // The four corners of the centre quad (5, 6, 10, 9) and of a neighbour, all held.
+    let fixed = dir.join("fixed.json");
+    std::fs::write(
+        &fixed,
+        r#"{"roi":"all","handles":[{"vertices":[0,1,5,4,6,10,9]}]}"#,
+    )
+    .unwrap();
+    let (out, rep) = (dir.join("out.obj"), dir.join("r.json"));
+    let o = run(&[
+        p("planarize"),
+        &mesh,
+        p("--fixed"),
+        &fixed,
+        p("-o"),
+        &out,
+        p("--report"),
+        &rep,
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let r = report(&rep);
+    assert!(!r["converged"].as_bool().unwrap());
+    assert!(r["output_planarity"]["max"].as_f64().unwrap().is_finite());
+}
+
+#[test]
+fn bad_input_exits_2_and_writes_nothing() {
+    let dir = temp_dir("bad");
+    let mesh = bumpy_grid(&dir);
+    let out = dir.join("out.obj");
+    let bad_mesh = dir.join("bad.off");
+    std::fs::write(&bad_mesh, "OFF\n3 1 0\n0 0 0\n1 0 0\nnan 1 0\n3 0 1 2\n").unwrap();
+    let bad_fixed = dir.join("fixed.json");
+    std::fs::write(&bad_fixed, r#"{"handles":[{"vertices":[1000]}]}"#).unwrap();
+    let cases: [(Vec<&Path>, &str); 4] = [
+        (vec![p("planarize"), &bad_mesh, p("-o"), &out], "bad.off"),
+        (
+            vec![
+                p("planarize"),
+                &mesh,
+                p("--fixed"),
+                &bad_fixed,
+                p("-o"),
+                &out,
+            ],
+            "vertex 1000",
+        ),
+        (
+            vec![p("planarize"), &mesh, p("--tol=-1"), p("-o"), &out],
+            "tolerance",
+        ),
+        (vec![p("planarize"), &mesh, p("-o"), &mesh], "overwrite"),
+    ];
+    for (k, (args, expect)) in cases.iter().enumerate() {
+        let o = run(args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "case {k}: {err}");
+        assert!(err.contains(expect), "case {k}: {err}");
+        assert!(!out.exists(), "case {k} wrote output");
+    }
+}
