@@ -31,6 +31,17 @@ fn pq_grid() -> PolyMesh {
     .unwrap()
 }
 
+/// The PQ grid with every quad split in two: no compatibility rows, every vertex free.
+fn triangulated_grid() -> PolyMesh {
+    let grid = pq_grid();
+    let mut tris = Vec::new();
+    for f in grid.faces().iter() {
+        tris.push(vec![f[0], f[1], f[2]]);
+        tris.push(vec![f[0], f[2], f[3]]);
+    }
+    PolyMesh::from_faces(grid.positions.clone(), &tris).unwrap()
+}
+
 fn max_dist(a: &[Vec3], b: &[Vec3]) -> f64 {
     a.iter()
         .zip(b)
@@ -217,13 +228,7 @@ fn planar_hexagons_and_mixed_meshes_rotated_by_90_degrees_stay_exactly_planar() 
 #[test]
 fn triangle_meshes_work_as_face_based_arap() {
     // Split every quad of the grid: no compatibility rows remain, every vertex is free.
-    let grid = pq_grid();
-    let mut tris = Vec::new();
-    for f in grid.faces().iter() {
-        tris.push(vec![f[0], f[1], f[2]]);
-        tris.push(vec![f[0], f[2], f[3]]);
-    }
-    let mesh = PolyMesh::from_faces(grid.positions.clone(), &tris).unwrap();
+    let mesh = triangulated_grid();
     let setup = resolve(
         &mesh,
         &serde_json::to_string(&Setup::slab_bend(&mesh, 60.0)).unwrap(),
@@ -303,13 +308,7 @@ fn off_plane(points: &[Vec3], diag: f64) -> f64 {
 #[test]
 fn planar_curves_stay_planar_while_a_neighbouring_handle_leaves_their_plane() {
     // A free triangle mesh, so only the curve condition keeps the curve planar.
-    let grid = pq_grid();
-    let mut tris = Vec::new();
-    for f in grid.faces().iter() {
-        tris.push(vec![f[0], f[1], f[2]]);
-        tris.push(vec![f[0], f[2], f[3]]);
-    }
-    let mesh = PolyMesh::from_faces(grid.positions.clone(), &tris).unwrap();
+    let mesh = triangulated_grid();
     let diag = bounding_box_diagonal(&mesh.positions);
     let nx = 16;
     // Row j = 5 lies in the plane y = y5; row j = 7 is pushed out of (and along) it.
