@@ -113,7 +113,19 @@ pub fn run(args: Args) -> Result<()> {
     );
     let mut deformer = Deformer::new(&mesh, &setup, &opts).map_err(|e| in_file(&args.setup, e))?;
     let targets = deformer.targets_from_setup(&setup);
-    let solution = deformer.solve(&targets)?;
+    // A progress bar on stderr (drawn only on a terminal): large meshes take seconds.
+    let bar = indicatif::ProgressBar::new(args.max_iters as u64).with_style(
+        indicatif::ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} iterations {msg}")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    bar.set_prefix("deform");
+    let solution = deformer.solve_with_progress(&targets, &mut |it, energy| {
+        bar.set_position(it as u64);
+        bar.set_message(format!("energy {energy:.4e}"));
+    });
+    bar.finish_and_clear();
+    let solution = solution?;
     let r = &solution.report;
     let mut positions = solution.positions.clone();
     let mut planarized = None;

@@ -383,6 +383,16 @@ impl Deformer {
     /// Runs local/global iterations for the given handle targets (mesh units, ordered as
     /// [`Deformer::handle_vertices`]).
     pub fn solve(&mut self, targets: &[Vec3]) -> Result<Solution> {
+        self.solve_with_progress(targets, &mut |_, _| {})
+    }
+
+    /// [`Deformer::solve`], calling `progress(iteration, energy)` after every iteration
+    /// (for progress bars and editors).
+    pub fn solve_with_progress(
+        &mut self,
+        targets: &[Vec3],
+        progress: &mut dyn FnMut(usize, f64),
+    ) -> Result<Solution> {
         let t0 = Instant::now();
         if targets.len() != self.handle_vertices.len() {
             return Err(Error::InvalidSetup(format!(
@@ -475,6 +485,7 @@ impl Deformer {
             t_maps = nt;
             energy = ne;
             history.push(energy);
+            progress(iterations, energy);
             if moved < self.options.tol {
                 converged = true;
                 break;

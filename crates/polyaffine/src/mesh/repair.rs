@@ -147,3 +147,59 @@ impl FaceList {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn strip() -> PolyMesh {
+        // Three quads in a row; the middle one wound the other way; vertex 8 unused.
+        let pos = (0..9)
+            .map(|i| Vec3::new((i % 4) as f64, (i / 4) as f64, 0.0))
+            .collect();
+        PolyMesh::from_faces(pos, &[vec![0, 1, 5, 4], vec![1, 5, 6, 2], vec![2, 3, 7, 6]]).unwrap()
+    }
+
+    #[test]
+    fn orienting_flips_the_odd_face_out() {
+        let mut m = strip();
+        let before = Topology::new(m.faces(), m.num_vertices());
+        assert_eq!(before.inconsistent_edges.len(), 2);
+        let r = m.orient_consistently();
+        assert_eq!(r.flipped_faces, 1);
+        assert_eq!(r.remaining_inconsistent_edges, 0);
+        assert_eq!(m.face(1), &[2, 6, 5, 1]);
+    }
+
+    #[test]
+    fn dropping_unused_vertices_renumbers_faces() {
+        let mut m = strip();
+        let map = m.drop_unused_vertices();
+        assert_eq!(map[8], None);
+        assert_eq!(m.num_vertices(), 8);
+        assert!(m.unused_vertices().is_empty());
+    }
+
+    #[test]
+    fn welding_snaps_to_the_grid_cell() {
+        // Two triangles sharing an edge stored as a soup with tiny offsets.
+        let pos = vec![
+            Vec3::new(0.0, 0.0, 0.0),
+            Vec3::new(1.0, 0.0, 0.0),
+            Vec3::new(0.0, 1.0, 0.0),
+            Vec3::new(1.0 + 1e-9, 0.0, 0.0),
+            Vec3::new(1.0, 1.0, 0.0),
+            Vec3::new(0.0, 1.0 - 1e-9, 0.0),
+        ];
+        let mut m = PolyMesh::from_faces(pos, &[vec![0, 1, 2], vec![3, 4, 5]]).unwrap();
+        let r = m.weld(1e-6);
+        assert_eq!((r.vertices_before, r.vertices_after), (6, 4));
+        assert_eq!(m.face(1), &[1, 3, 2]);
+        let t = Topology::new(m.faces(), m.num_vertices());
+        assert_eq!(t.num_edges(), 5);
+        // A cell smaller than the offsets keeps them apart.
+        let mut apart = strip();
+        apart.positions[1].x += 1e-9;
+        assert_eq!(apart.weld(1e-12).vertices_after, 9);
+    }
+}
