@@ -73,24 +73,25 @@ fn similarity_setup(mesh: &PolyMesh, s: f64) -> (String, Vec<Vec3>) {
 }
 
 #[test]
-fn rigid_handles_started_at_the_rigid_motion_stay_there() {
-    let mesh = pq_grid();
-    let diag = bounding_box_diagonal(&mesh.positions);
-    let (json, moved) = similarity_setup(&mesh, 1.0);
-    let setup = resolve(&mesh, &json);
-    let opts = DeformOptions {
-        max_iters: 1,
-        ..Default::default()
-    };
-    let mut d = Deformer::new(&mesh, &setup, &opts).unwrap();
-    d.set_initial_positions(&moved).unwrap();
-    let s = d.solve(&d.targets_from_setup(&setup)).unwrap();
-    assert_eq!(s.report.iterations, 1);
-    assert!(
-        max_dist(&s.positions, &moved) <= 1e-12 * diag,
-        "{}",
-        max_dist(&s.positions, &moved)
-    );
+fn handles_started_at_their_common_motion_stay_there() {
+    // ARAP with a rigid motion, ASAP with a similarity: one iteration from the answer.
+    for (energy, scale) in [(Energy::Arap, 1.0), (Energy::Asap, 1.5)] {
+        let mesh = pq_grid();
+        let diag = bounding_box_diagonal(&mesh.positions);
+        let (json, moved) = similarity_setup(&mesh, scale);
+        let setup = resolve(&mesh, &json);
+        let opts = DeformOptions {
+            energy,
+            max_iters: 1,
+            ..Default::default()
+        };
+        let mut d = Deformer::new(&mesh, &setup, &opts).unwrap();
+        d.set_initial_positions(&moved).unwrap();
+        let s = d.solve(&d.targets_from_setup(&setup)).unwrap();
+        assert_eq!(s.report.iterations, 1);
+        let err = max_dist(&s.positions, &moved);
+        assert!(err <= 1e-12 * diag, "{energy:?}: {err}");
+    }
 }
 
 fn assert_monotone(history: &[f64]) {
