@@ -242,6 +242,20 @@ pub fn similarity_fit(a: &Matrix3<f64>) -> (Matrix3<f64>, f64) {
 /// The 9×9 Hessian of φ(A) = min ‖A − sR‖² (vec(A) index 3r + c), PSD-projected; the flag
 /// says whether the projection changed it.
 pub fn similarity_hessian(a: &Matrix3<f64>) -> (Mat9, bool) {
+    let h = similarity_hessian_exact(a);
+    let eig = h.symmetric_eigen();
+    let scale = eig.eigenvalues.amax().max(f64::MIN_POSITIVE);
+    if eig.eigenvalues.iter().all(|&l| l >= -1e-12 * scale) {
+        return (h, false);
+    }
+    let clamped = eig.eigenvalues.map(|l| l.max(0.0));
+    let p = eig.eigenvectors * Mat9::from_diagonal(&clamped) * eig.eigenvectors.transpose();
+    ((p + p.transpose()) * 0.5, true)
+}
+
+/// The exact (symmetrized) 9×9 Hessian of φ. φ(A) = ‖A‖² − tr(RᵀA)²/3 is not convex: off
+/// the similarities this Hessian has a negative eigenvalue of the order of the distance.
+pub fn similarity_hessian_exact(a: &Matrix3<f64>) -> Mat9 {
     let (r, s) = similarity_fit(a);
     let sm = r.transpose() * a;
     let sm = (sm + sm.transpose()) * 0.5;
@@ -265,15 +279,7 @@ pub fn similarity_hessian(a: &Matrix3<f64>) -> (Mat9, bool) {
             h[(row, col)] = dg[(row / 3, row % 3)];
         }
     }
-    let h = (h + h.transpose()) * 0.5;
-    let eig = h.symmetric_eigen();
-    let scale = eig.eigenvalues.amax().max(f64::MIN_POSITIVE);
-    if eig.eigenvalues.iter().all(|&l| l >= -1e-12 * scale) {
-        return (h, false);
-    }
-    let clamped = eig.eigenvalues.map(|l| l.max(0.0));
-    let p = eig.eigenvectors * Mat9::from_diagonal(&clamped) * eig.eigenvectors.transpose();
-    ((p + p.transpose()) * 0.5, true)
+    (h + h.transpose()) * 0.5
 }
 
 #[cfg(test)]
@@ -288,8 +294,7 @@ mod tests {
     #[test]
     fn similarity_hessian_matches_finite_differences_of_the_gradient() {
         let a = Matrix3::new(1.1, 0.2, -0.1, 0.05, 0.9, 0.3, -0.2, 0.1, 1.3);
-        let (h, projected) = similarity_hessian(&a);
-        assert!(!projected);
+        let h = similarity_hessian_exact(&a);
         let grad = |a: &Matrix3<f64>| {
             let (r, s) = similarity_fit(a);
             (a - r * s) * 2.0
@@ -312,6 +317,16 @@ mod tests {
             let fd = (phi(&(a + d)) - phi(&(a - d))) / (2.0 * eps);
             assert!((fd - g[(k / 3, k % 3)]).abs() < 1e-8);
         }
+    }
+
+    #[test]
+    fn far_from_the_similarities_the_hessian_is_projected_to_psd() {
+        // Here the exact Hessian has eigenvalues −0.33 and −0.05.
+        let a = Matrix3::new(1.1, 0.2, -0.1, 0.05, 0.9, 0.3, -0.2, 0.1, 1.3);
+        let (h, projected) = similarity_hessian(&a);
+        assert!(projected);
+        let eig = h.symmetric_eigen().eigenvalues;
+        assert!(eig.iter().all(|&l| l >= -1e-12 * eig.amax()), "{eig}");
     }
 
     #[test]
