@@ -300,39 +300,32 @@ impl CompatibilitySystem {
     }
 }
 
-/// The fairness weights of paper eqs. 4–5 with the normalization documented in
-/// [`crate::deform`], shared by every tool that evaluates those energies (deform,
-/// shape_space): face weights w_f = (1/area_f) / Σ_g (1/area_g) (inverse area, as in the
-/// paper, as a weighted mean) and Dirichlet weights w_fg = (|e| / |e*|) / total area over
-/// the interior edges between two distinct faces (e* joins the face centroids).
-/// `positions` must be the positions `compat` was built from.
+/// The fairness weights of paper eqs. 4–5 with every face active and inverse-area face
+/// weights, as (face weights, Dirichlet pairs), computed by
+/// [`crate::deform::FairnessWeights`] (the one definition of the weights). The Dirichlet
+/// weights are returned without deform's reference stiffness κ: shape-space exploration
+/// mixes the energies with its own user-given ratio (`--energy similarity=…,dirichlet=…`),
+/// which plays the role of κλ. `positions` must be those `compat` was built from.
 pub fn fairness_weights(
     compat: &CompatibilitySystem,
     topo: &crate::mesh::Topology,
     positions: &[Vec3],
 ) -> (Vec<f64>, Vec<(usize, usize, f64)>) {
-    let nf = topo.num_faces();
-    let inv: Vec<f64> = compat.areas[..nf].iter().map(|a| 1.0 / a).collect();
-    let total_inv: f64 = inv.iter().sum();
-    let face = inv.iter().map(|w| w / total_inv).collect();
-    let total_area: f64 = compat.areas[..nf].iter().sum();
-    let mut pairs = Vec::new();
-    for e in &topo.edges {
-        if e.is_boundary() {
-            continue;
-        }
-        let (f, g) = (
-            topo.corner_face[e.halfedges[0]],
-            topo.corner_face[e.halfedges[1]],
-        );
-        let dual = (compat.centroids[f] - compat.centroids[g]).norm();
-        if f == g || !(dual > 0.0) {
-            continue;
-        }
-        let len = (positions[e.vertices[0]] - positions[e.vertices[1]]).norm();
-        pairs.push((f, g, len / dual / total_area));
-    }
-    (face, pairs)
+    let active = vec![true; topo.num_faces()];
+    let w = crate::deform::FairnessWeights::new(
+        topo,
+        compat,
+        positions,
+        &active,
+        crate::deform::FaceWeighting::InverseArea,
+    );
+    let kappa = crate::deform::weights::DIRICHLET_STIFFNESS;
+    let pairs = w
+        .dirichlet
+        .into_iter()
+        .map(|(f, g, wfg)| (f, g, wfg / kappa))
+        .collect();
+    (w.faces, pairs)
 }
 
 /// Unit normal of the least-squares plane through `pts`, or None if they are collinear.

@@ -24,7 +24,7 @@
 mod anderson;
 pub(crate) mod global;
 pub mod local;
-mod weights;
+pub mod weights;
 
 pub use weights::{FaceWeighting, FairnessWeights};
 
