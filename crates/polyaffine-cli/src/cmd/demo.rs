@@ -1,7 +1,7 @@
 //! `polyaffine demo [--out DIR]`: the main job on embedded, generated meshes, end to end.
 //! Every step is a library call; the meshes and a summary (`summary.json`) are written into
-//! DIR (default `polyaffine-demo`), which must not exist yet or be empty, so nothing of the
-//! user's is overwritten.
+//! DIR (default `polyaffine-demo`), which must be new, empty, or an earlier demo output, so
+//! nothing of the user's is overwritten.
 
 use crate::common::write_json;
 use polyaffine::deform::{DeformOptions, Deformer, Energy};
@@ -16,7 +16,7 @@ use std::path::{Path, PathBuf};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Output directory (created; must be new or empty)
+    /// Output directory (created; must be new, empty, or an earlier demo output)
     #[arg(long, default_value = "polyaffine-demo")]
     pub out: PathBuf,
 }
@@ -24,13 +24,13 @@ pub struct Args {
 pub fn run(args: Args) -> Result<()> {
     let dir = &args.out;
     if dir.exists() {
-        let empty = std::fs::read_dir(dir)
-            .map_err(|e| Error::io(dir, e))?
-            .next()
-            .is_none();
-        if !empty {
+        // Re-running the demo replaces its own earlier output (marked by summary.json);
+        // any other non-empty directory is left alone.
+        let mut entries = std::fs::read_dir(dir).map_err(|e| Error::io(dir, e))?;
+        let empty = entries.next().is_none();
+        if !empty && !dir.join("summary.json").is_file() {
             return Err(Error::InvalidSetup(format!(
-                "{} exists and is not empty; choose another --out",
+                "{} exists, is not empty and is not an earlier demo output; choose another --out",
                 dir.display()
             )));
         }

@@ -1,0 +1,44 @@
+//! The README's first command: `polyaffine demo` runs end to end, its exact edit stays planar,
+//! a re-run replaces its own output, and a foreign non-empty directory is refused.
+
+use std::path::Path;
+use std::process::Command;
+
+fn demo(out: &Path) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_polyaffine"))
+        .args(["demo", "--out"])
+        .arg(out)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn demo_runs_and_is_exact() {
+    let base = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli-demo");
+    let _ = std::fs::remove_dir_all(&base);
+    let out = base.join("demo");
+    let o = demo(&out);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert!(s["deform"]["output_planarity"]["max"].as_f64().unwrap() <= 1e-8);
+    assert!(s["deform"]["max_constraint_error"].as_f64().unwrap() <= 1e-10);
+    assert!(
+        s["hex_planarize"]["output_planarity"]["max"]
+            .as_f64()
+            .unwrap()
+            <= 1e-8
+    );
+    for f in ["vase.obj", "vase-deformed.obj", "hex-bent-planarized.obj"] {
+        assert!(out.join(f).is_file(), "{f}");
+    }
+    // A re-run replaces its own output.
+    assert!(demo(&out).status.success());
+    // A foreign non-empty directory is refused, untouched.
+    let other = base.join("other");
+    std::fs::create_dir_all(&other).unwrap();
+    std::fs::write(other.join("keep.txt"), "mine").unwrap();
+    let o = demo(&other);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(std::fs::read_dir(&other).unwrap().count(), 1);
+}
