@@ -45,3 +45,22 @@ pub fn check_outputs(output: &Path, report: Option<&Path>, inputs: &[&Path]) -> 
     polyaffine::io::Format::from_path(output)?;
     Ok(())
 }
+
+/// Writes the output mesh and, if asked, its JSON report. The report is encoded first, so an
+/// encoding failure leaves no output at all.
+pub fn write_mesh_and_report<R: serde::Serialize>(
+    output: &Path,
+    mesh: &polyaffine::PolyMesh,
+    report_path: Option<&Path>,
+    report: &R,
+) -> Result<()> {
+    let text = report_path
+        .map(|_| serde_json::to_string_pretty(report))
+        .transpose()
+        .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))?;
+    polyaffine::io::write_mesh(output, mesh)?;
+    if let (Some(path), Some(text)) = (report_path, text) {
+        write_json(path, &text)?;
+    }
+    Ok(())
+}

@@ -2,9 +2,9 @@
 //! handle-driven ARAP/ASAP deformation (paper §3). Everything is validated and solved
 //! before anything is written; outputs are written atomically.
 
-use crate::common::{check_outputs, write_json};
+use crate::common::{check_outputs, write_mesh_and_report};
 use polyaffine::deform::{DeformOptions, Deformer, Energy, FaceWeighting};
-use polyaffine::io::{read_mesh, write_mesh};
+use polyaffine::io::read_mesh;
 use polyaffine::planarize::{PlanarizeOptions, Planarizer};
 use polyaffine::setup::Setup;
 use polyaffine::{Error, Result, Topology};
@@ -148,17 +148,7 @@ pub fn run(args: Args) -> Result<()> {
         deform: r,
         planarize: planarized.as_ref(),
     };
-    // Serialize the report before writing anything, so a failure leaves no output.
-    let report_text = args
-        .report
-        .as_ref()
-        .map(|_| serde_json::to_string_pretty(&report))
-        .transpose()
-        .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))?;
-    write_mesh(&args.output, &out)?;
-    if let (Some(path), Some(text)) = (&args.report, report_text) {
-        write_json(path, &text)?;
-    }
+    write_mesh_and_report(&args.output, &out, args.report.as_deref(), &report)?;
     eprintln!(
         "{} iterations ({}), planarity max {:.3e} % (input {:.3e} %), constraint error {:.2e}, rigidity error {:.3e}, {:.1} ms",
         r.iterations,

@@ -4,8 +4,8 @@
 //! An impossible fixed set is not an error: the best least-squares result is written, the
 //! report says `"converged": false`, and the exit code is 0.
 
-use crate::common::{check_outputs, write_json};
-use polyaffine::io::{read_mesh, write_mesh};
+use crate::common::{check_outputs, write_mesh_and_report};
+use polyaffine::io::read_mesh;
 use polyaffine::planarize::{PlanarizeOptions, Planarizer};
 use polyaffine::setup::Setup;
 use polyaffine::{Error, Result, Topology, Vec3};
@@ -81,17 +81,7 @@ pub fn run(args: Args) -> Result<()> {
     let result = planarizer.solve(&mesh.positions, targets.as_deref())?;
     let out = mesh.with_positions(result.positions)?;
     let r = &result.report;
-    // Serialize the report before writing anything, so a failure leaves no output.
-    let report_text = args
-        .report
-        .as_ref()
-        .map(|_| serde_json::to_string_pretty(r))
-        .transpose()
-        .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))?;
-    write_mesh(&args.output, &out)?;
-    if let (Some(path), Some(text)) = (&args.report, report_text) {
-        write_json(path, &text)?;
-    }
+    write_mesh_and_report(&args.output, &out, args.report.as_deref(), r)?;
     eprintln!(
         "{} iterations ({}), planarity max {:.3e} % mean {:.3e} % (input {:.3e} % / {:.3e} %), displacement max {:.3e} mean {:.3e} × diagonal, {:.1} ms",
         r.iterations,

@@ -132,3 +132,13 @@ pub(crate) fn push_f64(out: &mut Vec<u8>, x: f64) {
     // Writing into a Vec cannot fail.
     let _ = write!(out, "{x:?}");
 }
+
+/// Appends "x y z\n" with shortest round-trip formatting (every text writer's vertex line).
+pub(crate) fn push_point(out: &mut Vec<u8>, p: &crate::mesh::Vec3) {
+    push_f64(out, p.x);
+    out.push(b' ');
+    push_f64(out, p.y);
+    out.push(b' ');
+    push_f64(out, p.z);
+    out.push(b'\n');
+}

@@ -6,7 +6,7 @@
 //! indices are 1-based; positive indices may refer forward to vertices defined later.
 
 use super::text::{parse_f64, parse_i64, show};
-use super::{LoadedMesh, finish, push_f64};
+use super::{LoadedMesh, finish, push_point};
 use crate::error::{Error, Location, Result};
 use crate::mesh::{FaceList, PolyMesh, Vec3};
 use std::path::Path;
@@ -182,12 +182,7 @@ pub fn to_bytes(mesh: &PolyMesh) -> Vec<u8> {
     );
     for p in &mesh.positions {
         out.extend_from_slice(b"v ");
-        push_f64(&mut out, p.x);
-        out.push(b' ');
-        push_f64(&mut out, p.y);
-        out.push(b' ');
-        push_f64(&mut out, p.z);
-        out.push(b'\n');
+        push_point(&mut out, p);
     }
     for face in mesh.faces().iter() {
         out.push(b'f');

@@ -13,7 +13,7 @@
 //! and [`LoadedMesh::one_based`] is set.
 
 use super::text::{Tokens, parse_f64, parse_i64, show};
-use super::{LoadedMesh, finish, push_f64};
+use super::{LoadedMesh, finish, push_point};
 use crate::error::{Error, Location, Result};
 use crate::mesh::{FaceList, PolyMesh, Vec3};
 use std::path::Path;
@@ -248,12 +248,7 @@ pub fn to_bytes(mesh: &PolyMesh) -> Vec<u8> {
     // The edge count is informational in OFF; 0 is the customary "not given".
     let _ = writeln!(out, "OFF\n{} {} 0", mesh.num_vertices(), mesh.num_faces());
     for p in &mesh.positions {
-        push_f64(&mut out, p.x);
-        out.push(b' ');
-        push_f64(&mut out, p.y);
-        out.push(b' ');
-        push_f64(&mut out, p.z);
-        out.push(b'\n');
+        push_point(&mut out, p);
     }
     for face in mesh.faces().iter() {
         let _ = write!(out, "{}", face.len());

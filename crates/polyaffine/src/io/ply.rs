@@ -628,12 +628,7 @@ pub fn to_bytes(
     match encoding {
         Encoding::Ascii => {
             for p in &mesh.positions {
-                super::push_f64(&mut out, p.x);
-                out.push(b' ');
-                super::push_f64(&mut out, p.y);
-                out.push(b' ');
-                super::push_f64(&mut out, p.z);
-                out.push(b'\n');
+                super::push_point(&mut out, p);
             }
             for (f, face) in mesh.faces().iter().enumerate() {
                 let _ = write!(out, "{}", face.len());
