@@ -1,27 +1,13 @@
 //! Runs `polyaffine deform`: the report contract, `--planarize`, and bad setups giving exit
 //! code 2 with a clear message and no output file.
 
+mod common;
+
+use common::{p, run};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 fn temp_dir(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
-        .join("cli-deform")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn run(args: &[&Path]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_polyaffine"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn p(s: &str) -> &Path {
-    Path::new(s)
+    common::temp_dir("cli-deform", name)
 }
 
 /// A generated planar-hexagon mesh and a PQ grid written into `dir`.

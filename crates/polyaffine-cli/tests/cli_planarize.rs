@@ -1,27 +1,13 @@
 //! Runs `polyaffine planarize`: the report contract on a noisy mesh, an impossible fixed set
 //! (exit 0, converged false), and bad input (exit 2, nothing written).
 
+mod common;
+
+use common::{p, run};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 fn temp_dir(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
-        .join("cli-planarize")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn run(args: &[&Path]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_polyaffine"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn p(s: &str) -> &Path {
-    Path::new(s)
+    common::temp_dir("cli-planarize", name)
 }
 
 /// A 3×3 quad grid with its centre vertices lifted: 9 non-planar quads.
