@@ -218,7 +218,8 @@ impl Deformer {
             match c.plane {
                 Some((_, point)) => {
                     let z = (frame * ((point - centre) / scale)).z;
-                    for &v in &c.vertices {
+                    // Vertices outside the ROI stay where they are, on the plane or not.
+                    for &v in c.vertices.iter().filter(|&&v| setup.in_roi[v]) {
                         plane_held.push((v, z));
                     }
                 }
