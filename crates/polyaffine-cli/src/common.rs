@@ -64,3 +64,14 @@ pub fn write_mesh_and_report<R: serde::Serialize>(
     }
     Ok(())
 }
+
+/// Runs `work` with a spinner on stderr (drawn only on a terminal): for steps that take
+/// seconds on large meshes and report no progress of their own.
+pub fn with_spinner<T>(message: &str, work: impl FnOnce() -> T) -> T {
+    let spinner = indicatif::ProgressBar::new_spinner();
+    spinner.set_message(message.to_string());
+    spinner.enable_steady_tick(std::time::Duration::from_millis(120));
+    let out = work();
+    spinner.finish_and_clear();
+    out
+}

@@ -265,7 +265,9 @@ pub fn run(args: Args) -> Result<()> {
     }
     ensure_not_input(&args.output, &[args.mesh.as_path()])?;
     let mesh = polyaffine::io::read_mesh(&args.mesh)?.mesh;
-    let space = ShapeSpace::new(&mesh, &opts)?;
+    let space = crate::common::with_spinner("computing the shape space", || {
+        ShapeSpace::new(&mesh, &opts)
+    })?;
     let report = space.report();
     let file = args.mesh.display().to_string();
     if let Some(pair) = pair

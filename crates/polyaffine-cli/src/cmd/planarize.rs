@@ -77,8 +77,9 @@ pub fn run(args: Args) -> Result<()> {
         fixed,
         max_iterations: args.max_iters,
     };
-    let mut planarizer = Planarizer::new(&mesh, &options)?;
-    let result = planarizer.solve(&mesh.positions, targets.as_deref())?;
+    let result = crate::common::with_spinner("planarizing", || {
+        Planarizer::new(&mesh, &options)?.solve(&mesh.positions, targets.as_deref())
+    })?;
     let out = mesh.with_positions(result.positions)?;
     let r = &result.report;
     write_mesh_and_report(&args.output, &out, args.report.as_deref(), r)?;
