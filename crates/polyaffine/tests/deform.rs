@@ -403,3 +403,60 @@ fn bad_setups_are_rejected_with_clear_messages() {
     };
     assert!(Deformer::new(&mesh, &s, &opts).is_err());
 }
+
+/// A flat grid of nx × ny quads, each split into two triangles, over [0, 2] × [0, 1] × s.
+fn plate(nx: usize, ny: usize, s: f64) -> PolyMesh {
+    let grid = TranslationalParams {
+        nx,
+        ny,
+        size_x: 2.0 * s,
+        size_y: 1.0 * s,
+        a: 0.0,
+        b: 0.0,
+        ..Default::default()
+    }
+    .build()
+    .unwrap();
+    let mut tris = Vec::new();
+    for f in grid.faces().iter() {
+        tris.push(vec![f[0], f[1], f[2]]);
+        tris.push(vec![f[0], f[2], f[3]]);
+    }
+    PolyMesh::from_faces(grid.positions.clone(), &tris).unwrap()
+}
+
+#[test]
+fn lambda_means_the_same_in_any_units_and_at_any_resolution() {
+    let bend = |mesh: &PolyMesh| {
+        let setup = resolve(
+            mesh,
+            &serde_json::to_string(&Setup::slab_bend(mesh, 60.0)).unwrap(),
+        );
+        let opts = DeformOptions {
+            tol: 1e-8,
+            max_iters: 500,
+            ..Default::default()
+        };
+        solve(mesh, &setup, &opts).report
+    };
+    // Units: millimetres instead of metres give the same energy and shape (to round-off).
+    let m = bend(&plate(12, 6, 1.0));
+    let mm = bend(&plate(12, 6, 1000.0));
+    assert!(
+        (m.energy - mm.energy).abs() <= 1e-8 * m.energy,
+        "{} vs {}",
+        m.energy,
+        mm.energy
+    );
+    assert!((m.rigidity_error - mm.rigidity_error).abs() <= 1e-8);
+    // Resolution: doubling it changes the normalized energy only by discretization error,
+    // not by the factor 2–4 a raw sum would give.
+    let fine = bend(&plate(24, 12, 1.0));
+    let ratio = fine.energy / m.energy;
+    assert!(
+        (0.8..1.25).contains(&ratio),
+        "energy ratio fine/coarse {ratio}"
+    );
+    let r = fine.rigidity_error / m.rigidity_error;
+    assert!((0.8..1.25).contains(&r), "rigidity ratio fine/coarse {r}");
+}
