@@ -20,22 +20,8 @@ use std::path::{Path, PathBuf};
 pub struct Args {
     /// Mesh file (.obj, .off or .ply)
     pub mesh: PathBuf,
-    /// Energy mix, e.g. `similarity=1,dirichlet=1`
-    #[arg(long, default_value = "similarity=1,dirichlet=1")]
-    pub energy: String,
-    /// Number of non-trivial modes
-    #[arg(long, default_value_t = 8)]
-    pub modes: usize,
-    /// Null-space singular-value tolerance (default: tied to the mesh's own planarity)
-    #[arg(long)]
-    pub tol: Option<f64>,
-    /// Trivial modes to filter: `affine` (all 12 global affine maps), `similarity`,
-    /// `none`, or a list of `translations,rotations,scale`
-    #[arg(long, default_value = "affine")]
-    pub trivial: String,
-    /// Eigensolver: auto, dense or sparse
-    #[arg(long, default_value = "auto")]
-    pub solver: String,
+    #[command(flatten)]
+    pub space: SpaceArgs,
     /// Mode amplitude relative to the bounding-box diagonal (modes.json meshes and grid
     /// extent)
     #[arg(long, default_value_t = 0.05)]
@@ -55,6 +41,39 @@ pub struct Args {
     /// Output directory, or the mesh file for --at
     #[arg(short, long)]
     pub output: PathBuf,
+}
+
+/// The shape-space options shared by `explore` and `bench explore`.
+#[derive(clap::Args)]
+pub struct SpaceArgs {
+    /// Energy mix, e.g. `similarity=1,dirichlet=1`
+    #[arg(long, default_value = "similarity=1,dirichlet=1")]
+    pub energy: String,
+    /// Number of non-trivial modes
+    #[arg(long, default_value_t = 8)]
+    pub modes: usize,
+    /// Null-space singular-value tolerance (default: tied to the mesh's own planarity)
+    #[arg(long)]
+    pub tol: Option<f64>,
+    /// Trivial modes to filter: `affine` (all 12 global affine maps), `similarity`,
+    /// `none`, or a list of `translations,rotations,scale`
+    #[arg(long, default_value = "affine")]
+    pub trivial: String,
+    /// Eigensolver: auto, dense or sparse
+    #[arg(long, default_value = "auto")]
+    pub solver: String,
+}
+
+impl SpaceArgs {
+    pub fn options(&self) -> Result<ShapeSpaceOptions> {
+        Ok(ShapeSpaceOptions {
+            energy: parse_energy(&self.energy)?,
+            modes: self.modes,
+            tol: self.tol,
+            trivial: parse_trivial(&self.trivial)?,
+            solver: parse_solver(&self.solver)?,
+        })
+    }
 }
 
 #[derive(Serialize)]
@@ -99,7 +118,7 @@ struct GridPoint {
     planarity: PlanaritySummary,
 }
 
-pub fn parse_energy(s: &str) -> Result<EnergyMix> {
+fn parse_energy(s: &str) -> Result<EnergyMix> {
     let mut mix = EnergyMix {
         similarity: 0.0,
         dirichlet: 0.0,
@@ -122,7 +141,7 @@ pub fn parse_energy(s: &str) -> Result<EnergyMix> {
     Ok(mix)
 }
 
-pub fn parse_trivial(s: &str) -> Result<TrivialFilter> {
+fn parse_trivial(s: &str) -> Result<TrivialFilter> {
     let mut f = TrivialFilter::NONE;
     for part in s.split(',').map(str::trim).filter(|p| !p.is_empty()) {
         match part {
@@ -147,7 +166,7 @@ pub fn parse_trivial(s: &str) -> Result<TrivialFilter> {
     Ok(f)
 }
 
-pub fn parse_solver(s: &str) -> Result<EigenSolver> {
+fn parse_solver(s: &str) -> Result<EigenSolver> {
     match s {
         "auto" => Ok(EigenSolver::Auto),
         "dense" => Ok(EigenSolver::Dense),
@@ -169,16 +188,6 @@ fn parse_pair<T: std::str::FromStr>(s: &str, what: &str) -> Result<(T, T)> {
         a.trim().parse().map_err(|_| bad())?,
         b.trim().parse().map_err(|_| bad())?,
     ))
-}
-
-pub fn options(args: &Args) -> Result<ShapeSpaceOptions> {
-    Ok(ShapeSpaceOptions {
-        energy: parse_energy(&args.energy)?,
-        modes: args.modes,
-        tol: args.tol,
-        trivial: parse_trivial(&args.trivial)?,
-        solver: parse_solver(&args.solver)?,
-    })
 }
 
 fn check_format(f: &str) -> Result<&str> {
@@ -208,7 +217,7 @@ fn prepare_dir(dir: &Path) -> Result<()> {
 
 pub fn run(args: Args) -> Result<()> {
     // Validate everything cheap before the computation.
-    let opts = options(&args)?;
+    let opts = args.space.options()?;
     let format = check_format(&args.format)?.to_string();
     if !(args.amplitude.is_finite() && args.amplitude > 0.0) {
         return Err(Error::InvalidSetup(format!(

@@ -1,9 +1,9 @@
 //! `polyaffine bench explore MESH... [--generated N...]`: time the full shape-space
 //! precomputation (null space, Hessian, modes) and print one JSON line per mesh.
 
-use crate::cmd::explore::{parse_energy, parse_solver, parse_trivial};
+use crate::cmd::explore::SpaceArgs;
 use polyaffine::generate::TranslationalParams;
-use polyaffine::shape_space::{ShapeSpace, ShapeSpaceOptions};
+use polyaffine::shape_space::ShapeSpace;
 use polyaffine::{Error, PolyMesh, Result};
 use std::path::PathBuf;
 
@@ -14,29 +14,15 @@ pub struct Args {
     /// Also benchmark generated translational quad grids with about this many faces
     #[arg(long, value_delimiter = ',')]
     pub generated: Vec<usize>,
-    #[arg(long, default_value = "similarity=1,dirichlet=1")]
-    pub energy: String,
-    #[arg(long, default_value_t = 8)]
-    pub modes: usize,
-    #[arg(long)]
-    pub tol: Option<f64>,
-    #[arg(long, default_value = "affine")]
-    pub trivial: String,
-    #[arg(long, default_value = "auto")]
-    pub solver: String,
+    #[command(flatten)]
+    pub space: SpaceArgs,
     /// Timed runs per mesh (median reported, after one warm-up run)
     #[arg(long, default_value_t = 3)]
     pub runs: usize,
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let opts = ShapeSpaceOptions {
-        energy: parse_energy(&args.energy)?,
-        modes: args.modes,
-        tol: args.tol,
-        trivial: parse_trivial(&args.trivial)?,
-        solver: parse_solver(&args.solver)?,
-    };
+    let opts = args.space.options()?;
     let mut inputs: Vec<(String, PolyMesh)> = Vec::new();
     for p in &args.meshes {
         inputs.push((p.display().to_string(), polyaffine::io::read_mesh(p)?.mesh));
