@@ -76,8 +76,6 @@ pub struct SparseLdlt {
     delta: f64,
     stack: MemBuffer,
     stack_cols: usize,
-    /// Number of pivots regularized in the last factorization.
-    pub regularized_pivots: usize,
 }
 
 impl SparseLdlt {
@@ -100,7 +98,6 @@ impl SparseLdlt {
             delta: 0.0,
             stack: MemBuffer::new(faer::dyn_stack::StackReq::EMPTY),
             stack_cols: 0,
-            regularized_pivots: 0,
         })
     }
 
@@ -126,8 +123,7 @@ impl SparseLdlt {
             dynamic_regularization_delta: self.delta,
             dynamic_regularization_epsilon: self.epsilon,
         };
-        let info = self
-            .symbolic
+        self.symbolic
             .factorize_numeric_ldlt::<f64>(
                 &mut self.values,
                 matrix.as_ref(),
@@ -138,7 +134,6 @@ impl SparseLdlt {
                 Spec::<LdltParams, f64>::default(),
             )
             .map_err(|e| Error::Numerical(format!("LDLT factorization failed: {e:?}")))?;
-        let _ = info;
         if self.values.iter().any(|v| !v.is_finite()) {
             return Err(Error::Numerical(
                 "LDLT factorization produced non-finite values".into(),
@@ -162,7 +157,7 @@ impl SparseLdlt {
         );
     }
 
-    /// Bytes held by the numeric factor (for reports).
+    /// Number of stored values of the numeric factor (its fill, for reports).
     pub fn factor_nnz(&self) -> usize {
         self.values.len()
     }
