@@ -68,8 +68,8 @@ pub fn run(args: Args) -> Result<()> {
             );
             let mut d = Deformer::new(mesh, &setup, &opts)?;
             let targets = d.targets_from_setup(&setup);
-            let mut per_iter = Vec::new();
-            let mut totals = Vec::new();
+            let mut per_iter = Vec::with_capacity(args.runs);
+            let mut totals = Vec::with_capacity(args.runs);
             let mut s = None;
             for _ in 0..args.runs.max(1) {
                 d.reset();
@@ -80,10 +80,6 @@ pub fn run(args: Args) -> Result<()> {
             }
             let s = s.expect("at least one run");
             let r = &s.report;
-            let median = |v: &mut Vec<f64>| {
-                v.sort_by(f64::total_cmp);
-                v[v.len() / 2]
-            };
             let line = serde_json::json!({
                 "mesh": name,
                 "vertices": mesh.num_vertices(),
@@ -94,14 +90,14 @@ pub fn run(args: Args) -> Result<()> {
                 "constraints": r.constraints,
                 "setup_ms": r.timings_ms.setup,
                 "factorize_ms": r.timings_ms.factorize,
-                "per_iteration_ms": median(&mut per_iter),
+                "per_iteration_ms": super::median(per_iter),
                 "iterations": r.iterations,
                 "converged": r.converged,
                 "rigidity_error": r.rigidity_error,
                 "input_planarity": r.input_planarity,
                 "output_planarity": r.output_planarity,
                 "max_constraint_error": r.max_constraint_error,
-                "solve_ms": median(&mut totals),
+                "solve_ms": super::median(totals),
             });
             println!("{line}");
         }

@@ -37,14 +37,6 @@ pub struct Args {
     pub runs: usize,
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
-    if v.is_empty() {
-        return f64::NAN;
-    }
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
-
 fn max_dist(a: &[Vec3], b: &[Vec3]) -> f64 {
     a.iter()
         .zip(b)
@@ -95,7 +87,7 @@ pub fn run(args: Args) -> Result<()> {
                 }
             }
         }
-        let solve_ms = median(solve);
+        let solve_ms = super::median(solve);
         let line = serde_json::json!({
             "bench": "interpolate",
             "mesh": path.display().to_string(),
@@ -109,7 +101,7 @@ pub fn run(args: Args) -> Result<()> {
             "interp_setup_ms": interp.setup_ms(),
             "interp_factorize_ms": interp.factorize_ms(),
             "frame_solve_ms": solve_ms,
-            "frame_total_ms": median(frame_total),
+            "frame_total_ms": super::median(frame_total),
             "frame_vs_iteration": solve_ms / dr.timings_ms.per_iteration,
             "input_planarity": dr.input_planarity,
             "target_planarity": dr.output_planarity,

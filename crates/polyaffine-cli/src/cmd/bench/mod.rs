@@ -39,7 +39,6 @@ pub fn run(args: Args) -> polyaffine::Result<()> {
 }
 
 /// Median wall-clock milliseconds of `runs` calls of `f` (after one warm-up call).
-#[allow(dead_code)]
 pub fn median_ms<T>(runs: usize, mut f: impl FnMut() -> T) -> (f64, T) {
     let mut last = f();
     let mut times = Vec::with_capacity(runs);
@@ -48,6 +47,14 @@ pub fn median_ms<T>(runs: usize, mut f: impl FnMut() -> T) -> (f64, T) {
         last = f();
         times.push(t.elapsed().as_secs_f64() * 1e3);
     }
-    times.sort_by(f64::total_cmp);
-    (times[times.len() / 2], last)
+    (median(times), last)
+}
+
+/// The (upper) median of `values`; NaN for none.
+pub fn median(mut values: Vec<f64>) -> f64 {
+    if values.is_empty() {
+        return f64::NAN;
+    }
+    values.sort_by(f64::total_cmp);
+    values[values.len() / 2]
 }

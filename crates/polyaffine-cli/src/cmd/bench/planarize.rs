@@ -43,7 +43,7 @@ pub fn run(args: Args) -> polyaffine::Result<()> {
             times.push(t.elapsed().as_secs_f64() * 1e3);
             last = Some(r);
         }
-        times.sort_by(f64::total_cmp);
+        let solve_ms = super::median(times);
         let r = last.expect("at least one run").report;
         let line = serde_json::json!({
             "bench": "planarize",
@@ -52,8 +52,8 @@ pub fn run(args: Args) -> polyaffine::Result<()> {
             "faces": mesh.num_faces(),
             "unknowns": planarizer.num_unknowns(),
             "setup_ms": setup_ms,
-            "solve_ms": times[times.len() / 2],
-            "total_ms": setup_ms + times[times.len() / 2],
+            "solve_ms": solve_ms,
+            "total_ms": setup_ms + solve_ms,
             "iterations": r.iterations,
             "converged": r.converged,
             "input_planarity": r.input_planarity,
