@@ -121,7 +121,6 @@ pub struct Deformer {
     num_faces: usize,
     active: Vec<bool>,
     weights: Vec<f64>,
-    area_weights: Vec<f64>,
     dirichlet: Vec<(usize, usize, f64)>,
     systems: Vec<GlobalSystem>,
     handle_vertices: Vec<usize>,
@@ -250,7 +249,6 @@ impl Deformer {
             faces.push(if active[p] { 1e-3 * mean_w } else { 0.0 });
         }
         let weights = faces;
-        let areas = &compat.areas;
 
         // Held vertices: handles and everything outside the ROI; z also holds prescribed
         // plane values.
@@ -282,7 +280,6 @@ impl Deformer {
                  interest, so its position is undetermined"
             )));
         }
-        let area_weights: Vec<f64> = areas[..nf].to_vec();
         let problem = Problem {
             compat: &compat,
             polygon_vertices: &polygon_vertices,
@@ -319,7 +316,6 @@ impl Deformer {
             num_faces: nf,
             active,
             weights,
-            area_weights,
             dirichlet,
             systems,
             handle_vertices,
@@ -557,8 +553,9 @@ impl Deformer {
         for f in 0..self.num_faces {
             if self.active[f] {
                 let a = self.polygon_map(f, q, m);
-                num += self.area_weights[f] * (a - t_maps[f]).norm_squared();
-                den += self.area_weights[f];
+                // Rest areas: the rigidity error is area-weighted by contract.
+                num += self.compat.areas[f] * (a - t_maps[f]).norm_squared();
+                den += self.compat.areas[f];
             }
         }
         let report = DeformReport {
