@@ -31,6 +31,8 @@ enum Command {
     Interpolate(cmd::interpolate::Args),
     /// Explore the shape space of planar meshes: modes, planes, grids (paper §5)
     Explore(cmd::explore::Args),
+    /// Draw meshes side by side to a PNG, faces coloured by planarity
+    Render(cmd::render::Args),
     /// Release-mode benchmarks (JSON lines)
     Bench(cmd::bench::Args),
 }
@@ -45,6 +47,7 @@ fn main() {
         Command::Planarize(a) => cmd::planarize::run(a),
         Command::Interpolate(a) => cmd::interpolate::run(a),
         Command::Explore(a) => cmd::explore::run(a),
+        Command::Render(a) => cmd::render::run(a),
         Command::Bench(a) => cmd::bench::run(a),
     };
     if let Err(e) = result {

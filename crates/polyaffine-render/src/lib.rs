@@ -24,6 +24,7 @@ pub mod text;
 use colormap::{PLANARITY_SCALE_MAX_PERCENT, VIRIDIS_STOPS, planarity_color};
 use polyaffine::{Error, PolyMesh, Result, Vec3};
 use raster::{NO_FACE, SUPERSAMPLING, SampleBuffer};
+use rayon::prelude::*;
 use std::path::Path;
 use text::{TextSize, draw_text, fit_text, text_width};
 use tiny_skia::{Paint, PathBuilder, Pixmap, Rect, Stroke, Transform};
@@ -156,9 +157,11 @@ impl Picture {
 pub const BACKGROUND: [u8; 3] = [255, 255, 255];
 /// Base colour of faces with [`ColorMode::None`].
 const NEUTRAL: [f32; 3] = [0.78, 0.81, 0.86];
-/// Back faces are mixed toward this warm tint, so a flipped or inside-out face shows.
+/// Back faces are mixed toward this warm tint, so a flipped or inside-out face shows: strongly
+/// with neutral faces, lightly with planarity colours so that their value stays readable.
 const BACK_TINT: [f32; 3] = [0.90, 0.36, 0.28];
-const BACK_TINT_AMOUNT: f32 = 0.6;
+const BACK_TINT_NEUTRAL: f32 = 0.6;
+const BACK_TINT_PLANARITY: f32 = 0.3;
 /// Face boundaries: the face colour darkened to this fraction.
 const EDGE_DARKNESS: f32 = 0.3;
 /// Direction toward the light in view coordinates (upper left, in front).
@@ -379,8 +382,13 @@ fn face_colors(panel: &Panel, view: &[[f64; 3]], mode: ColorMode) -> Vec<[f32; 3
                 None => NEUTRAL,
             };
             if !front {
+                let amount = if planarity.is_some() {
+                    BACK_TINT_PLANARITY
+                } else {
+                    BACK_TINT_NEUTRAL
+                };
                 for k in 0..3 {
-                    base[k] = base[k] * (1.0 - BACK_TINT_AMOUNT) + BACK_TINT[k] * BACK_TINT_AMOUNT;
+                    base[k] = base[k] * (1.0 - amount) + BACK_TINT[k] * amount;
                 }
             }
             base.map(|c| c * shade)
@@ -411,22 +419,29 @@ fn draw_mesh(
         buffer.polygon(&points, f as u32);
     }
     let bg = BACKGROUND.map(|c| c as f32 / 255.0);
+    let edges = buffer.edge_mask();
     let width = pixmap.width() as usize;
-    let pixels = pixmap.pixels_mut();
     let weight = 1.0 / (ss * ss) as f32;
-    for py in 0..ah as usize {
+    let to_u8 = |x: f32| (x.clamp(0.0, 1.0) * 255.0).round() as u8;
+    // Rows are independent: resolve them in parallel (each pixel averages its own samples,
+    // so the result does not depend on the thread count).
+    let rows = pixmap.pixels_mut()[ay as usize * width..(ay + ah) as usize * width]
+        .par_chunks_mut(width)
+        .enumerate();
+    rows.for_each(|(py, row)| {
         for px in 0..aw as usize {
             let mut sum = [0.0f32; 3];
             let mut any = false;
             for sy in py * ss..(py + 1) * ss {
                 for sx in px * ss..(px + 1) * ss {
-                    let id = buffer.ids[sy * buffer.width + sx];
+                    let i = sy * buffer.width + sx;
+                    let id = buffer.ids[i];
                     let c = if id == NO_FACE {
                         bg
                     } else {
                         any = true;
                         let c = colors[id as usize];
-                        if buffer.is_edge(sx, sy) {
+                        if edges[i] {
                             c.map(|x| x * EDGE_DARKNESS)
                         } else {
                             c
@@ -438,18 +453,16 @@ fn draw_mesh(
                 }
             }
             if any {
-                let to_u8 = |x: f32| (x.clamp(0.0, 1.0) * 255.0).round() as u8;
-                pixels[(ay as usize + py) * width + ax as usize + px] =
-                    tiny_skia::PremultipliedColorU8::from_rgba(
-                        to_u8(sum[0]),
-                        to_u8(sum[1]),
-                        to_u8(sum[2]),
-                        255,
-                    )
-                    .expect("opaque colours are valid premultiplied colours");
+                row[ax as usize + px] = tiny_skia::PremultipliedColorU8::from_rgba(
+                    to_u8(sum[0]),
+                    to_u8(sum[1]),
+                    to_u8(sum[2]),
+                    255,
+                )
+                .expect("opaque colours are valid premultiplied colours");
             }
         }
-    }
+    });
 }
 
 fn paint_rgb(rgb: [u8; 3]) -> Paint<'static> {

@@ -93,19 +93,30 @@ impl SampleBuffer {
         }
     }
 
-    /// Whether sample (x, y) lies on a face boundary: a 4-neighbour shows another face (or
-    /// the background). Boundaries are found after depth resolution, so an edge hidden
-    /// behind a nearer face is never drawn.
-    pub fn is_edge(&self, x: usize, y: usize) -> bool {
-        let id = self.ids[y * self.width + x];
-        let differs = |xx: isize, yy: isize| {
-            if xx < 0 || yy < 0 || xx >= self.width as isize || yy >= self.height as isize {
-                return true;
+    /// Marks the samples on a face boundary: a 4-neighbour shows another face (or the
+    /// background; the buffer's border counts as background). Boundaries are found after
+    /// depth resolution, so an edge hidden behind a nearer face is never drawn.
+    pub fn edge_mask(&self) -> Vec<bool> {
+        let (w, h) = (self.width, self.height);
+        let mut edge = vec![false; w * h];
+        for y in 0..h {
+            for x in 0..w {
+                let i = y * w + x;
+                let id = self.ids[i];
+                if x + 1 < w && self.ids[i + 1] != id {
+                    edge[i] = true;
+                    edge[i + 1] = true;
+                }
+                if y + 1 < h && self.ids[i + w] != id {
+                    edge[i] = true;
+                    edge[i + w] = true;
+                }
+                if (x == 0 || y == 0 || x + 1 == w || y + 1 == h) && id != NO_FACE {
+                    edge[i] = true;
+                }
             }
-            self.ids[yy as usize * self.width + xx as usize] != id
-        };
-        let (x, y) = (x as isize, y as isize);
-        differs(x - 1, y) || differs(x + 1, y) || differs(x, y - 1) || differs(x, y + 1)
+        }
+        edge
     }
 }
 

@@ -7,6 +7,7 @@ pub mod explore;
 pub mod interpolate;
 pub mod load;
 pub mod planarize;
+pub mod render;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -26,6 +27,8 @@ pub enum Which {
     Load(load::Args),
     /// Planarize meshes to 1e-8 %
     Planarize(planarize::Args),
+    /// Draw a mesh to a picture (planarity colours, 1024x768)
+    Render(render::Args),
 }
 
 pub fn run(args: Args) -> polyaffine::Result<()> {
@@ -35,6 +38,7 @@ pub fn run(args: Args) -> polyaffine::Result<()> {
         Which::Interpolate(a) => interpolate::run(a),
         Which::Load(a) => load::run(a),
         Which::Planarize(a) => planarize::run(a),
+        Which::Render(a) => render::run(a),
     }
 }
 
