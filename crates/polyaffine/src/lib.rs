@@ -10,6 +10,7 @@
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod affine;
+pub mod baselines;
 pub mod deform;
 pub mod error;
 pub mod generate;
