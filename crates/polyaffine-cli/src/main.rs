@@ -31,6 +31,8 @@ enum Command {
     Interpolate(cmd::interpolate::Args),
     /// Explore the shape space of planar meshes: modes, planes, grids (paper §5)
     Explore(cmd::explore::Args),
+    /// The paper's Fig. 1: one edit by polyaffine, vertex ARAP and a first-order step
+    Compare(cmd::compare::Args),
     /// Draw meshes side by side to a PNG, faces coloured by planarity
     Render(cmd::render::Args),
     /// Release-mode benchmarks (JSON lines)
@@ -47,6 +49,7 @@ fn main() {
         Command::Planarize(a) => cmd::planarize::run(a),
         Command::Interpolate(a) => cmd::interpolate::run(a),
         Command::Explore(a) => cmd::explore::run(a),
+        Command::Compare(a) => cmd::compare::run(a),
         Command::Render(a) => cmd::render::run(a),
         Command::Bench(a) => cmd::bench::run(a),
     };

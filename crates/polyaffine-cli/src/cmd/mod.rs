@@ -1,4 +1,5 @@
 pub mod bench;
+pub mod compare;
 pub mod deform;
 pub mod demo;
 pub mod explore;

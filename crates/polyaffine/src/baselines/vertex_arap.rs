@@ -32,7 +32,7 @@ pub struct VertexArapOptions {
 impl Default for VertexArapOptions {
     fn default() -> Self {
         VertexArapOptions {
-            max_iterations: 200,
+            max_iterations: 1000,
             tol: 1e-7,
         }
     }
