@@ -102,3 +102,67 @@ fn bad_requests_exit_2_and_write_nothing() {
         "the input is untouched"
     );
 }
+
+#[test]
+fn interpolate_and_explore_draw_their_frames_and_grids() {
+    let dir = temp_dir("cli_render", "sequences");
+    let (a, b) = (dir.join("a.obj"), dir.join("b.obj"));
+    assert!(
+        run(&["generate", "translational", "-o", a.to_str().unwrap()])
+            .status
+            .success()
+    );
+    let r = run(&[
+        "generate",
+        "translational",
+        "--a",
+        "0.6",
+        "-o",
+        b.to_str().unwrap(),
+    ]);
+    assert!(r.status.success());
+    let strip = dir.join("strip.png");
+    let r = run(&[
+        "interpolate",
+        a.to_str().unwrap(),
+        b.to_str().unwrap(),
+        "--t",
+        "0,0.5,1",
+        "-o",
+        dir.join("frames").to_str().unwrap(),
+        "--render",
+        strip.to_str().unwrap(),
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let (w, h) = png_size(&std::fs::read(&strip).unwrap());
+    assert!(w > 2 * h, "three frames side by side: {w}x{h}");
+
+    let grid = dir.join("grid.png");
+    let r = run(&[
+        "explore",
+        a.to_str().unwrap(),
+        "--pair",
+        "0,1",
+        "--grid",
+        "3",
+        "-o",
+        dir.join("grid").to_str().unwrap(),
+        "--render",
+        grid.to_str().unwrap(),
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    assert!(png_size(&std::fs::read(&grid).unwrap()).0 >= 3 * 200);
+
+    // --render without --grid is refused before any work, and writes nothing.
+    let lonely = dir.join("lonely.png");
+    let r = run(&[
+        "explore",
+        a.to_str().unwrap(),
+        "-o",
+        dir.join("modes").to_str().unwrap(),
+        "--render",
+        lonely.to_str().unwrap(),
+    ]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(!lonely.exists() && !dir.join("modes").exists());
+}

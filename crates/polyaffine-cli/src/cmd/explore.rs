@@ -41,6 +41,9 @@ pub struct Args {
     /// Output directory, or the mesh file for --at
     #[arg(short, long)]
     pub output: PathBuf,
+    /// With --grid: also draw the grid of shapes (a PNG, the paper's Figs. 10–11)
+    #[arg(long, value_name = "GRID.png")]
+    pub render: Option<PathBuf>,
 }
 
 /// The shape-space options shared by `explore` and `bench explore`.
@@ -216,6 +219,14 @@ fn prepare_dir(dir: &Path) -> Result<()> {
 }
 
 pub fn run(args: Args) -> Result<()> {
+    if let Some(path) = &args.render {
+        if args.grid.is_none() {
+            return Err(Error::InvalidSetup(
+                "--render draws a grid: it needs --grid N".into(),
+            ));
+        }
+        crate::cmd::render::check_png_output(path, &[args.mesh.as_path()])?;
+    }
     // Validate everything cheap before the computation.
     let opts = args.space.options()?;
     let format = check_format(&args.format)?.to_string();
@@ -326,6 +337,10 @@ pub fn run(args: Args) -> Result<()> {
                     meshes.push((name, m));
                 }
             }
+            let captions: Vec<String> = points
+                .iter()
+                .map(|p| format!("u {:.3}, v {:.3}", p.u, p.v))
+                .collect();
             let json = to_json(&GridJson {
                 file,
                 pair: [pair.0, pair.1],
@@ -334,11 +349,28 @@ pub fn run(args: Args) -> Result<()> {
                 report,
                 points,
             })?;
+            let picture = match &args.render {
+                Some(path) => {
+                    let panels: Vec<(&PolyMesh, String)> = meshes
+                        .iter()
+                        .zip(captions)
+                        .map(|((_, m), c)| (m, c))
+                        .collect();
+                    Some((
+                        path,
+                        crate::cmd::render::panels_png(&panels, n, [240, 240])?,
+                    ))
+                }
+                None => None,
+            };
             prepare_dir(&args.output)?;
             for (name, m) in &meshes {
                 polyaffine::io::write_mesh(&args.output.join(name), m)?;
             }
             polyaffine::io::write_atomic(&args.output.join("grid.json"), json.as_bytes())?;
+            if let Some((path, png)) = picture {
+                polyaffine::io::write_atomic(path, &png)?;
+            }
             eprintln!("wrote {n}x{n} grid to {}", args.output.display());
         }
         _ => {

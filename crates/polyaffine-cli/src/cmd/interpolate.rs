@@ -53,6 +53,9 @@ pub struct Args {
     /// Output directory (created if missing)
     #[arg(short, long, value_name = "OUTDIR")]
     pub output: PathBuf,
+    /// Also draw every frame side by side with its t or weights (a PNG strip)
+    #[arg(long, value_name = "STRIP.png")]
+    pub render: Option<PathBuf>,
 }
 
 /// One frame of `report.json`; the key names are a contract.
@@ -230,12 +233,19 @@ pub fn run(args: Args) -> Result<()> {
     for (file, _) in &meshes {
         ensure_not_input(&args.output.join(file), &inputs)?;
     }
+    let strip = match &args.render {
+        Some(path) => Some((path, strip_png(path, &inputs, &meshes, &report)?)),
+        None => None,
+    };
 
     std::fs::create_dir_all(&args.output).map_err(|e| Error::io(&args.output, e))?;
     for (file, mesh) in &meshes {
         write_mesh(&args.output.join(file), mesh)?;
     }
     write_json(&report_path, &text)?;
+    if let Some((path, png)) = strip {
+        polyaffine::io::write_atomic(path, &png)?;
+    }
     let worst = report
         .frames
         .iter()
@@ -250,4 +260,27 @@ pub fn run(args: Args) -> Result<()> {
         worst
     );
     Ok(())
+}
+
+/// The `--render` strip: one panel per frame, captioned with its t or weights.
+fn strip_png(
+    path: &Path,
+    inputs: &[&Path],
+    meshes: &[(String, PolyMesh)],
+    report: &Report,
+) -> Result<Vec<u8>> {
+    crate::cmd::render::check_png_output(path, inputs)?;
+    let panels: Vec<(&PolyMesh, String)> = meshes
+        .iter()
+        .zip(&report.frames)
+        .map(|((_, m), f)| {
+            let caption = match (&f.t, &f.weights) {
+                (Some(t), _) => format!("t = {t}"),
+                (None, Some(w)) => format!("w = {w:?}"),
+                (None, None) => String::new(),
+            };
+            (m, caption)
+        })
+        .collect();
+    crate::cmd::render::panels_png(&panels, panels.len(), [260, 300])
 }

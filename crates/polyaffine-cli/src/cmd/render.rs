@@ -161,3 +161,29 @@ fn parse_view(s: &str) -> Result<View> {
         elevation_deg,
     })
 }
+
+/// PNG bytes of `meshes` in a grid of `columns` panels of about `panel` pixels each (default
+/// camera, planarity colours, legend): the `--render` pictures of `interpolate` (a strip of
+/// frames) and `explore --grid` (the grid of shapes). Returned, not written, so that callers
+/// write it with their other outputs, after every check.
+pub fn panels_png(
+    meshes: &[(&PolyMesh, String)],
+    columns: usize,
+    panel: [u32; 2],
+) -> Result<Vec<u8>> {
+    let columns = columns.clamp(1, meshes.len().max(1));
+    let rows = meshes.len().div_ceil(columns) as u32;
+    let width = (columns as u32 * panel[0]).clamp(320, 16384);
+    let height = (rows * panel[1] + 46).clamp(200, 16384);
+    let panels: Vec<Panel> = meshes
+        .iter()
+        .map(|(m, c)| Panel::new(m, c.clone()))
+        .collect();
+    let options = RenderOptions {
+        width,
+        height,
+        columns: Some(columns),
+        ..RenderOptions::default()
+    };
+    polyaffine_render::render(&panels, &options)?.png()
+}
