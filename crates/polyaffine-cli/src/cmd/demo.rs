@@ -80,6 +80,29 @@ pub fn run(args: Args) -> Result<()> {
     let deformed = vase.with_positions(solution.positions.clone())?;
     save(dir, "vase-deformed.obj", &deformed)?;
     summary.insert("deform".into(), json(r)?);
+    let mut page = Page::default();
+    page.picture(
+        dir,
+        "1-vase-edit.png",
+        "ASAP edit of an exactly planar quad vase: bottom ring held, top ring lifted",
+        &[(&vase, "input".into()), (&deformed, "ASAP edit".into())],
+        2,
+        vec![
+            ("planarity max / mean (%)", stats(&r.output_planarity)),
+            (
+                "constraint error",
+                format!("{:.1e}", r.max_constraint_error),
+            ),
+            ("iterations", r.iterations.to_string()),
+            (
+                "factor / per iteration (ms)",
+                format!(
+                    "{:.1} / {:.2}",
+                    r.timings_ms.factorize, r.timings_ms.per_iteration
+                ),
+            ),
+        ],
+    )?;
 
     // 3. Interpolation and extrapolation between the two poses (one solve per frame).
     let mut interp = Interpolator::new(
@@ -88,8 +111,28 @@ pub fn run(args: Args) -> Result<()> {
         &InterpOptions::default(),
     )?;
     let mut frames = Vec::new();
+    let mut strip = vec![
+        (vase.clone(), "t = 0".to_string()),
+        (deformed.clone(), "t = 1".into()),
+    ];
+    let mut strip_rows = Vec::new();
     for t in [0.5, 1.5] {
         let f = interp.frame(t)?;
+        strip.insert(
+            if t < 1.0 { 1 } else { 3 },
+            (
+                vase.with_positions(f.positions.clone())?,
+                format!("t = {t}"),
+            ),
+        );
+        strip_rows.push((
+            if t < 1.0 {
+                "t = 0.5: planarity max / mean (%), solve ms"
+            } else {
+                "t = 1.5: planarity max / mean (%), solve ms"
+            },
+            format!("{}, {:.2}", stats(&f.output_planarity), f.solve_ms),
+        ));
         let name = format!("vase-t{t}.obj");
         save(dir, &name, &vase.with_positions(f.positions.clone())?)?;
         println!(
@@ -101,6 +144,15 @@ pub fn run(args: Args) -> Result<()> {
         );
     }
     summary.insert("interpolate".into(), serde_json::Value::Array(frames));
+    let strip_refs: Vec<(&PolyMesh, String)> = strip.iter().map(|(m, c)| (m, c.clone())).collect();
+    page.picture(
+        dir,
+        "2-interpolate.png",
+        "Interpolation (t = 0.5) and extrapolation (t = 1.5) between the two poses",
+        &strip_refs,
+        4,
+        strip_rows,
+    )?;
 
     // 4. A planar-hexagon mesh is affinely rigid (App. B): a bend can only be met in least
     //    squares. Planarize restores exact planarity with the handles kept fixed.
@@ -144,11 +196,104 @@ pub fn run(args: Args) -> Result<()> {
     )?;
     summary.insert("hex_deform".into(), json(&hsol.report)?);
     summary.insert("hex_planarize".into(), json(&planar.report)?);
+    let bent = hex.with_positions(hsol.positions.clone())?;
+    let fixed_hex = hex.with_positions(planar.positions.clone())?;
+    page.picture(
+        dir,
+        "3-hexagons.png",
+        "Planar hexagons bent by 40° (met in least squares), then planarized",
+        &[
+            (&hex, "input".into()),
+            (&bent, "bent (least squares)".into()),
+            (&fixed_hex, "planarized".into()),
+        ],
+        3,
+        vec![
+            (
+                "bent: planarity max / mean (%)",
+                stats(&hsol.report.output_planarity),
+            ),
+            (
+                "bent: constraint error",
+                format!("{:.1e}", hsol.report.max_constraint_error),
+            ),
+            (
+                "planarized: planarity max / mean (%)",
+                stats(&planar.report.output_planarity),
+            ),
+            ("planarize iterations", planar.report.iterations.to_string()),
+        ],
+    )?;
+
+    // 5. The paper's Fig. 1: one edit inside the affine space of an exactly planar
+    //    translational net (row 0 held, column 0 turned by 60°), by polyaffine, by
+    //    vertex-based ARAP and by a first-order tangent step.
+    let net = polyaffine::generate::TranslationalParams {
+        nx: 16,
+        ny: 10,
+        ..Default::default()
+    }
+    .build()?;
+    let center: [f64; 3] = net.positions[0].into();
+    let (row, col): (Vec<usize>, Vec<usize>) =
+        ((0..=16).collect(), (1..=10).map(|j| j * 17).collect());
+    let nsetup = Setup::from_json(
+        &serde_json::json!({"roi": "all", "handles": [
+            {"vertices": row},
+            {"vertices": col, "rotate": {"axis": [1, 0, 0], "degrees": 60, "center": center}}]})
+        .to_string(),
+    )?
+    .resolve(&net, &Topology::new(net.faces(), net.num_vertices()))?;
+    let methods = crate::common::with_spinner("Fig. 1 comparison", || {
+        crate::cmd::compare::run_methods(&net, &nsetup, Energy::Asap, "obj")
+    })?;
+    let names = [
+        "(a) polyaffine ASAP",
+        "(b) vertex ARAP",
+        "(c) first-order step",
+    ];
+    let mut rows = Vec::new();
+    let mut panels = Vec::new();
+    for ((m, rep), name) in methods.iter().zip(names) {
+        println!(
+            "Fig. 1 {name}: planarity max {:.2e} %, mean {:.2e} %",
+            rep.planarity.max, rep.planarity.mean
+        );
+        rows.push((
+            name,
+            format!("{} ({:.1} ms)", stats(&rep.planarity), rep.ms),
+        ));
+        panels.push((
+            m,
+            format!(
+                "{name}: max {} %",
+                crate::cmd::compare::percent(rep.planarity.max)
+            ),
+        ));
+    }
+    summary.insert(
+        "compare".into(),
+        serde_json::json!({
+            "polyaffine": methods[0].1, "vertex_arap": methods[1].1, "first_order": methods[2].1
+        }),
+    );
+    page.picture(
+        dir,
+        "4-compare.png",
+        "Fig. 1: the same edit by polyaffine, vertex ARAP and a first-order step (planarity max / mean %)",
+        &panels,
+        3,
+        rows,
+    )?;
+    page.write(dir)?;
 
     let text = serde_json::to_string_pretty(&serde_json::Value::Object(summary))
         .map_err(|e| Error::InvalidSetup(format!("cannot encode the summary: {e}")))?;
     write_json(&dir.join("summary.json"), &text)?;
-    println!("wrote the meshes and summary.json to {}", dir.display());
+    println!(
+        "wrote the meshes, pictures, index.html and summary.json to {}",
+        dir.display()
+    );
     Ok(())
 }
 
@@ -158,4 +303,78 @@ fn save(dir: &Path, name: &str, mesh: &PolyMesh) -> Result<()> {
 
 fn json<T: serde::Serialize>(v: &T) -> Result<serde_json::Value> {
     serde_json::to_value(v).map_err(|e| Error::InvalidSetup(format!("cannot encode: {e}")))
+}
+
+fn stats(p: &polyaffine::quality::PlanarityStats) -> String {
+    format!("{:.2e} / {:.2e}", p.max, p.mean)
+}
+
+/// The demo's gallery: one section per picture with its metrics, written as a single HTML
+/// file next to the pictures (relative links only, no scripts, no network).
+#[derive(Default)]
+struct Page {
+    sections: Vec<Section>,
+}
+
+/// (title, picture file, metrics as (name, value)).
+type Section = (String, String, Vec<(String, String)>);
+
+impl Page {
+    /// Draws `meshes` into DIR/`file` and adds a section for it.
+    fn picture(
+        &mut self,
+        dir: &Path,
+        file: &str,
+        title: &str,
+        meshes: &[(&PolyMesh, String)],
+        columns: usize,
+        metrics: Vec<(&str, String)>,
+    ) -> Result<()> {
+        let png = crate::cmd::render::panels_png(meshes, columns, [420, 380])?;
+        polyaffine::io::write_atomic(&dir.join(file), &png)?;
+        let metrics = metrics
+            .into_iter()
+            .map(|(k, v)| (k.to_string(), v))
+            .collect();
+        self.sections
+            .push((title.to_string(), file.to_string(), metrics));
+        Ok(())
+    }
+
+    fn write(&self, dir: &Path) -> Result<()> {
+        let esc = |s: &str| {
+            s.replace('&', "&amp;")
+                .replace('<', "&lt;")
+                .replace('>', "&gt;")
+                .replace('"', "&quot;")
+        };
+        let mut html = String::from(
+            "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n\
+             <title>polyaffine demo</title>\n<style>body{font-family:sans-serif;max-width:1300px;\
+             margin:2em auto;color:#222}img{max-width:100%;border:1px solid #ccc}\
+             td{padding:2px 12px 2px 0}</style></head><body>\n<h1>polyaffine demo</h1>\n\
+             <p>Faces are coloured by planarity on the viridis scale from 0 to 1 % (above: \
+             saturated); back faces are tinted red. Made by <code>cargo run --release -- demo\
+             </code>; the meshes and <a href=\"summary.json\">summary.json</a> are in this \
+             directory.</p>\n",
+        );
+        for (title, file, metrics) in &self.sections {
+            html.push_str(&format!(
+                "<h2>{}</h2>\n<img src=\"{}\" alt=\"{}\">\n<table>\n",
+                esc(title),
+                esc(file),
+                esc(title)
+            ));
+            for (k, v) in metrics {
+                html.push_str(&format!(
+                    "<tr><td>{}</td><td>{}</td></tr>\n",
+                    esc(k),
+                    esc(v)
+                ));
+            }
+            html.push_str("</table>\n");
+        }
+        html.push_str("</body></html>\n");
+        polyaffine::io::write_atomic(&dir.join("index.html"), html.as_bytes())
+    }
 }
