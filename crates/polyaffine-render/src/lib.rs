@@ -7,7 +7,7 @@
 //! planarity (the library's [`polyaffine::quality::face_planarity`]) on the viridis scale from
 //! 0 to 1 % ([`colormap`]), with a legend bar.
 //!
-//! Depth: faces go through our own z-buffer ([`raster`]) at 3 × 3 samples per pixel, which
+//! Depth: faces go through our own z-buffer ([`raster`]) at 2 × 2 samples per pixel, which
 //! resolves interpenetrating and cyclically overlapping faces per sample, and boundaries are
 //! found after depth resolution, so hidden edges never show. Averaging the samples
 //! anti-aliases faces and edges. tiny-skia draws the 2-D overlay (frames, legend) and

@@ -1,4 +1,4 @@
-//! Our depth handling: a z-buffer of face ids at sub-pixel resolution.
+//! Our depth handling: a z-buffer of face ids at sub-pixel resolution (2 × 2 samples per pixel).
 //!
 //! Painter's order by face depth fails where faces interpenetrate or overlap cyclically, and
 //! tiny-skia has no depth test, so faces are scan-converted here: every polygon is split into
@@ -6,10 +6,10 @@
 //! or not), and every sample keeps the id of the nearest face covering it. Coverage uses
 //! inclusive edge tests at sample centres, so triangles that share an edge leave no gap
 //! between them (no holes); the nearer face wins per sample, so occlusion is exact up to
-//! the sample spacing. Anti-aliasing comes later from averaging SS × SS samples per pixel.
+//! the sample spacing. Anti-aliasing comes later from averaging the samples of each pixel.
 
 /// Samples per pixel along each axis.
-pub const SUPERSAMPLING: usize = 3;
+pub const SUPERSAMPLING: usize = 2;
 
 /// Id of a sample that no face covers.
 pub const NO_FACE: u32 = u32::MAX;
@@ -93,27 +93,39 @@ impl SampleBuffer {
         }
     }
 
-    /// Marks the samples on a face boundary: a 4-neighbour shows another face (or the
-    /// background; the buffer's border counts as background). Boundaries are found after
-    /// depth resolution, so an edge hidden behind a nearer face is never drawn.
+    /// Marks the samples on a face boundary: where two horizontally or vertically adjacent
+    /// samples show different faces (or a face and the background), one sample of the pair
+    /// is marked, the face's one against the background, so lines are one sample (half a
+    /// pixel) wide and silhouettes always show. Boundaries are found after depth resolution,
+    /// so an edge hidden behind a nearer face is never drawn.
     pub fn edge_mask(&self) -> Vec<bool> {
         let (w, h) = (self.width, self.height);
         let mut edge = vec![false; w * h];
+        let mut mark = |i: usize, j: usize, ids: &[u32]| {
+            if ids[i] != ids[j] {
+                edge[if ids[i] == NO_FACE { j } else { i }] = true;
+            }
+        };
         for y in 0..h {
             for x in 0..w {
                 let i = y * w + x;
-                let id = self.ids[i];
-                if x + 1 < w && self.ids[i + 1] != id {
-                    edge[i] = true;
-                    edge[i + 1] = true;
+                if x + 1 < w {
+                    mark(i, i + 1, &self.ids);
                 }
-                if y + 1 < h && self.ids[i + w] != id {
-                    edge[i] = true;
-                    edge[i + w] = true;
+                if y + 1 < h {
+                    mark(i, i + w, &self.ids);
                 }
-                if (x == 0 || y == 0 || x + 1 == w || y + 1 == h) && id != NO_FACE {
-                    edge[i] = true;
-                }
+            }
+        }
+        // Faces cut by the buffer's border get a boundary there too.
+        for x in 0..w {
+            for i in [x, (h - 1) * w + x] {
+                edge[i] |= self.ids[i] != NO_FACE;
+            }
+        }
+        for y in 0..h {
+            for i in [y * w, y * w + w - 1] {
+                edge[i] |= self.ids[i] != NO_FACE;
             }
         }
         edge
