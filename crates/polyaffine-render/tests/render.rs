@@ -242,3 +242,37 @@ fn bad_requests_are_errors() {
     };
     assert!(render(&[Panel::new(&quad, "")], &tiny).is_err());
 }
+
+#[test]
+fn edges_of_a_hidden_face_do_not_show_through() {
+    // A small square right behind a big one: the big one's interior is one flat colour.
+    let two = mesh(
+        &[
+            [0.0, 0.0, 0.0],
+            [4.0, 0.0, 0.0],
+            [4.0, 0.0, 4.0],
+            [0.0, 0.0, 4.0],
+            [1.0, 0.5, 1.0],
+            [3.0, 0.5, 1.0],
+            [3.0, 0.5, 3.0],
+            [1.0, 0.5, 3.0],
+        ],
+        &[vec![0, 1, 2, 3], vec![4, 5, 6, 7]],
+    );
+    let pic = render(&[Panel::new(&two, "")], &options(ColorMode::None)).unwrap();
+    let lo = pic.project(0, Vec3::new(0.0, 0.0, 4.0));
+    let hi = pic.project(0, Vec3::new(4.0, 0.0, 0.0));
+    let centre = pic.pixel(
+        ((lo[0] + hi[0]) / 2.0) as u32,
+        ((lo[1] + hi[1]) / 2.0) as u32,
+    );
+    for y in (lo[1] + 2.0) as u32..(hi[1] - 2.0) as u32 {
+        for x in (lo[0] + 2.0) as u32..(hi[0] - 2.0) as u32 {
+            assert_eq!(
+                pic.pixel(x, y),
+                centre,
+                "something shows through at {x},{y}"
+            );
+        }
+    }
+}
