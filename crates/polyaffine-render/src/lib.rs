@@ -3,7 +3,7 @@
 //! One or more meshes are drawn side by side on one canvas, each in a framed panel with a
 //! caption, all with the same camera and the same scale so that their sizes compare. Faces
 //! are flat shaded from a fixed light, back faces get a distinct warm tint, face boundaries
-//! are thin dark lines, and with [`ColorMode::Planarity`] each face is coloured by its
+//! are thin dark lines (light ones on the darkest faces), and with [`ColorMode::Planarity`] each face is coloured by its
 //! planarity (the library's [`polyaffine::quality::face_planarity`]) on the viridis scale from
 //! 0 to 1 % ([`colormap`]), with a legend bar.
 //!
@@ -162,8 +162,21 @@ const NEUTRAL: [f32; 3] = [0.78, 0.81, 0.86];
 const BACK_TINT: [f32; 3] = [0.90, 0.36, 0.28];
 const BACK_TINT_NEUTRAL: f32 = 0.6;
 const BACK_TINT_PLANARITY: f32 = 0.3;
-/// Face boundaries: the face colour darkened to this fraction.
+/// Face boundaries: the face colour darkened to this fraction; on faces darker than
+/// [`DARK_FACE_LUMA`] (the bottom of viridis, shaded) a dark line would not show, so their
+/// boundaries are lightened by [`DARK_FACE_EDGE_LIFT`] instead.
 const EDGE_DARKNESS: f32 = 0.3;
+const DARK_FACE_LUMA: f32 = 0.12;
+const DARK_FACE_EDGE_LIFT: f32 = 0.22;
+
+fn edge_color(c: [f32; 3]) -> [f32; 3] {
+    let luma = 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+    if luma < DARK_FACE_LUMA {
+        c.map(|x| x + DARK_FACE_EDGE_LIFT)
+    } else {
+        c.map(|x| x * EDGE_DARKNESS)
+    }
+}
 /// Direction toward the light in view coordinates (upper left, in front).
 const LIGHT: [f64; 3] = [-0.35, 0.45, 0.82];
 const AMBIENT: f64 = 0.3;
@@ -441,11 +454,7 @@ fn draw_mesh(
                     } else {
                         any = true;
                         let c = colors[id as usize];
-                        if edges[i] {
-                            c.map(|x| x * EDGE_DARKNESS)
-                        } else {
-                            c
-                        }
+                        if edges[i] { edge_color(c) } else { c }
                     };
                     for k in 0..3 {
                         sum[k] += c[k] * weight;

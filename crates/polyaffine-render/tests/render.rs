@@ -276,3 +276,32 @@ fn edges_of_a_hidden_face_do_not_show_through() {
         }
     }
 }
+
+#[test]
+fn edges_stay_visible_on_the_darkest_faces() {
+    // Two exactly planar (0 %, darkest viridis) quads side by side: the shared edge between
+    // them must differ clearly from both interiors.
+    let pair = mesh(
+        &[
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [2.0, 0.0, 0.0],
+            [2.0, 0.0, 1.0],
+            [1.0, 0.0, 1.0],
+            [0.0, 0.0, 1.0],
+        ],
+        &[vec![0, 1, 4, 5], vec![1, 2, 3, 4]],
+    );
+    let pic = render(&[Panel::new(&pair, "")], &options(ColorMode::Planarity)).unwrap();
+    let mid = pic.project(0, Vec3::new(1.0, 0.0, 0.5));
+    let y = mid[1] as u32;
+    let inside = pic.pixel((mid[0] - 10.0) as u32, y);
+    let line = (mid[0] as u32 - 1..=mid[0] as u32 + 1)
+        .map(|x| luma(pic.pixel(x, y)))
+        .fold(0.0, f64::max);
+    assert!(
+        line > luma(inside) + 15.0,
+        "edge {line} vs face {}",
+        luma(inside)
+    );
+}
