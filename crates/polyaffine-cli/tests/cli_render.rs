@@ -79,7 +79,11 @@ fn bad_requests_exit_2_and_write_nothing() {
     let o = out.to_str().unwrap();
     let (jpg, missing) = (dir.join("x.jpg"), dir.join("missing.obj"));
     let (jpg, missing) = (jpg.to_str().unwrap(), missing.to_str().unwrap());
-    let cases: [(&[&str], &str); 5] = [
+    let cases: [(&[&str], &str); 6] = [
+        (
+            &["render", v, "-o", o, "--size", "10000x10000"],
+            "megapixels",
+        ),
         (&["render", v, "-o", jpg], ".png"),
         (&["render", v, "-o", o, "--captions", "a;b"], "captions"),
         (&["render", v, "-o", o, "--size", "10x10"], "16 to 16384"),

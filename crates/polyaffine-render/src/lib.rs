@@ -181,6 +181,9 @@ fn edge_color(c: [f32; 3]) -> [f32; 3] {
 const LIGHT: [f64; 3] = [-0.35, 0.45, 0.82];
 const AMBIENT: f64 = 0.3;
 
+/// Largest canvas (pixels): the sample buffers take about 36 bytes per pixel.
+pub const MAX_PIXELS: u64 = 16_000_000;
+
 const CAPTION_HEIGHT: u32 = 26;
 const LEGEND_HEIGHT: u32 = 46;
 const MARGIN: u32 = 10;
@@ -225,11 +228,18 @@ pub fn render(panels: &[Panel], options: &RenderOptions) -> Result<Picture> {
             "nothing to render: no mesh given".into(),
         ));
     }
-    if options.width < 16 || options.height < 16 || options.width > 16384 || options.height > 16384
+    if options.width < 16
+        || options.height < 16
+        || options.width > 16384
+        || options.height > 16384
+        || options.width as u64 * options.height as u64 > MAX_PIXELS
     {
         return Err(Error::InvalidSetup(format!(
-            "picture size {}x{} is outside 16..16384 pixels per side",
-            options.width, options.height
+            "picture size {}x{}: each side must be 16 to 16384 pixels and the whole at most {} \
+             megapixels",
+            options.width,
+            options.height,
+            MAX_PIXELS / 1_000_000
         )));
     }
     for (i, p) in panels.iter().enumerate() {

@@ -136,9 +136,14 @@ fn parse_size(s: &str) -> Result<(u32, u32)> {
     let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
     let w: u32 = w.trim().parse().map_err(|_| bad())?;
     let h: u32 = h.trim().parse().map_err(|_| bad())?;
-    if !(16..=16384).contains(&w) || !(16..=16384).contains(&h) {
+    if !(16..=16384).contains(&w)
+        || !(16..=16384).contains(&h)
+        || w as u64 * h as u64 > polyaffine_render::MAX_PIXELS
+    {
         return Err(Error::InvalidSetup(format!(
-            "--size {s}: each side must be 16 to 16384 pixels"
+            "--size {s}: each side must be 16 to 16384 pixels, and the picture at most {} \
+             megapixels",
+            polyaffine_render::MAX_PIXELS / 1_000_000
         )));
     }
     Ok((w, h))
@@ -173,8 +178,17 @@ pub fn panels_png(
 ) -> Result<Vec<u8>> {
     let columns = columns.clamp(1, meshes.len().max(1));
     let rows = meshes.len().div_ceil(columns) as u32;
-    let width = (columns as u32 * panel[0]).clamp(320, 16384);
-    let height = (rows * panel[1] + 46).clamp(200, 16384);
+    // Shrink the panels of a large grid so that the canvas stays within the renderer's limit.
+    let full = (columns as u32 * panel[0]) as f64 * (rows * panel[1] + 46) as f64;
+    let shrink = (polyaffine_render::MAX_PIXELS as f64 / full)
+        .sqrt()
+        .min(1.0);
+    let (pw, ph) = (
+        (panel[0] as f64 * shrink) as u32,
+        (panel[1] as f64 * shrink) as u32,
+    );
+    let width = (columns as u32 * pw).clamp(320, 16384);
+    let height = (rows * ph + 46).clamp(200, 16384);
     let panels: Vec<Panel> = meshes
         .iter()
         .map(|(m, c)| Panel::new(m, c.clone()))
