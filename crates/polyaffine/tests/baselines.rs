@@ -174,3 +174,38 @@ fn first_order_planarity_error_grows_quadratically_with_the_edit() {
     );
     assert!(worst(90.0) > 0.5);
 }
+
+#[test]
+fn planarity_jacobian_matches_finite_differences_of_the_volumes() {
+    let mesh = net();
+    let p = &mesh.positions;
+    let rows = planarity_jacobian(&mesh, p);
+    assert_eq!(rows.len(), mesh.num_faces(), "one row per quad");
+    // A fixed, non-symmetric perturbation direction.
+    let d: Vec<Vec3> = (0..p.len())
+        .map(|v| {
+            let t = v as f64;
+            Vec3::new((1.3 * t).sin(), (0.7 * t).cos(), (2.1 * t + 0.4).sin())
+        })
+        .collect();
+    let volume = |q: &[Vec3], f: usize| {
+        let c = mesh.face(f);
+        let (a, b, cc, dd) = (q[c[0]], q[c[1]], q[c[2]], q[c[3]]);
+        (b - a).dot(&(cc - a).cross(&(dd - a)))
+    };
+    let h = 1e-6;
+    let plus: Vec<Vec3> = p.iter().zip(&d).map(|(x, y)| x + h * y).collect();
+    let minus: Vec<Vec3> = p.iter().zip(&d).map(|(x, y)| x - h * y).collect();
+    for (f, row) in rows.iter().enumerate() {
+        let c = mesh.face(f);
+        let ell =
+            ((p[c[1]] - p[c[0]]).norm() + (p[c[2]] - p[c[1]]).norm() + (p[c[3]] - p[c[2]]).norm())
+                / 3.0;
+        let fd = (volume(&plus, f) - volume(&minus, f)) / (2.0 * h) / (ell * ell);
+        let analytic: f64 = row.iter().map(|(v, g)| g.dot(&d[*v])).sum();
+        assert!(
+            (fd - analytic).abs() < 1e-6 * (1.0 + analytic.abs()),
+            "face {f}: {fd} vs {analytic}"
+        );
+    }
+}
