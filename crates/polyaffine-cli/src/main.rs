@@ -5,6 +5,7 @@
 
 mod cmd;
 mod common;
+mod finite;
 
 use clap::{Parser, Subcommand};
 
@@ -35,7 +36,27 @@ enum Command {
     Bench(cmd::bench::Args),
 }
 
+/// Unix conventions the Rust runtime does not follow by default: a closed stdout pipe
+/// (`polyaffine info m.obj --json | head -1`) ends the process quietly through SIGPIPE
+/// instead of a panic, and SIGINT/SIGTERM remove the temporary files of writes in progress
+/// before exiting with 128 + the signal number.
+fn install_signal_handling() {
+    // SAFETY: restoring the default disposition of SIGPIPE before any thread exists.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+    use signal_hook::consts::{SIGINT, SIGTERM};
+    if let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM]) {
+        std::thread::spawn(move || {
+            if let Some(sig) = signals.forever().next() {
+                polyaffine::io::remove_temporaries_and_exit(128 + sig);
+            }
+        });
+    }
+}
+
 fn main() {
+    install_signal_handling();
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Info(a) => cmd::info::run(a),
@@ -48,7 +69,11 @@ fn main() {
         Command::Bench(a) => cmd::bench::run(a),
     };
     if let Err(e) = result {
-        eprintln!("error: {e}");
+        // Messages may quote paths and file contents: never pass control bytes through.
+        eprintln!(
+            "error: {}",
+            polyaffine::error::escape_control(&e.to_string())
+        );
         std::process::exit(2);
     }
 }

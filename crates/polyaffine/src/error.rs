@@ -60,13 +60,32 @@ impl Error {
             source,
         }
     }
+    /// A located error; control characters in `message` (which may quote the file) are
+    /// escaped.
     pub fn parse(path: &Path, location: Location, message: impl Into<String>) -> Self {
         Error::Parse {
             path: path.to_path_buf(),
             location,
-            message: message.into(),
+            message: escape_control(&message.into()),
         }
     }
+}
+
+/// `text` with control characters (C0, DEL, C1) written as `\u{..}` escapes, so that bytes
+/// quoted from a file or a path cannot move the cursor or recolour the terminal.
+pub fn escape_control(text: &str) -> String {
+    if !text.chars().any(char::is_control) {
+        return text.to_string();
+    }
+    text.chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_unicode().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
 }
 
 pub type Result<T, E = Error> = std::result::Result<T, E>;

@@ -145,6 +145,10 @@ impl SparseLdlt {
     /// Solves A X = B in place for all columns of `rhs` at once.
     pub fn solve_in_place(&mut self, rhs: MatMut<'_, f64>) {
         let k = rhs.ncols();
+        // Nothing to solve; faer's solve asks for scratch even then (and panics without).
+        if k == 0 || rhs.nrows() == 0 {
+            return;
+        }
         if k > self.stack_cols {
             self.stack = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(k, Par::Seq));
             self.stack_cols = k;

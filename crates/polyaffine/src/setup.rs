@@ -351,6 +351,20 @@ impl Setup {
                 plane,
             });
         }
+        // Inputs within range can still combine to an overflow (a huge centre or scale):
+        // the targets must be usable coordinates too.
+        for (k, h) in handles.iter().enumerate() {
+            let targets = h.targets(&mesh.positions);
+            if let Some((v, problem)) = h.vertices.iter().zip(&targets).find_map(|(&v, p)| {
+                p.iter()
+                    .find_map(|&c| crate::mesh::coordinate_problem(c))
+                    .map(|m| (v, m))
+            }) {
+                return Err(Error::InvalidSetup(format!(
+                    "handle {k}: the target of vertex {v} has {problem}"
+                )));
+            }
+        }
         Ok(ResolvedSetup {
             in_roi,
             handles,
@@ -441,10 +455,12 @@ fn check_vertex(what: &str, v: usize, nv: usize) -> Result<()> {
     Ok(())
 }
 
+/// Every number of a setup must be finite and at most [`crate::mesh::MAX_COORDINATE`] in
+/// magnitude (beyond that, positions computed from it would overflow).
 fn check_finite(what: &str, field: &str, values: impl IntoIterator<Item = f64>) -> Result<()> {
-    if values.into_iter().any(|x| !x.is_finite()) {
+    if let Some(problem) = values.into_iter().find_map(crate::mesh::coordinate_problem) {
         return Err(Error::InvalidSetup(format!(
-            "{what}: \"{field}\" contains a non-finite number"
+            "{what}: \"{field}\" contains {problem}"
         )));
     }
     Ok(())

@@ -5,16 +5,17 @@
 //!
 //! Amplitudes are relative to the bounding-box diagonal (a mode's largest vertex
 //! displacement at amplitude 1 is one diagonal). All maths is `polyaffine::shape_space`.
-//! Nothing is written unless the whole computation succeeded.
+//! Every output path is checked before the computation, and nothing is written unless the
+//! whole computation succeeded; a directory of meshes appears whole or not at all.
 
-use crate::common::ensure_not_input;
+use crate::common::{check_dir_outputs, check_outputs, mesh_files, report_json};
 use polyaffine::quality::PlanaritySummary;
 use polyaffine::shape_space::{
     EigenSolver, EnergyMix, ShapeSpace, ShapeSpaceOptions, ShapeSpaceReport, TrivialFilter,
 };
 use polyaffine::{Error, PolyMesh, Result, Vec3};
 use serde::Serialize;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -199,20 +200,25 @@ fn check_format(f: &str) -> Result<&str> {
     }
 }
 
-fn to_json<T: Serialize>(v: &T) -> Result<String> {
-    serde_json::to_string_pretty(v)
-        .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))
+/// The files of the modes form: two meshes per mode, then `modes.json` (written last).
+fn mode_names(modes: usize, format: &str) -> Vec<String> {
+    (0..modes)
+        .flat_map(|i| {
+            [
+                format!("mode_{i}_minus.{format}"),
+                format!("mode_{i}_plus.{format}"),
+            ]
+        })
+        .chain(["modes.json".to_string()])
+        .collect()
 }
 
-/// Creates `dir` (and parents) if needed; it must not be an existing file.
-fn prepare_dir(dir: &Path) -> Result<()> {
-    if dir.exists() && !dir.is_dir() {
-        return Err(Error::InvalidSetup(format!(
-            "{} exists and is not a directory",
-            dir.display()
-        )));
-    }
-    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))
+/// The files of the grid form, row by row, then `grid.json`.
+fn grid_names(n: usize, format: &str) -> Vec<String> {
+    (0..n * n)
+        .map(|k| format!("grid_{}_{}.{format}", k / n, k % n))
+        .chain(["grid.json".to_string()])
+        .collect()
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -272,7 +278,14 @@ pub fn run(args: Args) -> Result<()> {
             )));
         }
     }
-    ensure_not_input(&args.output, &[args.mesh.as_path()])?;
+    // Every output path is checked before the (possibly long) computation.
+    let inputs = [args.mesh.as_path()];
+    match (at, args.grid) {
+        (Some(_), _) => check_outputs(&args.output, None, &inputs)?,
+        (None, Some(n)) => check_dir_outputs(&args.output, &grid_names(n, &format), &inputs)?,
+        // At most `modes` modes are computed: check every name they could take.
+        (None, None) => check_dir_outputs(&args.output, &mode_names(opts.modes, &format), &inputs)?,
+    }
     let mesh = polyaffine::io::read_mesh(&args.mesh)?.mesh;
     let space = crate::common::with_spinner("computing the shape space", || {
         ShapeSpace::new(&mesh, &opts)
@@ -295,6 +308,8 @@ pub fn run(args: Args) -> Result<()> {
     match (pair, at, args.grid) {
         (Some(pair), Some((u, v)), None) => {
             let out = with(space.at(pair, u, v)?)?;
+            crate::finite::check(report)
+                .map_err(|e| Error::Numerical(format!("the shape space is not finite ({e})")))?;
             polyaffine::io::write_mesh(&args.output, &out)?;
             let p = PlanaritySummary::of_mesh(&out);
             eprintln!(
@@ -309,6 +324,7 @@ pub fn run(args: Args) -> Result<()> {
         (Some(pair), None, Some(n)) => {
             // Build every mesh first, then write: an error leaves nothing behind.
             let a = args.amplitude;
+            let names = grid_names(n, &format);
             let mut meshes = Vec::new();
             let mut points = Vec::new();
             for r in 0..n {
@@ -316,7 +332,7 @@ pub fn run(args: Args) -> Result<()> {
                     let u = -a + 2.0 * a * c as f64 / (n - 1) as f64;
                     let v = -a + 2.0 * a * r as f64 / (n - 1) as f64;
                     let m = with(space.at(pair, u, v)?)?;
-                    let name = format!("grid_{r}_{c}.{format}");
+                    let name = names[r * n + c].clone();
                     points.push(GridPoint {
                         u,
                         v,
@@ -326,7 +342,7 @@ pub fn run(args: Args) -> Result<()> {
                     meshes.push((name, m));
                 }
             }
-            let json = to_json(&GridJson {
+            let json = report_json(&GridJson {
                 file,
                 pair: [pair.0, pair.1],
                 amplitude: a,
@@ -334,24 +350,20 @@ pub fn run(args: Args) -> Result<()> {
                 report,
                 points,
             })?;
-            prepare_dir(&args.output)?;
-            for (name, m) in &meshes {
-                polyaffine::io::write_mesh(&args.output.join(name), m)?;
-            }
-            polyaffine::io::write_atomic(&args.output.join("grid.json"), json.as_bytes())?;
+            let mut files = mesh_files(&meshes)?;
+            files.push(("grid.json".to_string(), json.into_bytes()));
+            polyaffine::io::write_dir_atomic(&args.output, &files)?;
             eprintln!("wrote {n}x{n} grid to {}", args.output.display());
         }
         _ => {
             let a = args.amplitude;
+            let names = mode_names(space.modes().len(), &format);
             let mut meshes = Vec::new();
             let mut files = Vec::new();
             for (i, mode) in space.modes().iter().enumerate() {
                 let minus = with(space.along_modes(&[(i, -a)])?)?;
                 let plus = with(space.along_modes(&[(i, a)])?)?;
-                let (nm, np) = (
-                    format!("mode_{i}_minus.{format}"),
-                    format!("mode_{i}_plus.{format}"),
-                );
+                let (nm, np) = (names[2 * i].clone(), names[2 * i + 1].clone());
                 files.push(ModeFiles {
                     index: i,
                     eigenvalue: mode.eigenvalue,
@@ -363,7 +375,7 @@ pub fn run(args: Args) -> Result<()> {
                 meshes.push((nm, minus));
                 meshes.push((np, plus));
             }
-            let json = to_json(&ModesJson {
+            let json = report_json(&ModesJson {
                 file,
                 vertices: mesh.num_vertices(),
                 faces: mesh.num_faces(),
@@ -373,11 +385,9 @@ pub fn run(args: Args) -> Result<()> {
                 report,
                 modes: files,
             })?;
-            prepare_dir(&args.output)?;
-            for (name, m) in &meshes {
-                polyaffine::io::write_mesh(&args.output.join(name), m)?;
-            }
-            polyaffine::io::write_atomic(&args.output.join("modes.json"), json.as_bytes())?;
+            let mut files = mesh_files(&meshes)?;
+            files.push(("modes.json".to_string(), json.into_bytes()));
+            polyaffine::io::write_dir_atomic(&args.output, &files)?;
             println!("{}", serde_json::to_string(report).unwrap_or_default());
         }
     }

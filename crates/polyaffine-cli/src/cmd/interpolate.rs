@@ -12,13 +12,15 @@
 //! by default the source's extension) and `report.json`:
 //! `{ "factorize_ms", "setup_ms", "frames": [ { "t" | "weights", "file",
 //! "output_planarity": {"max", "mean"}, "max_constraint_error", "solve_ms" } ], … }`.
-//! Every input is read and every frame computed before anything is written, so an error
-//! (exit 2) leaves OUTDIR untouched; an output that would overwrite an input is refused.
+//! Every output path is checked first, every input read and every frame computed before
+//! anything is written, and the frames and the report are staged in a temporary directory
+//! and moved into OUTDIR together, so an error (exit 2) or an interrupt leaves OUTDIR
+//! untouched; an output that would overwrite an input is refused.
 
-use crate::common::{ensure_not_input, write_json};
+use crate::common::{check_dir_outputs, mesh_files, report_json};
 use polyaffine::deform::FaceWeighting;
 use polyaffine::interp::{InterpOptions, Interpolator};
-use polyaffine::io::{Format, read_mesh, write_mesh};
+use polyaffine::io::{Format, read_mesh};
 use polyaffine::quality::PlanarityStats;
 use polyaffine::{Error, PolyMesh, Result};
 use serde::Serialize;
@@ -164,12 +166,20 @@ fn extension(args: &Args) -> Result<&'static str> {
 pub fn run(args: Args) -> Result<()> {
     let plan = plan(&args)?;
     let ext = extension(&args)?;
-    if args.output.exists() && !args.output.is_dir() {
-        return Err(Error::InvalidSetup(format!(
-            "{} exists and is not a directory",
-            args.output.display()
-        )));
-    }
+    let count = match &plan {
+        Plan::T(ts) => ts.len(),
+        Plan::Weights(ws) => ws.len(),
+    };
+    let frame_name = |i: usize| format!("frame_{i:03}.{ext}");
+    // Never overwrite an input (e.g. OUTDIR is the inputs' directory): checked before work.
+    let inputs: Vec<&Path> = std::iter::once(args.source.as_path())
+        .chain(args.targets.iter().map(|p| p.as_path()))
+        .collect();
+    let names: Vec<String> = (0..count)
+        .map(frame_name)
+        .chain(["report.json".to_string()])
+        .collect();
+    check_dir_outputs(&args.output, &names, &inputs)?;
     let source = read_mesh(&args.source)?.mesh;
     let targets: Vec<PolyMesh> = args
         .targets
@@ -182,10 +192,6 @@ pub fn run(args: Args) -> Result<()> {
     };
     let mut interp = Interpolator::new(&source, &targets, &options)?;
 
-    let count = match &plan {
-        Plan::T(ts) => ts.len(),
-        Plan::Weights(ws) => ws.len(),
-    };
     let mut meshes = Vec::with_capacity(count);
     let mut frames = Vec::with_capacity(count);
     for i in 0..count {
@@ -193,7 +199,7 @@ pub fn run(args: Args) -> Result<()> {
             Plan::T(ts) => (interp.frame(ts[i])?, Some(ts[i]), None),
             Plan::Weights(ws) => (interp.blend(&ws[i])?, None, Some(ws[i].clone())),
         };
-        let file = format!("frame_{i:03}.{ext}");
+        let file = frame_name(i);
         frames.push(FrameReport {
             t,
             weights,
@@ -218,24 +224,10 @@ pub fn run(args: Args) -> Result<()> {
         factorize_ms: interp.factorize_ms(),
         frames,
     };
-    let text = serde_json::to_string_pretty(&report)
-        .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))?;
-
-    // Never overwrite an input (e.g. OUTDIR is the inputs' directory).
-    let inputs: Vec<&Path> = std::iter::once(args.source.as_path())
-        .chain(args.targets.iter().map(|p| p.as_path()))
-        .collect();
-    let report_path = args.output.join("report.json");
-    ensure_not_input(&report_path, &inputs)?;
-    for (file, _) in &meshes {
-        ensure_not_input(&args.output.join(file), &inputs)?;
-    }
-
-    std::fs::create_dir_all(&args.output).map_err(|e| Error::io(&args.output, e))?;
-    for (file, mesh) in &meshes {
-        write_mesh(&args.output.join(file), mesh)?;
-    }
-    write_json(&report_path, &text)?;
+    let text = report_json(&report)?;
+    let mut files = mesh_files(&meshes)?;
+    files.push(("report.json".to_string(), text.into_bytes()));
+    polyaffine::io::write_dir_atomic(&args.output, &files)?;
     let worst = report
         .frames
         .iter()

@@ -16,7 +16,7 @@ pub mod off;
 pub mod ply;
 mod text;
 
-pub use atomic::write_atomic;
+pub use atomic::{remove_temporaries_and_exit, write_atomic, write_dir_atomic, write_group_atomic};
 
 use crate::error::{Error, Location, Result};
 use crate::mesh::PolyMesh;
@@ -81,24 +81,62 @@ pub fn read_mesh(path: &Path) -> Result<LoadedMesh> {
 }
 
 /// Parses an in-memory file; `path` is only used in error messages.
+///
+/// A leading UTF-8 byte-order mark is skipped, and text is accepted with LF, CRLF or CR-only
+/// line endings (a lone CR is read as a line break; in binary PLY only within the header).
 pub fn read_mesh_bytes(bytes: &[u8], format: Format, path: &Path) -> Result<LoadedMesh> {
+    let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
     match format {
-        Format::Obj => obj::parse(bytes, path),
-        Format::Off => off::parse(bytes, path),
+        Format::Obj => obj::parse(&lone_cr_to_lf(bytes, bytes.len()), path),
+        Format::Off => off::parse(&lone_cr_to_lf(bytes, bytes.len()), path),
         Format::Ply => ply::parse(bytes, path),
     }
+}
+
+/// `bytes` with every CR in `bytes[..end]` that is not followed by LF replaced by LF (old
+/// Mac line endings), so that the line-based readers count lines right. CRLF stays as it
+/// is (CR is whitespace to every reader); the length never changes, so byte offsets hold.
+pub(crate) fn lone_cr_to_lf(bytes: &[u8], end: usize) -> std::borrow::Cow<'_, [u8]> {
+    let lone = |i: usize| bytes[i] == b'\r' && bytes.get(i + 1) != Some(&b'\n');
+    if !(0..end).any(lone) {
+        return std::borrow::Cow::Borrowed(bytes);
+    }
+    let mut out = bytes.to_vec();
+    for (i, b) in out[..end].iter_mut().enumerate() {
+        if *b == b'\r' && bytes.get(i + 1) != Some(&b'\n') {
+            *b = b'\n';
+        }
+    }
+    std::borrow::Cow::Owned(out)
+}
+
+/// Reserves room for `additional` more items of a vector whose size comes from a file,
+/// reporting an allocation failure as an error on the file instead of aborting.
+pub(crate) fn try_reserve<T>(v: &mut Vec<T>, additional: usize, path: &Path) -> Result<()> {
+    v.try_reserve(additional).map_err(|_| {
+        Error::parse(
+            path,
+            Location::File,
+            format!("not enough memory for {additional} elements"),
+        )
+    })
 }
 
 /// Writes a mesh atomically; the format comes from the extension. PLY files carry each
 /// face's planarity (percent) as face properties `planarity` (double) and `quality` (float,
 /// the name MeshLab colours by).
 pub fn write_mesh(path: &Path, mesh: &PolyMesh) -> Result<()> {
-    let bytes = match Format::from_path(path)? {
+    write_atomic(path, &mesh_bytes(path, mesh)?)
+}
+
+/// The file contents [`write_mesh`] would write to `path` (format by extension), for
+/// writing several outputs as one group ([`write_group_atomic`], [`write_dir_atomic`]).
+pub fn mesh_bytes(path: &Path, mesh: &PolyMesh) -> Result<Vec<u8>> {
+    Ok(match Format::from_path(path)? {
         Format::Obj => obj::to_bytes(mesh),
         Format::Off => off::to_bytes(mesh),
         Format::Ply => ply::to_bytes_with_planarity(mesh, ply::Encoding::BinaryLittleEndian),
-    };
-    write_atomic(path, &bytes)
+    })
 }
 
 /// Writes a PLY file with the given per-face scalar properties (see [`ply::FaceScalar`]).

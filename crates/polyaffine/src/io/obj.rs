@@ -8,7 +8,7 @@
 use super::text::{parse_f64, parse_i64, show};
 use super::{LoadedMesh, finish, push_point};
 use crate::error::{Error, Location, Result};
-use crate::mesh::{FaceList, PolyMesh, Vec3};
+use crate::mesh::{FaceList, PolyMesh, Vec3, coordinate_problem};
 use std::path::Path;
 
 /// Yields (1-based line number of the first physical line, logical line) with `\`
@@ -84,11 +84,8 @@ pub fn parse(bytes: &[u8], path: &Path) -> Result<LoadedMesh> {
                             ),
                         )
                     })?;
-                    if !c.is_finite() {
-                        return Err(err(
-                            line,
-                            format!("vertex {v} has a non-finite coordinate ({c})"),
-                        ));
+                    if let Some(problem) = coordinate_problem(*c) {
+                        return Err(err(line, format!("vertex {v} has {problem}")));
                     }
                 }
                 positions.push(Vec3::new(p[0], p[1], p[2]));

@@ -15,7 +15,7 @@
 use super::text::{Tokens, parse_f64, parse_i64, show};
 use super::{LoadedMesh, finish, push_point};
 use crate::error::{Error, Location, Result};
-use crate::mesh::{FaceList, PolyMesh, Vec3};
+use crate::mesh::{FaceList, PolyMesh, Vec3, coordinate_problem};
 use std::path::Path;
 
 #[derive(Debug, Default)]
@@ -142,18 +142,16 @@ pub fn parse(bytes: &[u8], path: &Path) -> Result<LoadedMesh> {
 
     // Counts come from the file: bound the allocations by what the file could hold (a
     // vertex needs at least 6 bytes, "0 0 0 ", a face at least 8, "3 0 1 2 ").
-    let mut positions = Vec::with_capacity(nv.min(bytes.len() / 6 + 1));
+    let mut positions = Vec::new();
+    super::try_reserve(&mut positions, nv.min(bytes.len() / 6 + 1), path)?;
     for v in 0..nv {
         let mut p = [0.0; 3];
         for (k, c) in p.iter_mut().enumerate() {
             let (x, line) =
                 r.number(|| format!("coordinate {} of vertex {v}", ["x", "y", "z"][k]))?;
             *c = x;
-            if !x.is_finite() {
-                return Err(r.err(
-                    line,
-                    format!("vertex {v} has a non-finite coordinate ({c})"),
-                ));
+            if let Some(problem) = coordinate_problem(x) {
+                return Err(r.err(line, format!("vertex {v} has {problem}")));
             }
         }
         let extra = 3 * usize::from(header.normals) + 2 * usize::from(header.texcoords);

@@ -14,7 +14,7 @@
 use super::LoadedMesh;
 use super::text::{Tokens, parse_f64, parse_i64, show};
 use crate::error::{Error, Location, Result};
-use crate::mesh::{FaceList, PolyMesh, Vec3};
+use crate::mesh::{FaceList, PolyMesh, Vec3, coordinate_problem};
 use std::path::Path;
 
 /// A PLY scalar type.
@@ -344,9 +344,54 @@ impl Body for BinaryBody<'_> {
     }
 }
 
+/// The most instances of one element a file may declare: indices are at most 32 bits in
+/// every PLY writer, and more is not a mesh but a way to make the reader loop forever.
+const MAX_ELEMENT_COUNT: usize = u32::MAX as usize;
+
+/// Where the body starts if the header ends with an `end_header` line: just after its line
+/// break (CRLF, LF or a lone CR). Used only to limit line-ending repair to the header of a
+/// binary file; the header parser does the real checks.
+fn header_end(bytes: &[u8]) -> usize {
+    const KEY: &[u8] = b"end_header";
+    let Some(i) = bytes
+        .windows(KEY.len())
+        .position(|w| w.eq_ignore_ascii_case(KEY))
+    else {
+        return bytes.len();
+    };
+    let after = i + KEY.len();
+    match &bytes[after.min(bytes.len())..] {
+        [b'\r', b'\n', ..] => after + 2,
+        [b'\r', ..] | [b'\n', ..] => after + 1,
+        _ => after,
+    }
+}
+
 pub fn parse(bytes: &[u8], path: &Path) -> Result<LoadedMesh> {
-    let header = parse_header(bytes, path)?;
+    let repaired = super::lone_cr_to_lf(bytes, header_end(bytes));
+    let header = parse_header(&repaired, path)?;
+    // An ASCII body may use lone CRs too; a binary body must stay byte for byte.
+    let bytes = match header.encoding {
+        Encoding::Ascii => super::lone_cr_to_lf(bytes, bytes.len()),
+        _ => repaired,
+    };
+    let bytes: &[u8] = &bytes;
     let body = &bytes[header.body_start..];
+    for el in &header.elements {
+        // Instances of an element with properties consume data, so the file bounds the work
+        // (checked below and while reading); instances without properties take no data and
+        // are skipped in O(1), but their count is bounded too.
+        if el.props.is_empty() && el.count > MAX_ELEMENT_COUNT {
+            return Err(Error::parse(
+                path,
+                Location::File,
+                format!(
+                    "element '{}' declares {} instances (at most {MAX_ELEMENT_COUNT} per element)",
+                    el.name, el.count
+                ),
+            ));
+        }
+    }
     match header.encoding {
         Encoding::Ascii => {
             let mut b = AsciiBody(Tokens::new(body, header.body_line, false));
@@ -417,7 +462,12 @@ fn read_body(
                 }
                 xyz[k] = i;
             }
-            positions.reserve(el.count.min(body_len));
+            super::try_reserve(&mut positions, el.count.min(body_len), path)?;
+        }
+        if el.props.is_empty() {
+            // Nothing to read, however many instances (a vertex or face element without
+            // properties has failed the checks above).
+            continue;
         }
         if is_face {
             let Some(i) = el
@@ -461,11 +511,11 @@ fn read_body(
                     Kind::Scalar(ty) => {
                         let (v, loc) = read(ty, &what)?;
                         if let Some(k) = xyz.iter().position(|&i| i == pi) {
-                            if !v.is_finite() {
+                            if let Some(problem) = coordinate_problem(v) {
                                 return Err(Error::parse(
                                     path,
                                     loc,
-                                    format!("vertex {n} has a non-finite coordinate ({v})"),
+                                    format!("vertex {n} has {problem}"),
                                 ));
                             }
                             p[k] = v;

@@ -84,15 +84,15 @@ impl<'a> Tokens<'a> {
     }
 }
 
-/// A token for an error message: lossy UTF-8, shortened so a binary blob cannot flood the
-/// terminal.
+/// A token for an error message: lossy UTF-8 with control characters escaped (`\u{1b}`),
+/// shortened so a binary blob can neither flood nor drive the terminal.
 pub(crate) fn show(tok: &[u8]) -> String {
     const MAX: usize = 40;
-    let s = String::from_utf8_lossy(&tok[..tok.len().min(MAX)]);
+    let s = crate::error::escape_control(&String::from_utf8_lossy(&tok[..tok.len().min(MAX)]));
     if tok.len() > MAX {
         format!("{s}...")
     } else {
-        s.into_owned()
+        s
     }
 }
 

@@ -100,9 +100,29 @@ impl<'a> FromIterator<&'a [usize]> for FaceList {
     }
 }
 
+/// The largest coordinate magnitude a mesh may have. Geometry squares lengths (areas,
+/// normals, the paper's planarity) and the solvers square those again, so coordinates much
+/// beyond 1e100 would overflow to infinity; readers and setups refuse them with a message
+/// instead of computing with them.
+pub const MAX_COORDINATE: f64 = 1e100;
+
+/// Why a coordinate cannot be used, if it cannot: non-finite or beyond [`MAX_COORDINATE`].
+pub fn coordinate_problem(c: f64) -> Option<String> {
+    if !c.is_finite() {
+        Some(format!("a non-finite coordinate ({c})"))
+    } else if c.abs() > MAX_COORDINATE {
+        Some(format!(
+            "a coordinate of magnitude {c:e}, beyond the supported {MAX_COORDINATE:e} (it would overflow)"
+        ))
+    } else {
+        None
+    }
+}
+
 /// A polygon mesh: f64 vertex positions and faces of any degree >= 3.
 ///
-/// Invariants (checked by [`PolyMesh::new`]): all coordinates are finite, every face has at
+/// Invariants (checked by [`PolyMesh::new`]): all coordinates are finite and at most
+/// [`MAX_COORDINATE`] in magnitude, every face has at
 /// least 3 vertices, and every index is in range. Geometric degeneracies (zero area,
 /// repeated vertices) are *not* rejected here, because real files contain them; see
 /// [`PolyMesh::degenerate_faces`].
@@ -114,15 +134,13 @@ pub struct PolyMesh {
 
 impl PolyMesh {
     pub fn new(positions: Vec<Vec3>, faces: FaceList) -> Result<Self> {
-        if let Some((v, p)) = positions
-            .iter()
-            .enumerate()
-            .find(|(_, p)| !p.iter().all(|c| c.is_finite()))
-        {
-            return Err(Error::InvalidMesh(format!(
-                "vertex {v} has a non-finite coordinate ({}, {}, {})",
-                p.x, p.y, p.z
-            )));
+        for (v, p) in positions.iter().enumerate() {
+            if let Some(problem) = p.iter().find_map(|&c| coordinate_problem(c)) {
+                return Err(Error::InvalidMesh(format!(
+                    "vertex {v} has {problem}: ({}, {}, {})",
+                    p.x, p.y, p.z
+                )));
+            }
         }
         let n = positions.len();
         for (f, face) in faces.iter().enumerate() {

@@ -318,6 +318,7 @@ impl Topology {
         // edge incident to the vertex (the outgoing edge of one is an edge of the other).
         let mut out = Vec::new();
         let mut local: Vec<usize> = Vec::new();
+        let mut pairs: Vec<(usize, usize)> = Vec::new();
         for v in 0..self.num_vertices {
             let corners = self.vertex_corners(v);
             if corners.len() <= 1 {
@@ -344,14 +345,21 @@ impl Topology {
                 };
                 [self.corner_edge[c], self.corner_edge[prev]]
             };
-            for i in 0..corners.len() {
-                for j in i + 1..corners.len() {
-                    let (ei, ej) = (edges_of(corners[i]), edges_of(corners[j]));
-                    if ei.iter().any(|e| ej.contains(e)) {
-                        let (a, b) = (find(&mut local, i), find(&mut local, j));
-                        if a != b {
-                            local[a.max(b)] = a.min(b);
-                        }
+            // Join corners that share an edge: sort (edge, corner) pairs so that corners of
+            // one edge are adjacent. O(k log k) in the k corners at v, not O(k²): a vertex
+            // may carry 10^5 corners (a fan, or a face repeating one vertex).
+            pairs.clear();
+            for (i, &c) in corners.iter().enumerate() {
+                for e in edges_of(c) {
+                    pairs.push((e, i));
+                }
+            }
+            pairs.sort_unstable();
+            for w in pairs.windows(2) {
+                if w[0].0 == w[1].0 {
+                    let (a, b) = (find(&mut local, w[0].1), find(&mut local, w[1].1));
+                    if a != b {
+                        local[a.max(b)] = a.min(b);
                     }
                 }
             }

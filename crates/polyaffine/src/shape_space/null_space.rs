@@ -103,6 +103,11 @@ pub(crate) fn random_block(n: usize, k: usize, seed: u64) -> Mat<f64> {
     })
 }
 
+/// The most multiply-adds forming CᵀC may take (Σ over rows of the row length squared):
+/// one 1250-gon. The energies' Hessian of such a face costs more (one 1000-gon: 8 s and
+/// 0.7 GB for the whole `explore`, release build), growing with the cube of its size.
+const MAX_PRODUCT_WORK: f64 = 2e9;
+
 /// Right singular vectors of `c` with σ ≤ `tol`. `expected` (the App. B count) sizes the
 /// first block.
 pub fn null_basis(c: &ConstraintMatrix, tol: f64, expected: usize) -> Result<NullBasis> {
@@ -110,27 +115,53 @@ pub fn null_basis(c: &ConstraintMatrix, tol: f64, expected: usize) -> Result<Nul
     if n == 0 {
         return Err(Error::InvalidMesh("the mesh has no vertices".into()));
     }
-    // K = CᵀC + μI, lower triangle.
+    // K = CᵀC + μI, lower triangle, each entry summed once: the n − 3 rows of an n-gon are
+    // dense over its n corners, so storing every row's outer product separately would keep
+    // Σ |row|² ≈ n³ duplicates (3 GB for one 500-gon). The product's cost is still Σ |row|²
+    // multiply-adds, so a problem beyond a fixed budget is refused instead of run for hours.
+    // Memory: Σ over faces of (corners)², the size of the result.
+    let work: f64 = (0..c.num_rows())
+        .map(|i| ((c.offsets[i + 1] - c.offsets[i]) as f64).powi(2))
+        .sum();
+    if work > MAX_PRODUCT_WORK {
+        let widest = (0..c.num_rows())
+            .map(|i| c.offsets[i + 1] - c.offsets[i])
+            .max()
+            .unwrap_or(0);
+        return Err(Error::InvalidMesh(format!(
+            "the shape space's constraint system is too large to form: CᵀC needs {work:.2e} \
+             products (limit {MAX_PRODUCT_WORK:.0e}); its widest row couples {widest} vertices \
+             (one face with that many corners); split very large faces first"
+        )));
+    }
     let mut entries = Vec::new();
     let mut values = Vec::new();
-    let mut max_diag: f64 = 0.0;
     let mut diag = vec![0.0; n];
-    for i in 0..c.num_rows() {
-        for (a, va) in c.row(i) {
-            for (b, vb) in c.row(i) {
-                if a >= b {
-                    entries.push((a, b));
-                    values.push(va * vb);
+    let mut i = 0;
+    while i < c.num_rows() {
+        // Consecutive rows over the same columns (one face's rows) give one dense Gram
+        // block RᵀR, formed by a dense product.
+        let cols = &c.cols[c.offsets[i]..c.offsets[i + 1]];
+        let mut j = i + 1;
+        while j < c.num_rows() && c.cols[c.offsets[j]..c.offsets[j + 1]] == *cols {
+            j += 1;
+        }
+        let r = Mat::from_fn(j - i, cols.len(), |a, b| c.vals[c.offsets[i + a] + b]);
+        let g = r.transpose() * &r;
+        for (a, &ca) in cols.iter().enumerate() {
+            for (b, &cb) in cols.iter().enumerate() {
+                if ca >= cb {
+                    entries.push((ca, cb));
+                    values.push(g[(a, b)]);
                 }
-                if a == b {
-                    diag[a] += va * vb;
+                if ca == cb {
+                    diag[ca] += g[(a, b)];
                 }
             }
         }
+        i = j;
     }
-    for d in &diag {
-        max_diag = max_diag.max(*d);
-    }
+    let max_diag = diag.iter().copied().fold(0.0, f64::max);
     let scale = if max_diag > 0.0 { max_diag } else { 1.0 };
     let floor = 1e-13 * scale;
     let mu = (1e-4 * tol * tol).max(floor);
