@@ -452,7 +452,7 @@ impl ShapeSpace {
                 }
             }
         }
-        Ok(self.to_mesh_units(&x))
+        in_range(self.to_mesh_units(&x))
     }
 
     /// x0 + u·mode_a + v·mode_b, with u, v in units of the bounding-box diagonal (each
@@ -464,7 +464,7 @@ impl ShapeSpace {
     /// x0 + Σ a_i · mode_i (amplitudes relative to the bbox diagonal), mesh units.
     pub fn along_modes(&self, amplitudes: &[(usize, f64)]) -> Result<Vec<Vec3>> {
         let x = self.internal_along_modes(amplitudes)?;
-        Ok(self.to_mesh_units(&x))
+        in_range(self.to_mesh_units(&x))
     }
 
     fn internal_along_modes(&self, amplitudes: &[(usize, f64)]) -> Result<Vec<f64>> {
@@ -703,8 +703,30 @@ impl ShapeSpace {
             })
             .collect();
         self.report.eigenvalues = self.modes.iter().map(|m| m.eigenvalue).collect();
+        if let Some(m) = self.modes.iter().position(|m| {
+            !m.eigenvalue.is_finite() || m.displacement.iter().any(|d| !d.is_finite())
+        }) {
+            return Err(Error::Numerical(format!(
+                "mode {m} is not finite (the energy may vanish on this mesh, e.g. dirichlet \
+                 alone on a mesh without interior edges)"
+            )));
+        }
         Ok(())
     }
+}
+
+/// Positions far beyond the mesh (huge amplitudes) are refused, not returned as ±∞.
+fn in_range(p: Vec<Vec3>) -> Result<Vec<Vec3>> {
+    if let Some((v, problem)) = p.iter().enumerate().find_map(|(v, q)| {
+        q.iter()
+            .find_map(|&c| crate::mesh::coordinate_problem(c))
+            .map(|m| (v, m))
+    }) {
+        return Err(Error::InvalidSetup(format!(
+            "the amplitudes move vertex {v} too far: it would have {problem}"
+        )));
+    }
+    Ok(p)
 }
 
 fn check_options(o: &ShapeSpaceOptions) -> Result<()> {
