@@ -8,7 +8,8 @@
 //! in crates/polyaffine/tests/data, and the files of `--data DIR` (default ../shared/data
 //! when it exists).
 //!
-//! A failure is a panic, an input that takes longer than `--slow` seconds (a watchdog ends
+//! A failure is a panic, an input that takes longer than `--slow` seconds (default 5: the
+//! fuzzer runs in the dev profile, several times slower than release; a watchdog ends
 //! the run if one takes longer than 10 × that), a non-finite number in a result, a result
 //! beyond the coordinate range, an error message with raw control characters, or a round
 //! trip that changes the mesh. Each failing input is written to `--failures DIR` (with a
@@ -102,7 +103,7 @@ fn parse_args() -> Result<Args, String> {
         seed: 0x5EED,
         targets: Vec::new(),
         data: Vec::new(),
-        slow: 2.0,
+        slow: 5.0,
         replay: Vec::new(),
     };
     let mut it = std::env::args().skip(1);
