@@ -247,3 +247,42 @@ fn overflowing_inputs_and_setups_exit_2_with_a_message() {
     assert_eq!(out.status.code(), Some(2));
     assert!(!err.trim_end().chars().any(char::is_control), "{err:?}");
 }
+
+#[test]
+fn an_interrupted_write_leaves_no_temporary_file() {
+    let dir = common::temp_dir("cli-robust", "interrupt");
+    let out = dir.join("big.obj");
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_polyaffine"))
+        .args(["generate", "translational", "--faces", "1000000", "-o"])
+        .arg(&out)
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    // Wait for the temporary file of the 78 MB write to appear, then interrupt.
+    let temp_exists = || {
+        std::fs::read_dir(&dir)
+            .unwrap()
+            .any(|e| e.unwrap().file_name().to_string_lossy().contains(".tmp-"))
+    };
+    let start = std::time::Instant::now();
+    while !temp_exists() && start.elapsed().as_secs() < 60 {
+        if child.try_wait().unwrap().is_some() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_micros(200));
+    }
+    assert!(
+        temp_exists(),
+        "the write finished before it could be interrupted"
+    );
+    let kill = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(kill.success());
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(130), "exit 128 + SIGINT");
+    // Nothing temporary is left (the rename may just have won the race: then the output is
+    // whole, which is allowed).
+    assert!(!temp_exists(), "a temporary file was left behind");
+}

@@ -5,8 +5,7 @@
 //! trip of what was read) and `setup` (a mutated deformation setup and mutated options
 //! through `deform`, `planarize`, `explore` and `interpolate` on small generated meshes).
 //! Inputs are mutated from seeds: generated meshes in every format and encoding, the meshes
-//! in crates/polyaffine/tests/data, and the files of `--data DIR` (default ../shared/data
-//! when it exists).
+//! in crates/polyaffine/tests/data, and the files of `--data DIR` (e.g. ../shared/data).
 //!
 //! A failure is a panic, an input that takes longer than `--slow` seconds (default 5: the
 //! fuzzer runs in the dev profile, several times slower than release; a watchdog ends
@@ -719,10 +718,8 @@ fn main() {
 
     // Seeds: the MIT meshes of the test suite and, when present, the shared data.
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    // (CI passes no --data: its tests must not depend on ../shared, which a clone lacks.)
     let mut dirs = vec![root.join("crates/polyaffine/tests/data")];
-    if args.data.is_empty() {
-        dirs.push(root.join("../shared/data"));
-    }
     dirs.extend(args.data.iter().cloned());
     let seeds: Vec<(Target, Vec<Vec<u8>>)> = args
         .targets
@@ -824,5 +821,7 @@ fn main() {
             String::new()
         }
     );
+    // The plain closing line CI logs are read for.
+    println!("fuzz: {} passed, {found} failed", total - found);
     std::process::exit(i32::from(found > 0));
 }
