@@ -225,6 +225,7 @@ impl ShapeSpace {
         if mesh.num_faces() == 0 {
             return Err(Error::InvalidMesh("the mesh has no faces".into()));
         }
+        null_space::check_problem_size(mesh.faces())?;
         let topo = Topology::new(mesh.faces(), nv);
         let (lo, hi) = quality::bounding_box(&mesh.positions);
         let centre = (lo + hi) * 0.5;

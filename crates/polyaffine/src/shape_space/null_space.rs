@@ -109,6 +109,31 @@ pub(crate) fn random_block(n: usize, k: usize, seed: u64) -> Mat<f64> {
 /// the cube of its size, so this is where a single face stops being a reasonable problem.
 pub const MAX_PRODUCT_WORK: f64 = 1.1e9;
 
+fn too_large(work: f64, widest: usize) -> Error {
+    Error::InvalidMesh(format!(
+        "the shape space's constraint system is too large to form: CᵀC needs {work:.2e} \
+         products (limit {MAX_PRODUCT_WORK:.1e}); its widest row couples {widest} vertices \
+         (one face with that many corners); split very large faces first"
+    ))
+}
+
+/// The same bound, checked on the faces before any work (face f gives n_f − 3 rows over
+/// its n_f corners): a 1100-gon is refused at once instead of after building its rows.
+pub(crate) fn check_problem_size(faces: &crate::mesh::FaceList) -> Result<()> {
+    let work: f64 = faces
+        .iter()
+        .map(|f| {
+            let n = f.len() as f64;
+            (n - 3.0) * n * n
+        })
+        .sum();
+    if work > MAX_PRODUCT_WORK {
+        let widest = faces.iter().map(|f| f.len()).max().unwrap_or(0);
+        return Err(too_large(work, widest));
+    }
+    Ok(())
+}
+
 /// Right singular vectors of `c` with σ ≤ `tol`. `expected` (the App. B count) sizes the
 /// first block.
 pub fn null_basis(c: &ConstraintMatrix, tol: f64, expected: usize) -> Result<NullBasis> {
@@ -129,11 +154,7 @@ pub fn null_basis(c: &ConstraintMatrix, tol: f64, expected: usize) -> Result<Nul
             .map(|i| c.offsets[i + 1] - c.offsets[i])
             .max()
             .unwrap_or(0);
-        return Err(Error::InvalidMesh(format!(
-            "the shape space's constraint system is too large to form: CᵀC needs {work:.2e} \
-             products (limit {MAX_PRODUCT_WORK:.0e}); its widest row couples {widest} vertices \
-             (one face with that many corners); split very large faces first"
-        )));
+        return Err(too_large(work, widest));
     }
     let mut entries = Vec::new();
     let mut values = Vec::new();
