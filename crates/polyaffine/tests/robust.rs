@@ -105,6 +105,19 @@ fn byte_order_marks_and_cr_or_crlf_line_endings_read_the_same_mesh() {
         .for_each(|b| *b = b'\r');
     cr.extend_from_slice(&bytes[split..]);
     assert_eq!(read("b.ply", &cr).unwrap(), mesh);
+    // With a byte-order mark in front, byte offsets in messages are still the file's: the
+    // same place, three bytes further on.
+    let cut = &bytes[..bytes.len() - 5];
+    let bom = [&[0xEF, 0xBB, 0xBF][..], cut].concat();
+    let (Err(Error::Parse { location: a, .. }), Err(Error::Parse { location: b, .. })) =
+        (read("cut.ply", cut), read("cut.ply", &bom))
+    else {
+        panic!("both are parse errors")
+    };
+    match (a, b) {
+        (Location::Byte(a), Location::Byte(b)) => assert_eq!(b, a + 3),
+        other => panic!("{other:?}"),
+    }
 }
 
 #[test]

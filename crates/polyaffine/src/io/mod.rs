@@ -85,13 +85,26 @@ pub fn read_mesh(path: &Path) -> Result<LoadedMesh> {
 /// A leading UTF-8 byte-order mark is skipped, and text is accepted with LF, CRLF or CR-only
 /// line endings (a lone CR is read as a line break; in binary PLY only within the header).
 pub fn read_mesh_bytes(bytes: &[u8], format: Format, path: &Path) -> Result<LoadedMesh> {
-    let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
     match format {
-        Format::Obj => obj::parse(&lone_cr_to_lf(bytes, bytes.len()), path),
-        Format::Off => off::parse(&lone_cr_to_lf(bytes, bytes.len()), path),
-        Format::Ply => ply::parse(bytes, path),
+        Format::Obj | Format::Off => {
+            let text = bytes.strip_prefix(BOM).unwrap_or(bytes);
+            let text = lone_cr_to_lf(text, text.len());
+            match format {
+                Format::Obj => obj::parse(&text, path),
+                _ => off::parse(&text, path),
+            }
+        }
+        // PLY reports byte offsets: the mark becomes blanks instead, so offsets stay those
+        // of the file.
+        Format::Ply => match bytes.strip_prefix(BOM) {
+            Some(rest) => ply::parse(&[b"   ", rest].concat(), path),
+            None => ply::parse(bytes, path),
+        },
     }
 }
+
+/// The UTF-8 byte-order mark some editors put in front of text files.
+const BOM: &[u8] = b"\xEF\xBB\xBF";
 
 /// `bytes` with every CR in `bytes[..end]` that is not followed by LF replaced by LF (old
 /// Mac line endings), so that the line-based readers count lines right. CRLF stays as it
