@@ -45,6 +45,41 @@ fn c_norm(space: &ShapeSpace) -> f64 {
     s.sqrt()
 }
 
+/// The whole spectrum of C by a dense SVD (an independent method: no block iteration, no
+/// shift), ascending.
+fn dense_spectrum(space: &ShapeSpace) -> Vec<f64> {
+    let c = space.constraints();
+    let (m, n) = (c.num_rows(), c.num_cols);
+    let mut a = faer::Mat::<f64>::zeros(m.max(n), n);
+    for i in 0..m {
+        for (j, v) in c.row(i) {
+            a[(i, j)] += v;
+        }
+    }
+    let mut s = a.singular_values().unwrap();
+    s.sort_by(|a, b| a.total_cmp(b));
+    s
+}
+
+/// Checks the reported split against the dense spectrum; returns the dimension and the
+/// dense ratio across the split.
+fn check_against_dense(space: &ShapeSpace) -> (usize, f64) {
+    let r = space.report();
+    let s = dense_spectrum(space);
+    let k = r.dimension;
+    let below = s.iter().filter(|&&x| x <= r.tolerance).count();
+    assert_eq!(below, k, "dense count below the reported threshold: {r:?}");
+    // The reported sides of the gap are the dense values at the split.
+    let hi = r.sigma_dropped_min.unwrap();
+    assert!(
+        (hi - s[k]).abs() <= 1e-8 * s[k] + 1e-14,
+        "{hi} vs dense {}",
+        s[k]
+    );
+    assert!(r.sigma_kept_max <= s[k - 1].max(1e-12), "{r:?}");
+    (k, s[k] / s[k - 1].max(1e-12))
+}
+
 #[test]
 fn translational_grid_has_m_plus_n_plus_one_dimensions() {
     for (m, n) in [(3, 4), (6, 5), (10, 10)] {
@@ -115,35 +150,154 @@ fn planar_hexagons_report_appendix_b_dimension() {
     let space = ShapeSpace::new(&mesh, &ShapeSpaceOptions::default()).unwrap();
     let r = space.report();
     // App. B: 3|F| + |V| − |H| = V − 3F for pure hexagons, V = 2(F + nx + ny): negative
-    // here, "an even more strict null space". The affine maps (4 per coordinate) are always
-    // there, so the constraints are dependent and the report must say by how much.
+    // here, "an even more strict null space". The affine maps (4 per coordinate: x, y, z, 1)
+    // are always there and, on this generic convex surface, nothing else.
     let (nx, ny) = (6i64, 5i64);
     assert_eq!(r.appendix_b_bound, 2 * (nx + ny) - nx * ny);
-    assert!(r.dimension >= 4, "{r:?}");
-    assert!(r.dependent_constraints > 0);
-    assert!(r.sigma_kept_max < 1e-10, "{r:?}");
-    assert_eq!(
-        r.dependent_constraints,
-        r.dimension as i64 - r.appendix_b_bound
-    );
-    assert!(r.dimension >= 4);
+    assert_eq!(r.dimension, 4, "{r:?}");
+    assert!(r.dimension_exact && r.gap.unwrap() >= 1e3, "{r:?}");
+    // Dependent rows from the dense rank: rows − (V − nullity).
+    let s = dense_spectrum(&space);
+    let nullity = s.iter().filter(|&&x| x < 1e-10).count();
+    assert_eq!(nullity, 4);
+    let rank = mesh.num_vertices() - nullity;
+    assert_eq!(r.constraint_rows, 90);
+    assert_eq!(r.dependent_constraints, (r.constraint_rows - rank) as i64);
+    assert_eq!(r.dependent_constraints, 12);
+    check_against_dense(&space);
 }
 
 #[test]
 fn closed_torus_reports_dimension_and_dependence() {
-    let mesh = TorusParams {
-        ..Default::default()
+    // A closed torus of revolution with planar trapezoids, App. B count 0. Measured by a
+    // dense SVD (independent of the block iteration) its null space has
+    // segments + minor_segments − 1 dimensions, like a closed translational net (a_i + b_j).
+    for (segments, minor_segments, want) in [(32, 16, 47), (24, 17, 40)] {
+        let mesh = TorusParams {
+            segments,
+            minor_segments,
+            ..Default::default()
+        }
+        .build()
+        .unwrap();
+        let space = ShapeSpace::new(&mesh, &ShapeSpaceOptions::default()).unwrap();
+        let r = space.report();
+        assert_eq!(r.appendix_b_bound, 0);
+        assert_eq!(r.dimension, want, "{r:?}");
+        assert!(r.dimension_exact && r.gap.unwrap() >= 1e3, "{r:?}");
+        let (k, dense_gap) = check_against_dense(&space);
+        assert_eq!(k, want);
+        assert!(dense_gap >= 1e3);
+        // One row per quad and V = F: rank V − k, so k rows are dependent.
+        assert_eq!(r.constraint_rows, mesh.num_vertices());
+        assert_eq!(r.dependent_constraints, want as i64);
     }
-    .build()
-    .unwrap();
+}
+
+fn test_mesh(name: &str) -> PolyMesh {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name);
+    polyaffine::io::read_mesh(&path).unwrap().mesh
+}
+
+#[test]
+fn near_planar_real_mesh_has_its_appendix_b_dimension_at_a_clear_gap() {
+    // six_planarized.obj (0.006 % planar): the App. B count is χ + |B|/2 = 64, the rows are
+    // independent, and the spectrum jumps from round-off to 2.2e-4. (The old
+    // planarity-tied threshold 2ρ sat inside the continuum above the gap: 71 on six.off.)
+    let mesh = test_mesh("six_planarized.obj");
     let space = ShapeSpace::new(&mesh, &ShapeSpaceOptions::default()).unwrap();
     let r = space.report();
-    // A closed quad torus: χ + |B|/2 = 0; the affine maps (4 per coordinate) alone exceed
-    // it, so the constraints must be dependent and the report says by how much.
-    assert_eq!(r.appendix_b_bound, 0);
-    assert!(r.dimension >= 4, "{r:?}");
-    assert_eq!(r.dependent_constraints, r.dimension as i64);
-    assert!(r.sigma_kept_max < 1e-10, "{r:?}");
+    assert_eq!(r.rank_rule, "gap");
+    assert_eq!(r.appendix_b_bound, 64);
+    assert_eq!(r.dimension, 64, "{r:?}");
+    assert_eq!(r.dependent_constraints, 0, "{r:?}");
+    assert!(r.dimension_exact);
+    assert!(r.gap.unwrap() >= 1e3, "{r:?}");
+    assert_eq!(r.sigma_below_gap.len(), 3);
+    assert_eq!(r.sigma_above_gap.len(), 3);
+    assert_eq!(r.sigma_above_gap[0], r.sigma_dropped_min.unwrap());
+    let (k, dense_gap) = check_against_dense(&space);
+    assert_eq!(k, 64);
+    assert!(dense_gap >= 1e3);
+    // The dense spectrum's own largest ratio below 1e-2 is at the same place.
+    let sd = dense_spectrum(&space);
+    let ratio = |i: usize| sd[i] / sd[i - 1].max(1e-12);
+    let best = (1..sd.len())
+        .take_while(|&i| sd[i - 1] <= 1e-2)
+        .max_by(|&i, &j| ratio(i).total_cmp(&ratio(j)))
+        .unwrap();
+    assert_eq!(best, 64);
+}
+
+#[test]
+fn a_threshold_inside_a_continuum_is_not_called_exact() {
+    // With --tol inside the continuum above the gap (2.2e-4, 2.7e-4, 6.7e-4, …) the count
+    // depends on the threshold, and the report must say it is not exact.
+    let mesh = test_mesh("six_planarized.obj");
+    let opts = ShapeSpaceOptions {
+        tol: Some(5e-4),
+        ..Default::default()
+    };
+    let space = ShapeSpace::new(&mesh, &opts).unwrap();
+    let r = space.report();
+    assert_eq!(r.rank_rule, "tolerance");
+    assert_eq!(r.dimension, 66, "{r:?}");
+    assert!(r.gap.unwrap() < 1e3, "{r:?}");
+    assert!(!r.dimension_exact, "{r:?}");
+    // Two directions more than the rows leave: rows − rank = 656 − (720 − 66).
+    assert_eq!(r.dependent_constraints, 2);
+}
+
+#[test]
+fn non_planar_hexagons_keep_only_the_directions_at_the_gap() {
+    // hex_mesh.obj (4.9 % planar): only the translations are compatible to round-off; the
+    // next singular value is 4.2e-4 and the affine maps sit near 1.8e-2, in a continuum.
+    let mesh = test_mesh("hex_mesh.obj");
+    let space = ShapeSpace::new(&mesh, &ShapeSpaceOptions::default()).unwrap();
+    let r = space.report();
+    assert_eq!(r.dimension, 1, "{r:?}");
+    assert!(r.dimension_exact);
+    let (k, _) = check_against_dense(&space);
+    assert_eq!(k, 1);
+    let rank = mesh.num_vertices() - 1;
+    assert_eq!(r.dependent_constraints, (r.constraint_rows - rank) as i64);
+}
+
+#[test]
+fn rank_at_gap_picks_the_largest_ratio_in_the_window() {
+    use polyaffine::shape_space::null_space::rank_at_gap;
+    // Ratios between round-off values (below the floor) are not gaps.
+    let s = [1e-17, 1e-15, 2e-15, 1e-5, 2e-5, 1e-1, 2e-1];
+    assert_eq!(rank_at_gap(&s, 6, 1e-12, 1e-2).unwrap().0, 3);
+    // A larger ratio further up is not taken when its kept side is above the ceiling.
+    let s = [0.0, 1e-9, 1e-6, 5e-2, 1e5];
+    assert_eq!(rank_at_gap(&s, 4, 1e-12, 1e-2).unwrap().0, 3);
+    // Below the ceiling, the largest ratio wins even if it is not the first.
+    let s = [0.0, 1e-9, 1e-8, 5e-3, 1e4];
+    assert_eq!(rank_at_gap(&s, 4, 1e-12, 1e-2).unwrap().0, 4);
+    // A continuum has only small ratios.
+    let s = [0.0, 1.0e-4, 1.5e-4, 2.2e-4, 3.0e-4];
+    let (_, r) = rank_at_gap(&s, 4, 1e-4, 1e-2).unwrap();
+    assert!(r < 2.0);
+    // All round-off: no split.
+    assert!(rank_at_gap(&[0.0, 1e-16, 1e-15], 2, 1e-12, 1e-2).is_none());
+}
+
+/// six.off (local use only: no licence to copy it into the repository), default options:
+/// `cargo test -p polyaffine --test shape_space -- --ignored`.
+#[test]
+#[ignore = "reads /work/shared/data/six.off, which CI does not have"]
+fn six_off_has_64_dimensions() {
+    let path = std::path::Path::new("/work/shared/data/six.off");
+    let mesh = polyaffine::io::read_mesh(path).unwrap().mesh;
+    let space = ShapeSpace::new(&mesh, &ShapeSpaceOptions::default()).unwrap();
+    let r = space.report();
+    assert_eq!(r.dimension, 64, "{r:?}");
+    assert_eq!(r.dependent_constraints, 0);
+    assert!(r.dimension_exact && r.gap.unwrap() >= 1e3);
+    check_against_dense(&space);
 }
 
 #[test]
@@ -367,6 +521,14 @@ fn recentering_keeps_the_basis_and_recomputes_modes() {
     let k = space.basis_dim();
     let e0 = space.basis_vector(0).unwrap();
     let before = space.report().eigenvalues.clone();
+    // ∂F/∂q at the expansion point (m is at its optimum there, so this is the gradient of
+    // the shape energy F(q) = min_m F(q, m)).
+    let nq = 3 * mesh.num_vertices();
+    let grad_q = |space: &ShapeSpace| {
+        let g = space.energy().gradient(&space.expansion_point());
+        g[..nq].iter().map(|v| v * v).sum::<f64>().sqrt()
+    };
+    let g_rest = grad_q(&space);
     space.recenter(&[(0, 0.3), (1, -0.2)]).unwrap();
     assert_eq!(space.basis_dim(), k);
     assert_eq!(space.basis_vector(0).unwrap(), e0);
@@ -375,15 +537,11 @@ fn recentering_keeps_the_basis_and_recomputes_modes() {
     check_modes(&space);
     let worst = max_planarity(&mesh, space.at((0, 1), 0.5, 0.5).unwrap());
     assert!(worst < 1e-8);
-    // The gradient of the energy is no longer zero at the new point.
-    let e = space.energy();
-    let nv = mesh.num_vertices();
-    let mut x: Vec<f64> = Vec::new();
-    let o = space.origin();
-    for c in 0..3 {
-        x.extend(o.iter().take(nv).map(|p| p[c]));
-    }
-    assert!(e.num_vars() > x.len());
+    // The rest mesh is a minimum (every map the identity): zero gradient. The new point is
+    // not, so the expansion really moved.
+    let g_new = grad_q(&space);
+    assert!(g_rest < 1e-10, "{g_rest}");
+    assert!(g_new > 1e-3, "{g_new}");
 }
 
 #[test]
@@ -412,11 +570,6 @@ fn ambient_gradient_and_hessian_match_finite_differences() {
         }
     }
     let g = e.gradient(&x);
-    let h = e.hessian(&x);
-    let mut dense = vec![0.0; n * n];
-    for t in &h.triplets {
-        dense[t.row * n + t.col] += t.val;
-    }
     let eps = 1e-6;
     for i in (0..n).step_by(5) {
         let mut xp = x.clone();
@@ -425,15 +578,36 @@ fn ambient_gradient_and_hessian_match_finite_differences() {
         xm[i] -= eps;
         let fd = (e.value(&xp) - e.value(&xm)) / (2.0 * eps);
         assert!((fd - g[i]).abs() < 1e-6 * (1.0 + g[i].abs()), "grad {i}");
-        if h.projected_faces == 0 {
-            let (gp, gm) = (e.gradient(&xp), e.gradient(&xm));
-            for j in 0..n {
-                let fd = (gp[j] - gm[j]) / (2.0 * eps);
-                let an = dense[j * n + i];
-                assert!((fd - an).abs() < 1e-5 * (1.0 + an.abs()), "H[{j},{i}]");
-            }
+    }
+    // The Hessian is the exact second derivative where no face block is PSD-projected: at
+    // the expansion point itself (every map a similarity), which is where the modes use it.
+    let x0 = space.expansion_point();
+    let h = e.hessian(&x0);
+    assert_eq!(h.projected_faces, 0);
+    let mut dense = vec![0.0; n * n];
+    for t in &h.triplets {
+        dense[t.row * n + t.col] += t.val;
+    }
+    let scale = dense.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    assert!(scale > 0.0);
+    let mut checked = 0;
+    for i in 0..n {
+        let mut xp = x0.clone();
+        let mut xm = x0.clone();
+        xp[i] += eps;
+        xm[i] -= eps;
+        let (gp, gm) = (e.gradient(&xp), e.gradient(&xm));
+        for j in 0..n {
+            let fd = (gp[j] - gm[j]) / (2.0 * eps);
+            let an = dense[j * n + i];
+            assert!(
+                (fd - an).abs() < 1e-6 * scale,
+                "H[{j},{i}]: {an} vs fd {fd}"
+            );
+            checked += 1;
         }
     }
+    assert_eq!(checked, n * n);
 }
 
 #[test]

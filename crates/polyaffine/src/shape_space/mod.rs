@@ -115,10 +115,9 @@ pub struct ShapeSpaceOptions {
     /// Number of non-trivial modes to compute.
     pub modes: usize,
     /// Singular-value threshold τ of the null space: keep directions e with ‖C e‖ ≤ τ
-    /// (‖e‖ = 1, C with orthonormal face rows, mesh at unit bbox diagonal). `None`: tied
-    /// to the mesh's own planarity, τ = max(1e-9, 2 ρ) with ρ = ‖C T‖₂ over the orthonormal
-    /// affine fields T — the incompatibility of the input mesh itself, so every kept
-    /// direction is at most twice as non-planar, per unit displacement, as the input is.
+    /// (‖e‖ = 1, C with orthonormal face rows, mesh at unit bbox diagonal). `None` (the
+    /// default): the numerical rank at the largest gap of the spectrum
+    /// ([`null_space::RankRule::Gap`]), so the dimension does not depend on a threshold.
     pub tol: Option<f64>,
     pub trivial: TrivialFilter,
     pub solver: EigenSolver,
@@ -149,22 +148,36 @@ pub struct ShapeSpaceTimings {
 pub struct ShapeSpaceReport {
     /// Per-coordinate dimension of the (approximate) null space.
     pub dimension: usize,
-    /// False in the sparse solver with constraint rows: `dimension` is then the App. B
-    /// count (a lower bound), not a computed rank.
+    /// True only when the numerical rank sits at a gap of at least 1e3 between the kept
+    /// and the dropped singular values (or there are no constraint rows). False in the
+    /// sparse solver with constraint rows: `dimension` is then the App. B count (a lower
+    /// bound), not a computed rank.
     pub dimension_exact: bool,
-    /// App. B count 3|F| + |V| − |H| per coordinate (χ + |B|/2 for pure quad meshes).
+    /// App. B count 3|F| + |V| − |H| per coordinate (χ + |B|/2 for pure quad meshes): the
+    /// reference the computed dimension is compared with.
     pub appendix_b_bound: i64,
-    /// dimension − bound when positive: the constraints are dependent by that much.
+    /// Compatibility rows minus the rank of C (rank = |V| − dimension): 0 when the rows are
+    /// independent.
     pub dependent_constraints: i64,
+    /// How the rank was chosen: "gap" (default) or "tolerance" (`--tol`).
+    pub rank_rule: String,
+    /// Up to three kept singular values just below the gap, and up to three dropped ones
+    /// just above it, ascending.
+    pub sigma_below_gap: Vec<f64>,
+    pub sigma_above_gap: Vec<f64>,
     /// Trivial fields filtered (ambient, all coordinates together).
     pub trivial_modes: usize,
     /// Lowest non-trivial eigenvalues of H^I, ascending.
     pub eigenvalues: Vec<f64>,
     pub solver: String,
+    /// The singular-value threshold: `--tol` under the tolerance rule; under the gap rule
+    /// the geometric mean of the two sides of the gap (any threshold inside the gap gives
+    /// the same dimension).
     pub tolerance: f64,
     /// ρ = ‖C T‖₂ over the affine fields: the input's own incompatibility.
     pub input_incompatibility: f64,
-    /// Largest kept and smallest dropped singular value, and their ratio (the gap).
+    /// Largest kept and smallest dropped singular value, and their ratio (the gap, with
+    /// the kept side floored at the round-off level 1e-12 × C's largest column norm).
     pub sigma_kept_max: f64,
     pub sigma_dropped_min: Option<f64>,
     pub gap: Option<f64>,
@@ -289,7 +302,10 @@ impl ShapeSpace {
                     .unwrap_or(0.0)
             }
         };
-        let tol = options.tol.unwrap_or((2.0 * rho).max(1e-9));
+        let rule = match options.tol {
+            Some(t) => null_space::RankRule::Tolerance(t),
+            None => null_space::RankRule::Gap,
+        };
 
         let expected = bound.max(4) as usize;
         let solver = match options.solver {
@@ -308,7 +324,12 @@ impl ShapeSpace {
 
         let mut report = ShapeSpaceReport {
             appendix_b_bound: bound,
-            tolerance: tol,
+            tolerance: options.tol.unwrap_or(0.0),
+            rank_rule: if options.tol.is_some() {
+                "tolerance".into()
+            } else {
+                "gap".into()
+            },
             input_incompatibility: rho,
             constraint_rows: constraints.num_rows(),
             ..Default::default()
@@ -323,14 +344,21 @@ impl ShapeSpace {
                 Basis::Full
             }
         } else if solver == EigenSolver::Dense {
-            let nb = null_space::null_basis(&constraints, tol, expected)?;
-            report.dimension = nb.basis.ncols();
-            report.dimension_exact = true;
+            let nb = null_space::null_basis(&constraints, rule, expected)?;
+            let k = nb.basis.ncols();
+            report.dimension = k;
+            report.dimension_exact = nb.gap.is_none_or(|g| g >= null_space::EXACT_GAP);
             report.sigma_kept_max = nb.kept_sigma.iter().copied().fold(0.0, f64::max);
             report.sigma_dropped_min = nb.next_sigma;
-            report.gap = nb
-                .next_sigma
-                .map(|s| s / report.sigma_kept_max.max(f64::MIN_POSITIVE));
+            report.gap = nb.gap;
+            report.sigma_below_gap = nb.spectrum[k.saturating_sub(3)..k].to_vec();
+            report.sigma_above_gap = nb.spectrum[k..(k + 3).min(nb.spectrum.len())].to_vec();
+            if rule == null_space::RankRule::Gap {
+                report.tolerance = match nb.next_sigma {
+                    Some(next) => (next * report.sigma_kept_max.max(nb.sigma_floor)).sqrt(),
+                    None => report.sigma_kept_max.max(nb.sigma_floor),
+                };
+            }
             report.null_space_iterations = nb.iterations;
             Basis::Dense(nb.basis)
         } else {
@@ -338,7 +366,10 @@ impl ShapeSpace {
             report.dimension_exact = false;
             Basis::Implicit
         };
-        report.dependent_constraints = (report.dimension as i64 - bound).max(0);
+        // rank C = |V| − dimension; in the implicit (sparse) case the dimension is the App. B
+        // count and this is 0 by construction, which `dimension_exact: false` flags.
+        report.dependent_constraints =
+            constraints.num_rows() as i64 - (nv as i64 - report.dimension as i64);
         report.timings_ms.null_space = t_null.elapsed().as_secs_f64() * 1e3;
         report.solver = match solver {
             EigenSolver::Sparse => "sparse".into(),
@@ -510,6 +541,12 @@ impl ShapeSpace {
         (0..nv)
             .map(|v| Vec3::new(x[v], x[nv + v], x[2 * nv + v]) * self.scale + self.centre)
             .collect()
+    }
+
+    /// The expansion point in [`Fairness`]'s variables (internal units): positions
+    /// coordinate-major (3|V|), then the energy-optimal normal images m_f (3|F|).
+    pub fn expansion_point(&self) -> Vec<f64> {
+        self.ambient()
     }
 
     fn ambient(&self) -> Vec<f64> {

@@ -21,9 +21,25 @@
 //! (σ_{b+1}² + μ)/(σ_i² + μ) per step, so with μ ≪ τ² the wanted block converges in two or
 //! three steps. Each step orthonormalizes the block and performs the Rayleigh–Ritz step with
 //! a thin SVD of C X (not XᵀKX, whose eigenvalues σ² would lose everything below
-//! √ε ≈ 1e-8). If every vector of the block passes the tolerance, the block was too small
+//! √ε ≈ 1e-8). If every vector of the block is null, the block was too small
 //! (dependent constraints: the dimension exceeds the App. B count) and it is doubled.
 //! Work and memory are O(nnz(L)·b + |V|·b²); nothing of size |V|² is formed.
+//!
+//! # Where the null space ends: the rank at a gap
+//! A fixed threshold τ lands inside a continuum of singular values on real, nearly planar
+//! meshes (six.off: 1.2e-4, 2.6e-4, 7.8e-4, 1.7e-3, … with τ = 1.8e-2 in between), so the
+//! count would depend on τ. [`RankRule::Gap`] (the default) instead cuts the computed
+//! spectrum σ_0 ≤ σ_1 ≤ … at the largest ratio σ_k / max(σ_{k−1}, σ_floor) of
+//! consecutive values inside a scale-aware window:
+//! - σ_floor = [`SIGMA_FLOOR`] × max column norm of C is the round-off level; values below
+//!   it count as zero (so ratios between two round-off values are not gaps);
+//! - the largest kept value σ_{k−1} is at most [`SIGMA_KEEP_MAX`] × that norm (a kept
+//!   direction changes no face by more than 1 % of its displacement);
+//! - the split stays out of the top quarter of the block, whose Ritz values converge
+//!   last, and the block is doubled until the trusted values reach above that largest
+//!   keepable value, so every candidate split has been seen.
+//!
+//! The dimension is called exact only when that ratio is at least [`EXACT_GAP`] = 1e3.
 
 use crate::error::{Error, Result};
 use crate::linalg::{SparseLdlt, SymmetricPattern};
@@ -74,6 +90,24 @@ impl ConstraintMatrix {
     }
 }
 
+/// Singular values below this multiple of C's largest column norm are round-off.
+pub const SIGMA_FLOOR: f64 = 1e-12;
+/// The largest singular value a kept direction may have, relative to C's largest column
+/// norm, under [`RankRule::Gap`].
+pub const SIGMA_KEEP_MAX: f64 = 1e-2;
+/// The smallest ratio (first dropped / last kept singular value) that makes the numerical
+/// rank, and so the dimension, exact.
+pub const EXACT_GAP: f64 = 1e3;
+
+/// How the numerical rank of C is chosen.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum RankRule {
+    /// At the largest ratio of consecutive singular values in the window (module docs).
+    Gap,
+    /// Keep every direction with ‖C e‖ ≤ τ.
+    Tolerance(f64),
+}
+
 /// What the null-space computation found.
 #[derive(Debug, Clone)]
 pub struct NullBasis {
@@ -84,8 +118,32 @@ pub struct NullBasis {
     /// The smallest dropped singular value (None if nothing was dropped within the block,
     /// i.e. the whole space is kept).
     pub next_sigma: Option<f64>,
+    /// The converged part of the computed spectrum, ascending (kept and dropped values).
+    pub spectrum: Vec<f64>,
+    /// next_sigma / max(largest kept, σ_floor); None when nothing was dropped.
+    pub gap: Option<f64>,
+    /// The round-off level σ_floor used for `gap`.
+    pub sigma_floor: f64,
     pub iterations: usize,
     pub block_size: usize,
+}
+
+/// The number of kept directions at the largest ratio of consecutive values of `sigma`
+/// (ascending) within the window `1..=end`, and that ratio; None if every value up to
+/// `end` is round-off (the null space may be larger than the block).
+pub fn rank_at_gap(sigma: &[f64], end: usize, floor: f64, keep_max: f64) -> Option<(usize, f64)> {
+    let end = end.min(sigma.len().saturating_sub(1));
+    let mut best: Option<(usize, f64)> = None;
+    for k in 1..=end {
+        if sigma[k - 1] > keep_max {
+            break;
+        }
+        let ratio = sigma[k] / sigma[k - 1].max(floor);
+        if ratio > 1.0 && best.is_none_or(|(_, r)| ratio > r) {
+            best = Some((k, ratio));
+        }
+    }
+    best
 }
 
 fn orthonormalize(x: &Mat<f64>) -> Mat<f64> {
@@ -103,9 +161,9 @@ pub(crate) fn random_block(n: usize, k: usize, seed: u64) -> Mat<f64> {
     })
 }
 
-/// Right singular vectors of `c` with σ ≤ `tol`. `expected` (the App. B count) sizes the
-/// first block.
-pub fn null_basis(c: &ConstraintMatrix, tol: f64, expected: usize) -> Result<NullBasis> {
+/// Right singular vectors of `c` spanning its numerical null space, chosen by `rule`.
+/// `expected` (the App. B count) sizes the first block.
+pub fn null_basis(c: &ConstraintMatrix, rule: RankRule, expected: usize) -> Result<NullBasis> {
     let n = c.num_cols;
     if n == 0 {
         return Err(Error::InvalidMesh("the mesh has no vertices".into()));
@@ -133,7 +191,12 @@ pub fn null_basis(c: &ConstraintMatrix, tol: f64, expected: usize) -> Result<Nul
     }
     let scale = if max_diag > 0.0 { max_diag } else { 1.0 };
     let floor = 1e-13 * scale;
-    let mu = (1e-4 * tol * tol).max(floor);
+    let mu = match rule {
+        RankRule::Tolerance(tol) => (1e-4 * tol * tol).max(floor),
+        RankRule::Gap => floor,
+    };
+    let sigma_floor = SIGMA_FLOOR * scale.sqrt();
+    let keep_max = SIGMA_KEEP_MAX * scale.sqrt();
     for v in 0..n {
         entries.push((v, v));
         values.push(mu);
@@ -146,9 +209,9 @@ pub fn null_basis(c: &ConstraintMatrix, tol: f64, expected: usize) -> Result<Nul
     ldlt.set_regularization(0.5 * mu, mu);
     ldlt.factorize(&pattern.matrix(&values)?)?;
 
-    let mut b = (expected + 16).max(24).min(n);
+    let mut b = (expected + expected / 2 + 16).max(24).min(n);
     let mut x = random_block(n, b, 1);
-    let mut prev: Option<(usize, f64)> = None;
+    let mut prev: Option<(usize, Vec<f64>)> = None;
     let mut iterations = 0;
     loop {
         iterations += 1;
@@ -217,31 +280,65 @@ pub fn null_basis(c: &ConstraintMatrix, tol: f64, expected: usize) -> Result<Nul
                 },
             );
         }
-        // Exact residuals ‖C e‖ of the Ritz vectors (more accurate than the SVD's).
-        let sig: Vec<f64> = (0..b)
+        // Exact residuals ‖C e‖ of the Ritz vectors (more accurate than the SVD's), in
+        // ascending order.
+        let mut sig: Vec<f64> = (0..b)
             .map(|j| c.residual_norm(ritz.col_as_slice(j)))
             .collect();
-        let kept = sig.iter().filter(|&&s| s <= tol).count();
-        if kept == b && b < n {
-            // The block is all null: the space is larger than the block. Double it.
-            let extra = (2 * b).min(n) - b;
-            let r = random_block(n, extra, 11 + iterations as u64);
-            let mut grown = Mat::<f64>::zeros(n, b + extra);
-            for j in 0..b {
-                grown.col_mut(j).copy_from(ritz.col(j));
-            }
-            for j in 0..extra {
-                grown.col_mut(b + j).copy_from(r.col(j));
-            }
-            b += extra;
-            x = grown;
+        {
+            let mut order: Vec<usize> = (0..b).collect();
+            order.sort_by(|&i, &j| sig[i].total_cmp(&sig[j]));
+            let sorted = Mat::from_fn(n, b, |i, j| ritz[(i, order[j])]);
+            sig = order.iter().map(|&j| sig[j]).collect();
+            ritz = sorted;
+        }
+        // The top of the block converges last: only the values below it are trusted.
+        let reliable = if b == n {
+            b
+        } else {
+            b - (b / 4).max(4).min(b - 1)
+        };
+        let kept = match rule {
+            RankRule::Tolerance(tol) => sig.iter().filter(|&&s| s <= tol).count(),
+            RankRule::Gap => match rank_at_gap(&sig, reliable - 1, sigma_floor, keep_max) {
+                Some((k, _)) => k,
+                // Every trusted value is round-off: all of them are kept (and the block
+                // grows below if it is not the whole space).
+                None => {
+                    if sig[0] > keep_max {
+                        0
+                    } else if b == n {
+                        n
+                    } else {
+                        reliable
+                    }
+                }
+            },
+        };
+        // The trusted window must reach above the largest value that could be kept, or a
+        // split further up was not seen: the space is larger than the block. Double it.
+        let ceiling = match rule {
+            RankRule::Tolerance(tol) => tol,
+            RankRule::Gap => keep_max,
+        };
+        if sig[reliable - 1] <= ceiling && b < n {
+            x = grow_block(&ritz, n, b, iterations);
+            b = x.ncols();
             prev = None;
             continue;
         }
         let next = if kept < b { sig[kept] } else { f64::INFINITY };
-        let converged = match prev {
-            Some((k0, n0)) => {
-                k0 == kept && ((n0 - next).abs() <= 1e-3 * next.max(tol) || !next.is_finite())
+        // Converged when the split and every value up to the first dropped one are stable
+        // (a not yet converged null vector can sit far above round-off for a step or two),
+        // and the top of the trusted window has settled too.
+        let watched = (kept + 1).min(b);
+        let converged = match &prev {
+            Some((k0, p0)) => {
+                *k0 == kept
+                    && (0..watched)
+                        .all(|j| (p0[j] - sig[j]).abs() <= 1e-3 * sig[j].max(sigma_floor))
+                    && (p0[reliable - 1] - sig[reliable - 1]).abs()
+                        <= 1e-2 * sig[reliable - 1].max(sigma_floor)
             }
             None => false,
         };
@@ -254,11 +351,30 @@ pub fn null_basis(c: &ConstraintMatrix, tol: f64, expected: usize) -> Result<Nul
                 basis,
                 kept_sigma: sig[..kept].to_vec(),
                 next_sigma: next.is_finite().then_some(next),
+                spectrum: sig[..reliable.max(kept)].to_vec(),
+                gap: next
+                    .is_finite()
+                    .then(|| next / sig[..kept].last().copied().unwrap_or(0.0).max(sigma_floor)),
+                sigma_floor,
                 iterations,
                 block_size: b,
             });
         }
-        prev = Some((kept, next));
+        prev = Some((kept, sig.clone()));
         x = ritz;
     }
+}
+
+/// The Ritz block `ritz` (n × b) widened to min(2b, n) columns with random ones.
+fn grow_block(ritz: &Mat<f64>, n: usize, b: usize, iterations: usize) -> Mat<f64> {
+    let extra = (2 * b).min(n) - b;
+    let r = random_block(n, extra, 11 + iterations as u64);
+    let mut grown = Mat::<f64>::zeros(n, b + extra);
+    for j in 0..b {
+        grown.col_mut(j).copy_from(ritz.col(j));
+    }
+    for j in 0..extra {
+        grown.col_mut(b + j).copy_from(r.col(j));
+    }
+    grown
 }
