@@ -92,6 +92,11 @@ fn frames_and_report_follow_the_contract() {
     let report: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap()).unwrap();
     assert!(report["factorize_ms"].as_f64().unwrap() >= 0.0);
+    // Default endpoints, and the (compatible) target's distance from the affine space.
+    assert_eq!(report["endpoints"], "exact");
+    let dist = report["target_distance_from_space"].as_array().unwrap();
+    assert_eq!(dist.len(), 1);
+    assert!(dist[0].as_f64().unwrap() < 1e-9, "{dist:?}");
     let frames = report["frames"].as_array().unwrap();
     let ts = [-0.5, 0.0, 0.25, 0.5, 1.0, 1.5];
     assert_eq!(frames.len(), ts.len());

@@ -102,11 +102,31 @@ use std::collections::VecDeque;
 use std::f64::consts::TAU;
 use std::time::Instant;
 
+/// What the frames at the targets' own weights return when a target is not in the affine
+/// space of the source (its per-face maps are not compatible, e.g. a `deform` output of a
+/// near-planar mesh, met in least squares).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Endpoints {
+    /// The target itself: the residual Q_k − Q̃_k between the target and its closest
+    /// compatible mesh Q̃_k (the exact solve at weights e_k) is carried linearly in the
+    /// weights, q(w) = q̃(w) + Σ_k w_k (Q_k − Q̃_k), so w = e_k gives Q_k and w = 0 gives P.
+    /// Frames in between are then as far from the affine space as the weights say.
+    #[default]
+    Exact,
+    /// The closest compatible mesh Q̃_k: every frame is in the affine space, and t = 1
+    /// misses an incompatible target by [`Interpolator::target_distance`].
+    Compatible,
+}
+
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct InterpOptions {
     /// Weight of the (deviation) Dirichlet term; the same normalization as in `deform`.
     pub lambda: f64,
     pub weighting: FaceWeighting,
+    /// Exact endpoints (default) or the compatible projection.
+    #[serde(default)]
+    pub endpoints: Endpoints,
 }
 
 impl Default for InterpOptions {
@@ -114,6 +134,7 @@ impl Default for InterpOptions {
         InterpOptions {
             lambda: 1.0,
             weighting: FaceWeighting::InverseArea,
+            endpoints: Endpoints::Exact,
         }
     }
 }
@@ -165,6 +186,9 @@ pub struct Interpolator {
     /// every frame is solved as a correction of the nearest one.
     references: Vec<(Vec<Vec3>, Vec<Vec3>)>,
     used: Vec<bool>,
+    endpoints: Endpoints,
+    /// Per target, Q_k − Q̃_k (internal units) on the used vertices.
+    residuals: Vec<Vec<Vec3>>,
     setup_ms: f64,
     factorize_ms: f64,
 }
@@ -307,6 +331,8 @@ impl Interpolator {
             system,
             source_centroids,
             targets: decomposed,
+            endpoints: options.endpoints,
+            residuals: Vec::new(),
             setup_ms: 0.0,
             factorize_ms,
         };
@@ -323,6 +349,13 @@ impl Interpolator {
             interp
                 .system
                 .solve(&t_maps, &base, &mut q, &mut m, Accuracy::Exact);
+            let residual = q
+                .iter()
+                .zip(&interp.targets[j].positions)
+                .zip(&interp.used)
+                .map(|((a, b), &u)| if u { b - a } else { Vec3::zeros() })
+                .collect();
+            interp.residuals.push(residual);
             interp.references.push((q, m));
         }
         interp.setup_ms = t0.elapsed().as_secs_f64() * 1e3 - factorize_ms;
@@ -341,6 +374,21 @@ impl Interpolator {
     /// Time of everything else in `new` (fitting, decomposition, assembly), ms.
     pub fn setup_ms(&self) -> f64 {
         self.setup_ms
+    }
+
+    /// Which endpoints the frames use.
+    pub fn endpoints(&self) -> Endpoints {
+        self.endpoints
+    }
+
+    /// How far target k is from the affine space of the source: the largest vertex distance
+    /// between the target and its closest compatible mesh (the frame at weights e_k under
+    /// [`Endpoints::Compatible`]), over the source's bounding-box diagonal. Round-off for a
+    /// target whose maps are compatible (every `deform` output of an exactly planar mesh).
+    pub fn target_distance(&self, k: usize) -> Option<f64> {
+        self.residuals
+            .get(k)
+            .map(|r| r.iter().map(|d| d.norm()).fold(0.0, f64::max))
     }
 
     /// Largest rotation angle (radians, after unwrapping) over the faces of target k: above
@@ -466,6 +514,13 @@ impl Interpolator {
         let nf = self.rest.num_faces();
         let w0 = 1.0 - weights.iter().sum::<f64>();
         let (mut q, m) = self.solve_from_reference(weights);
+        if self.endpoints == Endpoints::Exact {
+            for (r, &wk) in self.residuals.iter().zip(weights) {
+                for (p, d) in q.iter_mut().zip(r) {
+                    *p += d * wk;
+                }
+            }
+        }
         // Vertices no face uses carry no map: interpolate them linearly.
         for v in 0..q.len() {
             if !self.used[v] {

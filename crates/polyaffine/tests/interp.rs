@@ -361,3 +361,78 @@ fn bad_input_is_a_clear_error() {
     // A valid call still works after the errors.
     assert!(two.blend(&[0.5, 0.25]).is_ok());
 }
+
+/// A bent, compatible target moved off the affine space by a non-affine wiggle of 1e-6 ×
+/// the diagonal (the size of the least-squares residual of a `deform` output of a
+/// near-planar mesh).
+fn near_compatible_target(p: &PolyMesh) -> PolyMesh {
+    let q = deformed(p, 30.0);
+    let diag = bounding_box_diagonal(&p.positions);
+    let wiggled = q
+        .positions
+        .iter()
+        .enumerate()
+        .map(|(v, x)| {
+            let s = |k: f64| (v as f64 * k).sin();
+            x + Vec3::new(s(1.3), s(2.1), s(0.7)) * 1e-6 * diag
+        })
+        .collect();
+    q.with_positions(wiggled).unwrap()
+}
+
+#[test]
+fn endpoints_are_exact_for_a_target_off_the_affine_space() {
+    use polyaffine::interp::Endpoints;
+    let p = saddle();
+    let q = near_compatible_target(&p);
+    let diag = bounding_box_diagonal(&p.positions);
+    let mut exact = interp(&p, std::slice::from_ref(&q));
+    assert_eq!(exact.endpoints(), Endpoints::Exact);
+    let mut compat = Interpolator::new(
+        &p,
+        std::slice::from_ref(&q),
+        &InterpOptions {
+            endpoints: Endpoints::Compatible,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    // The compatible projection misses the target by about the wiggle, and says so.
+    let c1 = compat.frame(1.0).unwrap();
+    let miss = max_dist(&c1.positions, &q.positions) / diag;
+    assert!(miss > 1e-7 && miss < 1e-5, "{miss:e}");
+    assert!(
+        c1.max_constraint_error <= 1e-10,
+        "{:e}",
+        c1.max_constraint_error
+    );
+    let reported = compat.target_distance(0).unwrap();
+    assert!(
+        (reported - miss).abs() <= 1e-3 * miss,
+        "{reported:e} vs {miss:e}"
+    );
+    assert_eq!(exact.target_distance(0).unwrap(), reported);
+    // Exact endpoints: t = 1 is the target to round-off, t = 0 the source.
+    let e1 = exact.frame(1.0).unwrap();
+    let err1 = max_dist(&e1.positions, &q.positions) / diag;
+    assert!(err1 <= 1e-13, "t = 1: {err1:e}");
+    // ... and it carries the target's own incompatibility, which is reported.
+    assert!(
+        e1.max_constraint_error > 1e-8,
+        "{:e}",
+        e1.max_constraint_error
+    );
+    let e0 = exact.frame(0.0).unwrap();
+    let err0 = max_dist(&e0.positions, &p.positions) / diag;
+    assert!(err0 <= 1e-10, "t = 0: {err0:e}");
+    // In between (and beyond) the residual is carried linearly in t.
+    for t in [0.5, 1.5, -0.5] {
+        let e = exact.frame(t).unwrap();
+        let c = compat.frame(t).unwrap();
+        for v in 0..p.num_vertices() {
+            let want = c.positions[v] + (q.positions[v] - c1.positions[v]) * t;
+            let d = (e.positions[v] - want).norm() / diag;
+            assert!(d <= 1e-10, "t = {t}, vertex {v}: {d:e}");
+        }
+    }
+}

@@ -11,13 +11,14 @@
 //! OUTDIR receives `frame_000.EXT`, `frame_001.EXT`, … in the order given (EXT: `--format`,
 //! by default the source's extension) and `report.json`:
 //! `{ "factorize_ms", "setup_ms", "frames": [ { "t" | "weights", "file",
-//! "output_planarity": {"max", "mean"}, "max_constraint_error", "solve_ms" } ], … }`.
+//! "output_planarity": {"max", "mean"}, "max_constraint_error", "solve_ms" } ],
+//! "endpoints", "target_distance_from_space": [per target], … }`.
 //! Every input is read and every frame computed before anything is written, so an error
 //! (exit 2) leaves OUTDIR untouched; an output that would overwrite an input is refused.
 
 use crate::common::{ensure_not_input, write_json};
 use polyaffine::deform::FaceWeighting;
-use polyaffine::interp::{InterpOptions, Interpolator};
+use polyaffine::interp::{Endpoints, InterpOptions, Interpolator};
 use polyaffine::io::{Format, read_mesh, write_mesh};
 use polyaffine::quality::PlanarityStats;
 use polyaffine::{Error, PolyMesh, Result};
@@ -29,6 +30,12 @@ pub enum FormatArg {
     Obj,
     Off,
     Ply,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum EndpointsArg {
+    Exact,
+    Compatible,
 }
 
 #[derive(clap::Args)]
@@ -47,6 +54,11 @@ pub struct Args {
     /// Weight of the (deviation) Dirichlet term; the same normalization as in `deform`
     #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     pub lambda: f64,
+    /// Endpoints: `exact` returns each target itself at its own weight even when it is not
+    /// in the source's affine space (the residual is carried linearly); `compatible`
+    /// returns its closest compatible mesh instead
+    #[arg(long, value_enum, default_value = "exact")]
+    pub endpoints: EndpointsArg,
     /// Output format of the frames (default: the source's)
     #[arg(long, value_enum)]
     pub format: Option<FormatArg>,
@@ -77,6 +89,11 @@ struct Report {
     faces: usize,
     setup_ms: f64,
     factorize_ms: f64,
+    /// "exact" or "compatible" (`--endpoints`).
+    endpoints: Endpoints,
+    /// Per target: largest vertex distance to its closest compatible mesh / source bbox
+    /// diagonal (how far it is from the affine space).
+    target_distance_from_space: Vec<f64>,
     frames: Vec<FrameReport>,
 }
 
@@ -179,6 +196,10 @@ pub fn run(args: Args) -> Result<()> {
     let options = InterpOptions {
         lambda: args.lambda,
         weighting: FaceWeighting::InverseArea,
+        endpoints: match args.endpoints {
+            EndpointsArg::Exact => Endpoints::Exact,
+            EndpointsArg::Compatible => Endpoints::Compatible,
+        },
     };
     let mut interp = Interpolator::new(&source, &targets, &options)?;
 
@@ -216,6 +237,10 @@ pub fn run(args: Args) -> Result<()> {
         faces: source.num_faces(),
         setup_ms: interp.setup_ms(),
         factorize_ms: interp.factorize_ms(),
+        endpoints: interp.endpoints(),
+        target_distance_from_space: (0..interp.num_targets())
+            .map(|k| interp.target_distance(k).unwrap_or(0.0))
+            .collect(),
         frames,
     };
     let text = serde_json::to_string_pretty(&report)
@@ -249,5 +274,22 @@ pub fn run(args: Args) -> Result<()> {
         report.frames.iter().map(|f| f.solve_ms).sum::<f64>() / count.max(1) as f64,
         worst
     );
+    let far = report
+        .target_distance_from_space
+        .iter()
+        .fold(0.0f64, |a, &b| a.max(b));
+    if far > 1e-9 {
+        eprintln!(
+            "a target is {far:.2e} × the diagonal away from the source's affine space: {}",
+            match report.endpoints {
+                Endpoints::Exact => {
+                    "the frames at its weight return it exactly, with the residual carried                      linearly (--endpoints compatible returns its closest compatible mesh)"
+                }
+                Endpoints::Compatible => {
+                    "the frames at its weight return its closest compatible mesh                      (--endpoints exact returns the target itself)"
+                }
+            }
+        );
+    }
     Ok(())
 }
