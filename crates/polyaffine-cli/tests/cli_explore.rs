@@ -189,3 +189,115 @@ fn bad_input_exits_2_and_writes_nothing() {
         "the input was overwritten"
     );
 }
+
+#[test]
+fn no_modes_says_why_and_what_to_try() {
+    // Planar hexagons: only the global affine maps (4 per coordinate, App. B), all
+    // filtered by the default --trivial affine.
+    let d = tmp("nomodes");
+    let m = polyaffine::generate::PlanarHexParams::default()
+        .build()
+        .unwrap();
+    let mesh = d.join("hex.obj");
+    polyaffine::io::write_mesh(&mesh, &m).unwrap();
+    let out = d.join("out");
+    let st = bin()
+        .arg("explore")
+        .arg(&mesh)
+        .arg("-o")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(st.status.success());
+    let stderr = String::from_utf8_lossy(&st.stderr);
+    assert!(stderr.contains("no non-trivial modes"), "{stderr}");
+    assert!(stderr.contains("--trivial similarity"), "{stderr}");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("modes.json")).unwrap()).unwrap();
+    assert_eq!(json["dimension"], 4);
+    assert_eq!(json["eigenvalues"].as_array().unwrap().len(), 0);
+    assert!(
+        json["note"]
+            .as_str()
+            .unwrap()
+            .contains("--trivial similarity")
+    );
+    // With the advice followed there are modes, and no note.
+    let out2 = d.join("out2");
+    let st = bin()
+        .arg("explore")
+        .arg(&mesh)
+        .args(["--trivial", "similarity", "-o"])
+        .arg(&out2)
+        .output()
+        .unwrap();
+    assert!(st.status.success());
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out2.join("modes.json")).unwrap()).unwrap();
+    assert_eq!(json["eigenvalues"].as_array().unwrap().len(), 5);
+    assert!(json.get("note").is_none());
+}
+
+#[test]
+fn origin_recentres_at_a_given_mesh() {
+    let d = tmp("origin");
+    let mesh = grid_mesh(&d);
+    let first = d.join("first");
+    let st = bin()
+        .arg("explore")
+        .arg(&mesh)
+        .arg("-o")
+        .arg(&first)
+        .output()
+        .unwrap();
+    assert!(st.status.success());
+    let point = first.join("mode_0_plus.obj");
+    let out = d.join("second");
+    let st = bin()
+        .arg("explore")
+        .arg(&mesh)
+        .arg("--origin")
+        .arg(&point)
+        .arg("-o")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let a: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(first.join("modes.json")).unwrap()).unwrap();
+    let b: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("modes.json")).unwrap()).unwrap();
+    // The point is in the space (distance: the OBJ round trip's round-off), and the
+    // Hessian there differs from the one at the rest mesh.
+    assert!(b["origin_distance"].as_f64().unwrap() < 1e-9, "{b}");
+    assert_ne!(a["eigenvalues"], b["eigenvalues"]);
+    // The modes are displacements about the new origin: mode meshes stay planar.
+    assert!(max_planarity(&out.join("mode_0_plus.obj")) < 1e-8);
+    // A mesh of another connectivity: exit 2, nothing written.
+    let other = d.join("other.obj");
+    let m = TranslationalParams {
+        nx: 3,
+        ny: 3,
+        ..Default::default()
+    }
+    .build()
+    .unwrap();
+    polyaffine::io::write_mesh(&other, &m).unwrap();
+    let bad = d.join("bad");
+    let st = bin()
+        .arg("explore")
+        .arg(&mesh)
+        .arg("--origin")
+        .arg(&other)
+        .arg("-o")
+        .arg(&bad)
+        .output()
+        .unwrap();
+    assert_eq!(st.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&st.stderr).contains("--origin"));
+    assert!(!bad.exists());
+}

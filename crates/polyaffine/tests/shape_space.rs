@@ -652,3 +652,89 @@ fn bad_inputs_are_errors_not_panics() {
     .unwrap();
     assert!(ShapeSpace::new(&deg, &ShapeSpaceOptions::default()).is_err());
 }
+
+#[test]
+fn sparse_breakdown_falls_back_to_the_dense_solver_and_says_so() {
+    // Under the similarity energy alone the sparse (q, m, λ) factorization of a planar grid
+    // breaks down (non-finite values); the dense solver has no such factorization. Either
+    // way the modes must be the dense ones, and a fallback must be reported.
+    let mesh = grid(14, 14);
+    let base = ShapeSpaceOptions {
+        energy: EnergyMix {
+            similarity: 1.0,
+            dirichlet: 0.0,
+        },
+        modes: 5,
+        ..Default::default()
+    };
+    let dense = ShapeSpace::new(
+        &mesh,
+        &ShapeSpaceOptions {
+            solver: EigenSolver::Dense,
+            ..base.clone()
+        },
+    )
+    .unwrap();
+    let sparse = ShapeSpace::new(
+        &mesh,
+        &ShapeSpaceOptions {
+            solver: EigenSolver::Sparse,
+            ..base
+        },
+    )
+    .unwrap();
+    let r = sparse.report();
+    let note = r
+        .solver_note
+        .as_deref()
+        .expect("this case falls back today");
+    assert!(note.contains("sparse eigensolver failed"), "{note}");
+    assert_eq!(r.solver, "dense");
+    assert_eq!(r.dimension, 14 + 14 + 1);
+    assert_eq!(r.dependent_constraints, 0);
+    let (a, b) = (&dense.report().eigenvalues, &r.eigenvalues);
+    assert_eq!(a.len(), 5);
+    assert_eq!(a, b);
+    check_modes(&sparse);
+}
+
+#[test]
+fn recentering_at_a_mesh_projects_it_onto_the_space() {
+    let mesh = grid(8, 6);
+    let opts = ShapeSpaceOptions::default();
+    let diag = polyaffine::quality::bounding_box_diagonal(&mesh.positions);
+    // A point of the space: recentring there is recentring along the modes.
+    let mut by_modes = ShapeSpace::new(&mesh, &opts).unwrap();
+    let point = by_modes.along_modes(&[(0, 0.3), (1, -0.2)]).unwrap();
+    by_modes.recenter(&[(0, 0.3), (1, -0.2)]).unwrap();
+    let mut by_mesh = ShapeSpace::new(&mesh, &opts).unwrap();
+    let d = by_mesh.recenter_at(&point).unwrap();
+    assert!(d < 1e-12, "{d:e}");
+    let o = by_mesh.origin();
+    for v in 0..mesh.num_vertices() {
+        assert!((o[v] - point[v]).norm() <= 1e-12 * diag);
+    }
+    let (a, b) = (
+        &by_modes.report().eigenvalues,
+        &by_mesh.report().eigenvalues,
+    );
+    for (x, y) in a.iter().zip(b) {
+        assert!((x - y).abs() <= 1e-9 * x.abs().max(1e-12), "{a:?} vs {b:?}");
+    }
+    // A point off the space (a non-affine bump on one vertex): its projection is a planar
+    // point of the space, nearer than the bump, and the distance is reported.
+    let mut off = point.clone();
+    let v = 3 + 9 * 3;
+    off[v].z += 0.01 * diag;
+    let mut space = ShapeSpace::new(&mesh, &opts).unwrap();
+    let d = space.recenter_at(&off).unwrap();
+    assert!(d > 1e-4 && d <= 0.01 + 1e-12, "{d:e}");
+    let o = space.origin();
+    assert!(max_planarity(&mesh, o.clone()) < 1e-8);
+    let moved = (0..mesh.num_vertices())
+        .map(|u| (o[u] - off[u]).norm())
+        .fold(0.0, f64::max);
+    assert!((moved / diag - d).abs() <= 1e-9, "{moved} vs {d}");
+    // Wrong size: an error, not a panic.
+    assert!(space.recenter_at(&off[1..]).is_err());
+}

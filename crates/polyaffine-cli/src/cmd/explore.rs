@@ -35,6 +35,11 @@ pub struct Args {
     /// N×N grid over [−a, a]² of the plane (needs --pair)
     #[arg(long, value_name = "N")]
     pub grid: Option<usize>,
+    /// Expand about this mesh (same connectivity, e.g. an earlier explored shape) instead
+    /// of MESH itself: it is projected onto the shape space and the modes are recomputed
+    /// there
+    #[arg(long, value_name = "POINT")]
+    pub origin: Option<PathBuf>,
     /// Mesh format of the written meshes in OUTDIR (obj, off, ply)
     #[arg(long, default_value = "obj")]
     pub format: String,
@@ -88,6 +93,15 @@ struct ModeFiles {
 
 #[derive(Serialize)]
 struct ModesJson<'a> {
+    /// Why there are no modes and what to try (only when there are none).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    note: Option<String>,
+    /// `--origin`: the mesh expanded about, and its distance from the space (before the
+    /// projection) over the bbox diagonal.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    origin: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    origin_distance: Option<f64>,
     file: String,
     vertices: usize,
     faces: usize,
@@ -116,6 +130,29 @@ struct GridPoint {
     v: f64,
     file: String,
     planarity: PlanaritySummary,
+}
+
+/// Advice when the space has (too) few modes: a non-planar input first needs `planarize`
+/// (its affine maps are not in the space); a planar one is rigid up to affine maps (App. B:
+/// pure hexagons, closed meshes), whose non-similarity part `--trivial similarity` keeps.
+fn what_to_try(report: &ShapeSpaceReport, mesh: &PolyMesh) -> String {
+    let planarity = PlanaritySummary::of_mesh(mesh).max;
+    if report.dimension < 4 && planarity > 1e-6 {
+        format!(
+            "The input is {planarity:.3} % non-planar, so not even its affine maps are in the \
+             space (only directions with a clear gap in the compatibility spectrum are kept): \
+             planarize it first (polyaffine planarize MESH -o PLANAR) and explore that."
+        )
+    } else if report.trivial_modes > 7 {
+        "This mesh moves only by global affine maps (App. B: pure hexagon and closed meshes \
+         are this rigid); --trivial similarity keeps the 5 affine shears and stretches as \
+         modes, or edit it with polyaffine deform and then planarize."
+            .into()
+    } else {
+        "This mesh has no compatible shape change beyond its global motions; edit it with \
+         polyaffine deform and then planarize."
+            .into()
+    }
 }
 
 fn parse_energy(s: &str) -> Result<EnergyMix> {
@@ -272,22 +309,64 @@ pub fn run(args: Args) -> Result<()> {
             )));
         }
     }
-    ensure_not_input(&args.output, &[args.mesh.as_path()])?;
+    let mut inputs = vec![args.mesh.as_path()];
+    inputs.extend(args.origin.as_deref());
+    ensure_not_input(&args.output, &inputs)?;
     let mesh = polyaffine::io::read_mesh(&args.mesh)?.mesh;
-    let space = crate::common::with_spinner("computing the shape space", || {
+    let origin_mesh = match &args.origin {
+        Some(path) => {
+            let o = polyaffine::io::read_mesh(path)?.mesh;
+            if o.num_vertices() != mesh.num_vertices() || o.faces() != mesh.faces() {
+                return Err(Error::InvalidSetup(format!(
+                    "--origin {}: not the connectivity of {} ({} vertices, {} faces against \
+                     {} and {}, or different faces)",
+                    path.display(),
+                    args.mesh.display(),
+                    o.num_vertices(),
+                    o.num_faces(),
+                    mesh.num_vertices(),
+                    mesh.num_faces()
+                )));
+            }
+            Some(o)
+        }
+        None => None,
+    };
+    let mut space = crate::common::with_spinner("computing the shape space", || {
         ShapeSpace::new(&mesh, &opts)
     })?;
+    let origin_distance = match &origin_mesh {
+        Some(o) => {
+            let d = space.recenter_at(&o.positions)?;
+            eprintln!(
+                "expanding about {} ({:.2e} × the diagonal from the shape space before \
+                 projection)",
+                args.origin
+                    .as_ref()
+                    .map(|p| p.display().to_string())
+                    .unwrap_or_default(),
+                d
+            );
+            Some(d)
+        }
+        None => None,
+    };
+    let space = space;
     let report = space.report();
+    if let Some(note) = &report.solver_note {
+        eprintln!("note: {note}");
+    }
     let file = args.mesh.display().to_string();
     if let Some(pair) = pair
         && space.modes().len() <= pair.0.max(pair.1)
     {
         return Err(Error::InvalidSetup(format!(
             "the shape space has only {} non-trivial modes (dimension {} per coordinate, \
-             {} trivial fields filtered)",
+             {} trivial fields filtered). {}",
             space.modes().len(),
             report.dimension,
-            report.trivial_modes
+            report.trivial_modes,
+            what_to_try(report, &mesh)
         )));
     }
     let with = |p: Vec<Vec3>| -> Result<PolyMesh> { mesh.with_positions(p) };
@@ -363,7 +442,23 @@ pub fn run(args: Args) -> Result<()> {
                 meshes.push((nm, minus));
                 meshes.push((np, plus));
             }
+            let note = space.modes().is_empty().then(|| {
+                format!(
+                    "no non-trivial modes: the shape space has {} dimension(s) per coordinate \
+                     ({} in all) and the {} filtered trivial fields take all of it. {}",
+                    report.dimension,
+                    3 * report.dimension,
+                    report.trivial_modes,
+                    what_to_try(report, &mesh)
+                )
+            });
+            if let Some(n) = &note {
+                eprintln!("{n}");
+            }
             let json = to_json(&ModesJson {
+                note,
+                origin: args.origin.as_ref().map(|p| p.display().to_string()),
+                origin_distance,
                 file,
                 vertices: mesh.num_vertices(),
                 faces: mesh.num_faces(),

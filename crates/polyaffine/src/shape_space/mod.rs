@@ -170,6 +170,10 @@ pub struct ShapeSpaceReport {
     /// Lowest non-trivial eigenvalues of H^I, ascending.
     pub eigenvalues: Vec<f64>,
     pub solver: String,
+    /// Set when the requested solver could not be used (e.g. the sparse factorization broke
+    /// down and the dense solver was used instead): what happened.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub solver_note: Option<String>,
     /// The singular-value threshold: `--tol` under the tolerance rule; under the gap rule
     /// the geometric mean of the two sides of the gap (any threshold inside the gap gives
     /// the same dimension).
@@ -344,23 +348,7 @@ impl ShapeSpace {
                 Basis::Full
             }
         } else if solver == EigenSolver::Dense {
-            let nb = null_space::null_basis(&constraints, rule, expected)?;
-            let k = nb.basis.ncols();
-            report.dimension = k;
-            report.dimension_exact = nb.gap.is_none_or(|g| g >= null_space::EXACT_GAP);
-            report.sigma_kept_max = nb.kept_sigma.iter().copied().fold(0.0, f64::max);
-            report.sigma_dropped_min = nb.next_sigma;
-            report.gap = nb.gap;
-            report.sigma_below_gap = nb.spectrum[k.saturating_sub(3)..k].to_vec();
-            report.sigma_above_gap = nb.spectrum[k..(k + 3).min(nb.spectrum.len())].to_vec();
-            if rule == null_space::RankRule::Gap {
-                report.tolerance = match nb.next_sigma {
-                    Some(next) => (next * report.sigma_kept_max.max(nb.sigma_floor)).sqrt(),
-                    None => report.sigma_kept_max.max(nb.sigma_floor),
-                };
-            }
-            report.null_space_iterations = nb.iterations;
-            Basis::Dense(nb.basis)
+            dense_basis(&constraints, rule, expected, &mut report)?
         } else {
             report.dimension = bound.max(0) as usize;
             report.dimension_exact = false;
@@ -394,7 +382,43 @@ impl ShapeSpace {
             modes: Vec::new(),
             report,
         };
-        space.compute_modes()?;
+        match space.compute_modes() {
+            Ok(()) => {}
+            // The sparse shift-invert factorization can break down (a zero pivot of the
+            // quasi-definite (q, m, λ) matrix under the similarity energy alone, or
+            // non-finite values); the dense path has no such factorization. Fall back to it
+            // when it fits, and say so.
+            Err(Error::Numerical(msg)) if solver == EigenSolver::Sparse => {
+                let k = if space.constraints.num_rows() == 0 {
+                    nv
+                } else {
+                    expected.min(nv)
+                };
+                let doubles = 36.0 * (nv + mesh.num_faces()) as f64 * k as f64;
+                if doubles > 4e8 || k > 3000 {
+                    return Err(Error::Numerical(format!(
+                        "the sparse eigensolver failed ({msg}), and the dense one is too                          large for this mesh (about {:.1} GB); try another --energy mix",
+                        doubles * 8.0 / 1e9
+                    )));
+                }
+                let t_null = Instant::now();
+                space.basis = if space.constraints.num_rows() == 0 {
+                    Basis::Dense(Mat::identity(nv, nv))
+                } else {
+                    let constraints = space.constraints.clone();
+                    dense_basis(&constraints, rule, expected, &mut space.report)?
+                };
+                space.report.dependent_constraints = space.constraints.num_rows() as i64
+                    - (nv as i64 - space.report.dimension as i64);
+                space.report.timings_ms.null_space = t_null.elapsed().as_secs_f64() * 1e3;
+                space.report.solver = "dense".into();
+                space.report.solver_note = Some(format!(
+                    "the sparse eigensolver failed ({msg}); used the dense one instead"
+                ));
+                space.compute_modes()?;
+            }
+            Err(e) => return Err(e),
+        }
         space.report.timings_ms.total = t0.elapsed().as_secs_f64() * 1e3;
         Ok(space)
     }
@@ -529,6 +553,84 @@ impl ShapeSpace {
         self.compute_modes()?;
         self.report.timings_ms.total = t0.elapsed().as_secs_f64() * 1e3;
         Ok(())
+    }
+
+    /// Moves the expansion point to the point of the space nearest `positions` (a mesh of
+    /// the same connectivity, in mesh units: e.g. an earlier explored or deformed shape),
+    /// the orthogonal projection x0 + Ẽ Ẽᵀ (x − x0), and recomputes H^I and the modes there
+    /// like [`ShapeSpace::recenter`]. Returns how far `positions` was from the space: the
+    /// largest vertex distance to its projection over the bounding-box diagonal (round-off
+    /// for a point of the space).
+    pub fn recenter_at(&mut self, positions: &[Vec3]) -> Result<f64> {
+        let t0 = Instant::now();
+        let nv = self.rest.num_vertices();
+        if positions.len() != nv {
+            return Err(Error::InvalidSetup(format!(
+                "the new origin has {} vertices, the mesh {nv}",
+                positions.len()
+            )));
+        }
+        if let Some(v) = positions
+            .iter()
+            .position(|p| !p.iter().all(|c| c.is_finite()))
+        {
+            return Err(Error::InvalidSetup(format!(
+                "the new origin has a non-finite position at vertex {v}"
+            )));
+        }
+        let mut x: Vec<f64> = vec![0.0; 3 * nv];
+        for (v, p) in positions.iter().enumerate() {
+            let q = (p - self.centre) / self.scale;
+            for c in 0..3 {
+                x[c * nv + v] = q[c] - self.origin_q[c * nv + v];
+            }
+        }
+        let projected: Vec<f64> = match &self.basis {
+            Basis::Full => x.clone(),
+            Basis::Dense(e) => {
+                let k = e.ncols();
+                let xm = MatRef::from_column_major_slice(&x, nv, 3);
+                let mut u = Mat::<f64>::zeros(k, 3);
+                matmul(
+                    u.as_mut(),
+                    Accum::Replace,
+                    e.as_ref().transpose(),
+                    xm,
+                    1.0,
+                    Par::Seq,
+                );
+                let mut px = Mat::<f64>::zeros(nv, 3);
+                matmul(
+                    px.as_mut(),
+                    Accum::Replace,
+                    e.as_ref(),
+                    u.as_ref(),
+                    1.0,
+                    Par::Seq,
+                );
+                (0..3 * nv).map(|i| px[(i % nv, i / nv)]).collect()
+            }
+            Basis::Implicit => {
+                return Err(Error::InvalidSetup(
+                    "recentring at a given mesh needs the null basis: use the dense solver".into(),
+                ));
+            }
+        };
+        let distance = (0..nv)
+            .map(|v| {
+                (0..3)
+                    .map(|c| (x[c * nv + v] - projected[c * nv + v]).powi(2))
+                    .sum::<f64>()
+                    .sqrt()
+            })
+            .fold(0.0, f64::max);
+        for (o, d) in self.origin_q.iter_mut().zip(&projected) {
+            *o += d;
+        }
+        self.relax_normals()?;
+        self.compute_modes()?;
+        self.report.timings_ms.total = t0.elapsed().as_secs_f64() * 1e3;
+        Ok(distance)
     }
 
     /// The mesh at the current expansion point (mesh units).
@@ -742,6 +844,32 @@ impl ShapeSpace {
         self.report.eigenvalues = self.modes.iter().map(|m| m.eigenvalue).collect();
         Ok(())
     }
+}
+
+/// The dense null basis of `constraints` and its part of the report.
+fn dense_basis(
+    constraints: &ConstraintMatrix,
+    rule: null_space::RankRule,
+    expected: usize,
+    report: &mut ShapeSpaceReport,
+) -> Result<Basis> {
+    let nb = null_space::null_basis(constraints, rule, expected)?;
+    let k = nb.basis.ncols();
+    report.dimension = k;
+    report.dimension_exact = nb.gap.is_none_or(|g| g >= null_space::EXACT_GAP);
+    report.sigma_kept_max = nb.kept_sigma.iter().copied().fold(0.0, f64::max);
+    report.sigma_dropped_min = nb.next_sigma;
+    report.gap = nb.gap;
+    report.sigma_below_gap = nb.spectrum[k.saturating_sub(3)..k].to_vec();
+    report.sigma_above_gap = nb.spectrum[k..(k + 3).min(nb.spectrum.len())].to_vec();
+    if rule == null_space::RankRule::Gap {
+        report.tolerance = match nb.next_sigma {
+            Some(next) => (next * report.sigma_kept_max.max(nb.sigma_floor)).sqrt(),
+            None => report.sigma_kept_max.max(nb.sigma_floor),
+        };
+    }
+    report.null_space_iterations = nb.iterations;
+    Ok(Basis::Dense(nb.basis))
 }
 
 fn check_options(o: &ShapeSpaceOptions) -> Result<()> {
