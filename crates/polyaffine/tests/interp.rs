@@ -7,7 +7,7 @@ use polyaffine::deform::{DeformOptions, Deformer};
 use polyaffine::generate::{
     PlanarHexParams, PolygonMixParams, TranslationalParams, translational_net,
 };
-use polyaffine::interp::{InterpOptions, Interpolator, log_rotation};
+use polyaffine::interp::{Endpoints, InterpOptions, Interpolator, log_rotation};
 use polyaffine::quality::bounding_box_diagonal;
 use polyaffine::setup::Setup;
 use polyaffine::{Error, PolyMesh, Topology, Vec3};
@@ -77,8 +77,17 @@ fn max_dist_up_to_translation(a: &[Vec3], b: &[Vec3]) -> f64 {
     max_dist(&centred(a), &centred(b))
 }
 
+/// The compatible projection (`Endpoints::Compatible`): these tests check what the solve
+/// itself reaches. Under the default exact endpoints a frame at a target's weight is the
+/// target by construction (the residual is added back), which would hide a solver that
+/// misses a compatible target; `endpoints_are_exact_for_a_target_off_the_affine_space`
+/// tests the default.
 fn interp(source: &PolyMesh, targets: &[PolyMesh]) -> Interpolator {
-    Interpolator::new(source, targets, &InterpOptions::default()).unwrap()
+    let opts = InterpOptions {
+        endpoints: Endpoints::Compatible,
+        ..Default::default()
+    };
+    Interpolator::new(source, targets, &opts).unwrap()
 }
 
 #[test]
@@ -125,6 +134,7 @@ fn t1_returns_a_deform_output_of_a_non_planar_source() {
     let f1 = it.frame(1.0).unwrap();
     let e1 = max_dist(&f1.positions, &q.positions) / diag;
     assert!(e1 <= 1e-8, "t = 1: {e1:e}");
+    assert!(it.target_distance(0).unwrap() <= 1e-8);
     let f0 = it.frame(0.0).unwrap();
     assert!(max_dist(&f0.positions, &p.positions) / diag <= 1e-10);
 }
@@ -144,8 +154,20 @@ fn t0_returns_the_source_for_any_target() {
         })
         .collect();
     let q = p.with_positions(noisy).unwrap();
-    let mut it = interp(&p, &[q]);
+    let mut it = interp(&p, std::slice::from_ref(&q));
     let f0 = it.frame(0.0).unwrap();
+    assert!(max_dist(&f0.positions, &p.positions) / diag <= 1e-10);
+    // The compatible projection misses such a target by a lot, and says so ...
+    let f1 = it.frame(1.0).unwrap();
+    let miss = max_dist(&f1.positions, &q.positions) / diag;
+    assert!(miss > 1e-3, "{miss:e}");
+    assert!((it.target_distance(0).unwrap() - miss).abs() <= 1e-9);
+    // ... while the default exact endpoints return it, and still the source at t = 0.
+    let mut exact =
+        Interpolator::new(&p, std::slice::from_ref(&q), &InterpOptions::default()).unwrap();
+    let f1 = exact.frame(1.0).unwrap();
+    assert!(max_dist(&f1.positions, &q.positions) / diag <= 1e-13);
+    let f0 = exact.frame(0.0).unwrap();
     assert!(max_dist(&f0.positions, &p.positions) / diag <= 1e-10);
 }
 
@@ -299,6 +321,7 @@ fn larger_lambda_still_returns_the_endpoints() {
     for lambda in [0.0, 3.0, 100.0] {
         let opts = InterpOptions {
             lambda,
+            endpoints: Endpoints::Compatible,
             ..Default::default()
         };
         let mut it = Interpolator::new(&p, std::slice::from_ref(&q), &opts).unwrap();
@@ -382,11 +405,11 @@ fn near_compatible_target(p: &PolyMesh) -> PolyMesh {
 
 #[test]
 fn endpoints_are_exact_for_a_target_off_the_affine_space() {
-    use polyaffine::interp::Endpoints;
     let p = saddle();
     let q = near_compatible_target(&p);
     let diag = bounding_box_diagonal(&p.positions);
-    let mut exact = interp(&p, std::slice::from_ref(&q));
+    let mut exact =
+        Interpolator::new(&p, std::slice::from_ref(&q), &InterpOptions::default()).unwrap();
     assert_eq!(exact.endpoints(), Endpoints::Exact);
     let mut compat = Interpolator::new(
         &p,

@@ -351,6 +351,7 @@ fn hexagon_plane_stays_planar() {
 }
 
 fn check_modes(space: &ShapeSpace) {
+    assert!(!space.modes().is_empty(), "no modes to check");
     let t = space.trivial_fields();
     let scale: f64 = space
         .report()
@@ -481,7 +482,13 @@ fn dense_and_sparse_solvers_agree() {
         )
         .unwrap();
         check_modes(&sparse);
+        // The sparse solver really ran (no fallback to the dense one), and both found all
+        // five modes: otherwise the comparison below would be vacuous.
+        assert_eq!(sparse.report().solver, "sparse");
+        assert!(sparse.report().solver_note.is_none());
         let (a, b) = (&dense.report().eigenvalues, &sparse.report().eigenvalues);
+        assert_eq!(a.len(), 5);
+        assert_eq!(b.len(), 5);
         for (x, y) in a.iter().zip(b) {
             assert!((x - y).abs() <= 1e-6 * x.abs().max(1e-12), "{a:?} vs {b:?}");
         }
@@ -508,8 +515,13 @@ fn triangle_mesh_uses_the_full_space() {
             },
         )
         .unwrap();
-        assert_eq!(space.report().dimension, nv);
-        assert_eq!(space.report().appendix_b_bound, nv as i64);
+        let r = space.report();
+        assert_eq!(r.dimension, nv);
+        assert_eq!(r.appendix_b_bound, nv as i64);
+        assert_eq!(r.constraint_rows, 0);
+        assert_eq!(r.dependent_constraints, 0);
+        assert!(r.solver_note.is_none(), "{r:?}");
+        assert_eq!(r.eigenvalues.len(), 8);
         check_modes(&space);
     }
 }

@@ -57,7 +57,8 @@ pub struct SpaceArgs {
     /// Number of non-trivial modes
     #[arg(long, default_value_t = 8)]
     pub modes: usize,
-    /// Null-space singular-value tolerance (default: tied to the mesh's own planarity)
+    /// Null-space singular-value tolerance (default: none, the rank is taken at the largest
+    /// gap of the spectrum)
     #[arg(long)]
     pub tol: Option<f64>,
     /// Trivial modes to filter: `affine` (all 12 global affine maps), `similarity`,
