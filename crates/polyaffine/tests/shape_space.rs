@@ -69,10 +69,12 @@ fn check_against_dense(space: &ShapeSpace) -> (usize, f64) {
     let k = r.dimension;
     let below = s.iter().filter(|&&x| x <= r.tolerance).count();
     assert_eq!(below, k, "dense count below the reported threshold: {r:?}");
-    // The reported sides of the gap are the dense values at the split.
+    // The reported first dropped value is the Ritz value of a converged block: an upper
+    // bound of the dense value at the split (Courant–Fischer), within the iteration's
+    // convergence test (1e-3 relative change per step).
     let hi = r.sigma_dropped_min.unwrap();
     assert!(
-        (hi - s[k]).abs() <= 1e-8 * s[k] + 1e-14,
+        hi >= s[k] * (1.0 - 1e-12) && hi <= s[k] * (1.0 + 1e-3),
         "{hi} vs dense {}",
         s[k]
     );

@@ -22,7 +22,7 @@
 //! three steps. Each step orthonormalizes the block and performs the Rayleigh–Ritz step with
 //! a thin SVD of C X (not XᵀKX, whose eigenvalues σ² would lose everything below
 //! √ε ≈ 1e-8). If every vector of the block is null, the block was too small
-//! (dependent constraints: the dimension exceeds the App. B count) and it is doubled.
+//! (dependent constraints: the dimension exceeds the App. B count) and it grows.
 //! Work and memory are O(nnz(L)·b + |V|·b²); nothing of size |V|² is formed.
 //!
 //! # Where the null space ends: the rank at a gap
@@ -33,10 +33,10 @@
 //! consecutive values inside a scale-aware window:
 //! - σ_floor = [`SIGMA_FLOOR`] × max column norm of C is the round-off level; values below
 //!   it count as zero (so ratios between two round-off values are not gaps);
-//! - the largest kept value σ_{k−1} is at most [`SIGMA_KEEP_MAX`] × that norm (a kept
-//!   direction changes no face by more than 1 % of its displacement);
-//! - the split stays out of the top quarter of the block, whose Ritz values converge
-//!   last, and the block is doubled until the trusted values reach above that largest
+//! - the largest kept value σ_{k−1} is at most [`SIGMA_KEEP_MAX`] = 1e-3 × that norm (a
+//!   kept direction changes no face by more than 0.1 % of its displacement);
+//! - the split stays out of the top eighth of the block, whose Ritz values converge
+//!   last, and the block grows by half until the trusted values reach above that largest
 //!   keepable value, so every candidate split has been seen.
 //!
 //! The dimension is called exact only when that ratio is at least [`EXACT_GAP`] = 1e3.
@@ -94,7 +94,7 @@ impl ConstraintMatrix {
 pub const SIGMA_FLOOR: f64 = 1e-12;
 /// The largest singular value a kept direction may have, relative to C's largest column
 /// norm, under [`RankRule::Gap`].
-pub const SIGMA_KEEP_MAX: f64 = 1e-2;
+pub const SIGMA_KEEP_MAX: f64 = 1e-3;
 /// The smallest ratio (first dropped / last kept singular value) that makes the numerical
 /// rank, and so the dimension, exact.
 pub const EXACT_GAP: f64 = 1e3;
@@ -209,7 +209,7 @@ pub fn null_basis(c: &ConstraintMatrix, rule: RankRule, expected: usize) -> Resu
     ldlt.set_regularization(0.5 * mu, mu);
     ldlt.factorize(&pattern.matrix(&values)?)?;
 
-    let mut b = (expected + expected / 2 + 16).max(24).min(n);
+    let mut b = (expected + (expected / 4).max(16)).max(24).min(n);
     let mut x = random_block(n, b, 1);
     let mut prev: Option<(usize, Vec<f64>)> = None;
     let mut iterations = 0;
@@ -296,7 +296,7 @@ pub fn null_basis(c: &ConstraintMatrix, rule: RankRule, expected: usize) -> Resu
         let reliable = if b == n {
             b
         } else {
-            b - (b / 4).max(4).min(b - 1)
+            b - (b / 8).max(4).min(b - 1)
         };
         let kept = match rule {
             RankRule::Tolerance(tol) => sig.iter().filter(|&&s| s <= tol).count(),
@@ -316,7 +316,7 @@ pub fn null_basis(c: &ConstraintMatrix, rule: RankRule, expected: usize) -> Resu
             },
         };
         // The trusted window must reach above the largest value that could be kept, or a
-        // split further up was not seen: the space is larger than the block. Double it.
+        // split further up was not seen: the space is larger than the block. Grow it.
         let ceiling = match rule {
             RankRule::Tolerance(tol) => tol,
             RankRule::Gap => keep_max,
@@ -329,16 +329,15 @@ pub fn null_basis(c: &ConstraintMatrix, rule: RankRule, expected: usize) -> Resu
         }
         let next = if kept < b { sig[kept] } else { f64::INFINITY };
         // Converged when the split and every value up to the first dropped one are stable
-        // (a not yet converged null vector can sit far above round-off for a step or two),
-        // and the top of the trusted window has settled too.
+        // (a not yet converged null vector can sit far above round-off for a step or two).
+        // The growth test above runs at every step, so a top value that comes down below
+        // the ceiling while these converge still grows the block.
         let watched = (kept + 1).min(b);
         let converged = match &prev {
             Some((k0, p0)) => {
                 *k0 == kept
                     && (0..watched)
                         .all(|j| (p0[j] - sig[j]).abs() <= 1e-3 * sig[j].max(sigma_floor))
-                    && (p0[reliable - 1] - sig[reliable - 1]).abs()
-                        <= 1e-2 * sig[reliable - 1].max(sigma_floor)
             }
             None => false,
         };
@@ -365,9 +364,10 @@ pub fn null_basis(c: &ConstraintMatrix, rule: RankRule, expected: usize) -> Resu
     }
 }
 
-/// The Ritz block `ritz` (n × b) widened to min(2b, n) columns with random ones.
+/// The Ritz block `ritz` (n × b) widened by half (at least 16 columns, at most to n) with
+/// random ones.
 fn grow_block(ritz: &Mat<f64>, n: usize, b: usize, iterations: usize) -> Mat<f64> {
-    let extra = (2 * b).min(n) - b;
+    let extra = (b + (b / 2).max(16)).min(n) - b;
     let r = random_block(n, extra, 11 + iterations as u64);
     let mut grown = Mat::<f64>::zeros(n, b + extra);
     for j in 0..b {
