@@ -312,3 +312,59 @@ fn inputs_are_never_overwritten() {
     assert_eq!(std::fs::read(&qs).unwrap(), before.1);
     assert!(!dir.join("report.json").exists());
 }
+
+#[test]
+fn endpoints_option_for_a_target_off_the_affine_space() {
+    let dir = scratch("endpoints");
+    let (ps, _, p, _) = inputs(&dir);
+    // A target with non-affine vertex noise (1 % of the diagonal): not in the space.
+    let diag = bounding_box_diagonal(&p.positions);
+    let noisy = p
+        .with_positions(
+            p.positions
+                .iter()
+                .enumerate()
+                .map(|(i, x)| x + Vec3::new(0.0, 0.0, (i as f64 * 1.7).sin() * 0.01 * diag))
+                .collect(),
+        )
+        .unwrap();
+    let qs = dir.join("noisy.obj");
+    write_mesh(&qs, &noisy).unwrap();
+    for (mode, exact) in [("exact", true), ("compatible", false)] {
+        let out = dir.join(mode);
+        let o = run(&[
+            "interpolate",
+            s(&ps),
+            s(&qs),
+            "--t",
+            "0,1",
+            "--endpoints",
+            mode,
+            "-o",
+            s(&out),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            stderr.contains("away from the source's affine space"),
+            "{stderr}"
+        );
+        let report: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap())
+                .unwrap();
+        assert_eq!(report["endpoints"], mode);
+        let dist = report["target_distance_from_space"][0].as_f64().unwrap();
+        assert!(dist > 1e-3, "{dist}");
+        let f1 = read_mesh(&out.join("frame_001.obj")).unwrap().mesh;
+        let miss = max_dist(&f1.positions, &noisy.positions) / diag;
+        if exact {
+            // The OBJ round trip keeps ~1e-15 relative.
+            assert!(miss < 1e-12, "{miss:e}");
+        } else {
+            assert!(
+                (miss - dist).abs() < 1e-9 * diag.max(1.0),
+                "{miss} vs {dist}"
+            );
+        }
+    }
+}

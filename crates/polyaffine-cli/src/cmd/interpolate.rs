@@ -283,10 +283,12 @@ pub fn run(args: Args) -> Result<()> {
             "a target is {far:.2e} × the diagonal away from the source's affine space: {}",
             match report.endpoints {
                 Endpoints::Exact => {
-                    "the frames at its weight return it exactly, with the residual carried                      linearly (--endpoints compatible returns its closest compatible mesh)"
+                    "the frames at its weight return it exactly, with the residual carried \
+                     linearly (--endpoints compatible returns its closest compatible mesh)"
                 }
                 Endpoints::Compatible => {
-                    "the frames at its weight return its closest compatible mesh                      (--endpoints exact returns the target itself)"
+                    "the frames at its weight return its closest compatible mesh \
+                     (--endpoints exact returns the target itself)"
                 }
             }
         );
