@@ -617,6 +617,7 @@ fn run_setup(input: &[u8], meshes: &[PolyMesh]) -> Result<(), String> {
             let opts = InterpOptions {
                 lambda: f("lambda"),
                 weighting: FaceWeighting::InverseArea,
+                ..InterpOptions::default()
             };
             let r = Interpolator::new(mesh, &[target], &opts).and_then(|mut i| i.frame(f("t")));
             if let Ok(fr) = &r {
