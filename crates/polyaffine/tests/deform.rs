@@ -460,3 +460,236 @@ fn lambda_means_the_same_in_any_units_and_at_any_resolution() {
     let r = fine.rigidity_error / m.rigidity_error;
     assert!((0.8..1.25).contains(&r), "rigidity ratio fine/coarse {r}");
 }
+
+/// Closest similarity s R (ASAP) or rotation R (ARAP) to `a`, computed here from an SVD
+/// (independently of the solver's local step).
+fn fit(energy: Energy, a: &Matrix3<f64>) -> Matrix3<f64> {
+    let svd = a.svd(true, true);
+    let (mut u, v_t) = (svd.u.unwrap(), svd.v_t.unwrap());
+    if (u * v_t).determinant() < 0.0 {
+        let k = svd.singular_values.imin();
+        u.column_mut(k).neg_mut();
+    }
+    let r = u * v_t;
+    match energy {
+        Energy::Arap => r,
+        Energy::Asap => r * ((r.transpose() * a).trace() / 3.0),
+    }
+}
+
+/// The stated energy (eq. 6 with the README's normalization), its gradient with respect to
+/// the maps, and the constraint Jacobian of eq. 2, all assembled here in the paper's own
+/// (q, A) parametrization (nine map entries per face) from the solution's maps and
+/// positions. Returns (energy, relative norm of the stationarity residual
+/// min_μ ‖∇E − Jᵀμ‖ / ‖∇E‖ over the free unknowns, max violation of eq. 2 / diagonal).
+fn first_order_check(
+    mesh: &PolyMesh,
+    s: &Solution,
+    energy: Energy,
+    lambda: f64,
+    held: &[usize],
+) -> (f64, f64, f64) {
+    use nalgebra::{DMatrix, DVector};
+    use polyaffine::quality::{face_centroid, face_vector_area};
+    use std::collections::HashMap;
+    let diag = bounding_box_diagonal(&mesh.positions);
+    let nf = mesh.num_faces();
+    // Unit-diagonal units: maps are unchanged, areas scale by 1/diag².
+    let area: Vec<f64> = (0..nf)
+        .map(|f| face_vector_area(mesh, f).norm() / (diag * diag))
+        .collect();
+    let inv_sum: f64 = area.iter().map(|a| 1.0 / a).sum();
+    let total_area: f64 = area.iter().sum();
+    let w: Vec<f64> = area.iter().map(|a| 1.0 / a / inv_sum).collect();
+    let mut edge_faces: HashMap<(usize, usize), Vec<usize>> = HashMap::new();
+    for f in 0..nf {
+        let fv = mesh.face(f);
+        for k in 0..fv.len() {
+            let (a, b) = (fv[k], fv[(k + 1) % fv.len()]);
+            edge_faces.entry((a.min(b), a.max(b))).or_default().push(f);
+        }
+    }
+    let a = &s.maps;
+    let t: Vec<Matrix3<f64>> = a.iter().map(|m| fit(energy, m)).collect();
+    // Gradient with respect to A_f (by the envelope theorem, T fixed at its minimizer).
+    let mut grad: Vec<Matrix3<f64>> = (0..nf).map(|f| (a[f] - t[f]) * (2.0 * w[f])).collect();
+    let mut e: f64 = (0..nf).map(|f| w[f] * (a[f] - t[f]).norm_squared()).sum();
+    for (&(u, v), fs) in &edge_faces {
+        if let [f, g] = fs[..] {
+            let len = (mesh.positions[u] - mesh.positions[v]).norm();
+            let dual = (face_centroid(mesh, f) - face_centroid(mesh, g)).norm();
+            let wfg = lambda * 0.01 * len / dual / total_area;
+            let d = a[f] - a[g];
+            e += wfg * d.norm_squared();
+            grad[f] += d * (2.0 * wfg);
+            grad[g] -= d * (2.0 * wfg);
+        }
+    }
+    // Unknowns per coordinate c: column c of every A_f (3 nf), then free q_v[c].
+    let nv = mesh.num_vertices();
+    let mut qi = vec![usize::MAX; nv];
+    let mut n = 3 * nf;
+    for (v, slot) in qi.iter_mut().enumerate() {
+        if !held.contains(&v) {
+            *slot = n;
+            n += 1;
+        }
+    }
+    let halfedges: Vec<(usize, usize, usize)> = (0..nf)
+        .flat_map(|f| {
+            let fv = mesh.face(f).to_vec();
+            (0..fv.len()).map(move |k| (f, fv[k], fv[(k + 1) % fv.len()]))
+        })
+        .collect();
+    let (mut num, mut den, mut viol) = (0.0, 0.0, 0.0f64);
+    for c in 0..3 {
+        // Row (f, i → j): (p_j − p_i) · A_f[:, c] − (q_j[c] − q_i[c]) = 0.
+        let mut jt = DMatrix::<f64>::zeros(n, halfedges.len());
+        for (r, &(f, i, j)) in halfedges.iter().enumerate() {
+            let dp = (mesh.positions[j] - mesh.positions[i]) / diag;
+            for k in 0..3 {
+                jt[(3 * f + k, r)] = dp[k];
+            }
+            if qi[j] != usize::MAX {
+                jt[(qi[j], r)] -= 1.0;
+            }
+            if qi[i] != usize::MAX {
+                jt[(qi[i], r)] += 1.0;
+            }
+            let lhs = (mesh.positions[j] - mesh.positions[i]).dot(&a[f].column(c).into_owned());
+            let rhs = s.positions[j][c] - s.positions[i][c];
+            viol = viol.max((lhs - rhs).abs() / diag);
+        }
+        let mut g = DVector::<f64>::zeros(n);
+        for f in 0..nf {
+            for k in 0..3 {
+                g[3 * f + k] = grad[f][(k, c)];
+            }
+        }
+        let mu = jt.clone().svd(true, true).solve(&g, 1e-12).unwrap();
+        num += (&jt * mu - &g).norm_squared();
+        den += g.norm_squared();
+    }
+    (e, (num / den).sqrt(), viol)
+}
+
+#[test]
+fn asap_and_arap_descend_monotonically_to_a_local_minimum_of_the_stated_energy() {
+    // Issue 12 §2: a problem whose optimum has non-zero energy, inside the affine space (so
+    // the constraints are consistent and the stated problem is the constrained one): a
+    // translational net q_ij = a_i + b_j with row j = 0 held and row j = ny translated
+    // sideways and up; the cross curve b_j must stretch and bend to follow. Solved to
+    // tol 1e-10, the energy history must be monotone to round-off and the result must meet
+    // the first-order conditions of the stated energy, checked in the paper's (q, A)
+    // parametrization.
+    let (nx, ny) = (8, 6);
+    let mesh = TranslationalParams {
+        nx,
+        ny,
+        ..Default::default()
+    }
+    .build()
+    .unwrap();
+    let diag = bounding_box_diagonal(&mesh.positions);
+    let t = Vec3::new(0.25, 0.1, 0.2) * diag;
+    let json = serde_json::json!({"roi": "all", "handles": [
+        {"vertices": (0..=nx).collect::<Vec<_>>()},
+        {"vertices": (0..=nx).map(|i| ny * (nx + 1) + i).collect::<Vec<_>>(),
+         "translate": [t.x, t.y, t.z]}]});
+    let setup = resolve(&mesh, &json.to_string());
+    for energy in [Energy::Asap, Energy::Arap] {
+        let opts = DeformOptions {
+            energy,
+            tol: 1e-10,
+            max_iters: 2000,
+            ..Default::default()
+        };
+        let mut d = Deformer::new(&mesh, &setup, &opts).unwrap();
+        let held = d.handle_vertices().to_vec();
+        let s = d.solve(&d.targets_from_setup(&setup)).unwrap();
+        let h = &s.report.energy_history;
+        assert!(s.report.converged, "{energy:?}: {h:?}");
+        assert!(
+            s.report.energy > 1e-3,
+            "{energy:?}: optimum {}",
+            s.report.energy
+        );
+        for w in h.windows(2) {
+            assert!(w[1] <= w[0] + 1e-13 * w[0], "{energy:?}: {h:?}");
+        }
+        let (e, stationarity, viol) = first_order_check(&mesh, &s, energy, opts.lambda, &held);
+        eprintln!(
+            "{energy:?}: {} iterations, E {e:.6e}, stationarity {stationarity:.1e}, eq. 2 {viol:.1e}",
+            s.report.iterations
+        );
+        assert!(
+            (e - s.report.energy).abs() <= 1e-10 * e,
+            "{energy:?}: energy {e} here, {} reported",
+            s.report.energy
+        );
+        assert!(
+            viol <= 1e-12,
+            "{energy:?}: eq. 2 violated by {viol}, reported {}",
+            s.report.max_constraint_error
+        );
+        assert!(
+            stationarity <= 1e-8,
+            "{energy:?}: stationarity residual {stationarity:e} after {} iterations",
+            s.report.iterations
+        );
+        // The check can fail: two iterations from the rest pose are far from stationary.
+        let mut early = Deformer::new(
+            &mesh,
+            &setup,
+            &DeformOptions {
+                max_iters: 2,
+                ..opts.clone()
+            },
+        )
+        .unwrap();
+        let s2 = early.solve(&early.targets_from_setup(&setup)).unwrap();
+        let (_, early_stationarity, _) = first_order_check(&mesh, &s2, energy, opts.lambda, &held);
+        assert!(
+            early_stationarity > 1e-4,
+            "{energy:?}: {early_stationarity:e}"
+        );
+    }
+}
+
+fn shipped(name: &str) -> PolyMesh {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data");
+    polyaffine::io::read_mesh(&dir.join(name)).unwrap().mesh
+}
+
+#[test]
+fn near_planar_meshes_have_feasible_iterates_and_a_monotone_history() {
+    // Issue 12 §3: the reported energies are those of iterates as feasible as the result,
+    // so no final step raises the energy (it rose by 1.3 % on six_planarized before).
+    for name in ["six_planarized.obj", "quadmesh_planar.obj"] {
+        let mesh = shipped(name);
+        let setup = resolve(
+            &mesh,
+            &serde_json::to_string(&Setup::slab_bend(&mesh, 60.0)).unwrap(),
+        );
+        for energy in [Energy::Arap, Energy::Asap] {
+            let opts = DeformOptions {
+                energy,
+                ..Default::default()
+            };
+            let s = solve(&mesh, &setup, &opts);
+            let h = &s.report.energy_history;
+            assert_eq!(h.len(), s.report.iterations, "{name} {energy:?}");
+            assert_eq!(*h.last().unwrap(), s.report.energy);
+            for w in h.windows(2) {
+                assert!(
+                    w[1] <= w[0] + 1e-12 * w[0].abs(),
+                    "{name} {energy:?}: {h:?}"
+                );
+            }
+            eprintln!(
+                "{name} {energy:?}: {} its, E {:.6e}, constraint error {:.2e}, {h:?}",
+                s.report.iterations, s.report.energy, s.report.max_constraint_error
+            );
+        }
+    }
+}

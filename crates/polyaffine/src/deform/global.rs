@@ -92,6 +92,12 @@ pub(crate) struct GlobalSystem {
     rhs: Mat<f64>,
     sol: Mat<f64>,
     pub factorize_ms: f64,
+    /// Refinement back-substitutions done so far (for the per-step profile).
+    pub refine_steps: usize,
+    /// Whether `solve` starts from the previous (scaled) solution `prev`.
+    warm_start: bool,
+    has_warm: bool,
+    prev: Mat<f64>,
 }
 
 #[derive(Clone, Copy)]
@@ -363,7 +369,18 @@ impl GlobalSystem {
             rhs: Mat::zeros(n, k),
             sol: Mat::zeros(n, k),
             factorize_ms,
+            refine_steps: 0,
+            warm_start: false,
+            has_warm: false,
+            prev: Mat::zeros(n, k),
         })
+    }
+
+    /// Makes `solve` start from its previous solution (for a sequence of related solves,
+    /// such as local-global iterates; any start reaches the same `Accuracy::Exact` answer).
+    pub fn set_warm_start(&mut self, on: bool) {
+        self.warm_start = on;
+        self.has_warm = false;
     }
 
     pub fn num_unknowns(&self) -> usize {
@@ -421,12 +438,27 @@ impl GlobalSystem {
                 self.rhs[(i, j)] *= d;
             }
         }
-        self.sol.copy_from(&self.rhs);
-        self.ldlt.solve_in_place(self.sol.as_mut());
+        if self.warm_start && self.has_warm {
+            // Start from the previous solution: sol = prev + K_δ⁻¹ (rhs − K₀ prev). Between
+            // local-global iterates the right-hand side changes less and less, so the
+            // refinement below needs fewer steps as the iteration converges.
+            self.sol.copy_from(&self.prev);
+            let mut resid = Mat::<f64>::zeros(self.nx + self.ny, k);
+            self.residual(&mut resid);
+            self.ldlt.solve_in_place(resid.as_mut());
+            self.sol += &resid;
+        } else {
+            self.sol.copy_from(&self.rhs);
+            self.ldlt.solve_in_place(self.sol.as_mut());
+        }
         // Iterative refinement against the unregularized (δ = 0) KKT system. It converges
         // to the exact constrained solution when the constraints are consistent; when they
         // are not, the residual stalls at the least-squares violation and we stop.
         let rel = self.refine(accuracy);
+        if self.warm_start {
+            self.prev.copy_from(&self.sol);
+            self.has_warm = true;
+        }
         for j in 0..k {
             for (i, d) in self.scale[..self.nx].iter().enumerate() {
                 self.sol[(i, j)] *= d;
@@ -441,7 +473,7 @@ impl GlobalSystem {
     fn refine(&mut self, accuracy: Accuracy) -> f64 {
         let (target, steps) = match accuracy {
             Accuracy::Iterate => (1e-10, 1),
-            Accuracy::Exact => (1e-15, 6),
+            Accuracy::Exact => (1e-15, 30),
         };
         let (n, k) = (self.nx + self.ny, self.coords.len());
         let rhs_norm = self.rhs.norm_l2().max(f64::MIN_POSITIVE);
@@ -453,6 +485,7 @@ impl GlobalSystem {
                 break;
             }
             self.ldlt.solve_in_place(resid.as_mut());
+            self.refine_steps += 1;
             self.sol += &resid;
             if step + 1 == steps && accuracy == Accuracy::Iterate {
                 // An iterate needs no report of its final residual: skip the product.
@@ -460,7 +493,11 @@ impl GlobalSystem {
             }
             self.residual(&mut resid);
             let new = resid.norm_l2() / rhs_norm;
-            let stalled = new > 0.5 * rel;
+            // Each step contracts the error along a constraint direction of (scaled)
+            // singular value σ by δ / (δ + σ²): nearly dependent rows (near-planar faces)
+            // contract slowly but steadily, while inconsistent rows stall at their
+            // least-squares violation (ratio → 1), where we stop.
+            let stalled = new > 0.95 * rel;
             rel = new;
             if stalled {
                 break;

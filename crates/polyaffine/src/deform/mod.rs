@@ -89,7 +89,7 @@ pub struct DeformReport {
     pub max_constraint_error: f64,
     pub max_handle_error: f64,
     pub timings_ms: Timings,
-    /// Energy after each iteration (non-increasing).
+    /// Energy after each iteration (non-increasing); the last entry is the result's.
     pub energy_history: Vec<f64>,
     /// Iterations whose Anderson-accelerated step was accepted.
     pub accelerated_iterations: usize,
@@ -301,6 +301,9 @@ impl Deformer {
             }
             systems.push(GlobalSystem::new(&problem, vec![2], &held_z)?);
         }
+        for s in &mut systems {
+            s.set_warm_start(true);
+        }
         let factorize_ms = systems.iter().map(|s| s.factorize_ms).sum();
         let setup_ms = t0.elapsed().as_secs_f64() * 1e3 - factorize_ms;
         Ok(Deformer {
@@ -452,14 +455,21 @@ impl Deformer {
         let mut gm = m.clone();
         while iterations < self.options.max_iters {
             iterations += 1;
-            // Plain local-global step: g = G(x) = argmin E(·, T(x)), the global step.
+            // Plain local-global step: g = G(x) = argmin E(·, T(x)), the global step, solved
+            // to the accuracy of the result (iterative refinement to round-off or to the
+            // least-squares violation of inconsistent constraints). So every iterate is as
+            // feasible as the result, the energies in the history and the convergence test
+            // are measured on feasible points, and no final step is needed (issue 12 §3:
+            // a cheaper iterate followed by an exact polish raised the energy by ~1 %).
             for (s, base) in self.systems.iter_mut().zip(&bases) {
-                s.solve(&t_maps, base, &mut gq, &mut gm, Accuracy::Iterate);
+                s.solve(&t_maps, base, &mut gq, &mut gm, Accuracy::Exact);
             }
             let g = self.pack(&gq, &gm);
             // Anderson candidate, accepted only if its energy does not exceed the current
             // energy E(x); otherwise fall back to g, for which E(g) ≤ E(g, T(x)) ≤ E(x)
-            // holds by construction, so the energy never increases.
+            // holds by construction, so the energy never increases. The candidate is an
+            // affine combination of feasible iterates (coefficients summing to 1), hence
+            // feasible itself.
             let mut next = None;
             if self.options.anderson_depth > 0 && energy.is_finite() {
                 let cand = aa.step(&x, &g);
@@ -488,17 +498,7 @@ impl Deformer {
                 break;
             }
         }
-        // Polish: one exact global step (with iterative refinement) from the final targets,
-        // so the result satisfies the compatibility conditions to round-off whenever they
-        // are consistent. Like every global step it does not increase the energy.
-        let (mut q, mut m) = self.unpack(&x, &held);
-        for (s, base) in self.systems.iter_mut().zip(&bases) {
-            s.solve(&t_maps, base, &mut q, &mut m, Accuracy::Exact);
-        }
-        let (t_final, e_final) = self.evaluate(&q, &m, energy_kind);
-        t_maps = t_final;
-        energy = e_final;
-        history.push(energy);
+        let (q, m) = self.unpack(&x, &held);
         let per_iteration = iter_start.elapsed().as_secs_f64() * 1e3 / iterations.max(1) as f64;
         let solution = self.finish(&q, &m, &t_maps, targets, energy, iterations, converged);
         self.warm = Some((q, m));
@@ -597,7 +597,7 @@ impl Deformer {
                 if !self.active[p] {
                     return Matrix3::identity();
                 }
-                let t = local::best_map(kind, &maps[p], &self.compat.tangents[p]);
+                let t = local::best_map(kind, &maps[p]);
                 e += self.weights[p] * (maps[p] - t).norm_squared();
                 t
             })

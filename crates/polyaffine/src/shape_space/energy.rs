@@ -14,9 +14,8 @@
 //!   similarities. Its minimizers are R = closest rotation (polar factor) and
 //!   s = tr(RᵀA)/3, so by the envelope theorem ∇φ = 2(A − sR). Minimizing over the normal
 //!   image m_f as well (the shape space does, see `ShapeSpace`) makes the normal row of
-//!   A − sR vanish and leaves the in-plane Procrustes problem, whose optimal scale is the
-//!   mean of the two in-plane singular values: exactly the ASAP target of §3.1
-//!   ([`crate::deform::local::best_map`]).
+//!   A − sR vanish and leaves the in-plane Procrustes problem. For a fixed A the minimizer
+//!   sR is the ASAP target of §3.1 ([`crate::deform::local::best_map`]).
 //! - Dirichlet (eq. 5): Σ_fg w_fg ‖A_f − A_g‖² over interior edges, quadratic.
 //!
 //! Weights are those of `deform` ([`crate::affine::fairness_weights`]): the face weights are
