@@ -687,9 +687,63 @@ fn near_planar_meshes_have_feasible_iterates_and_a_monotone_history() {
                 );
             }
             eprintln!(
-                "{name} {energy:?}: {} its, E {:.6e}, constraint error {:.2e}, {h:?}",
-                s.report.iterations, s.report.energy, s.report.max_constraint_error
+                "{name} {energy:?}: {} its, E {:.6e}, constraint error {:.2e}, refine {:.1}/it, {h:?}",
+                s.report.iterations,
+                s.report.energy,
+                s.report.max_constraint_error,
+                s.report.profile.refine_steps
             );
         }
     }
+}
+
+#[test]
+fn near_planar_quad_mesh_bend_is_a_minimum_that_amplifies_non_planarity() {
+    // Issue 12 §5, the README's measured case: the slab bend of quadmesh_planar.obj
+    // (0.150 % planar) ends at 6.08 % planarity, rigidity error 21.9 and one edge stretched
+    // 18.2×, and this is a stationary point of the stated problem, not a solver failure.
+    let mesh = shipped("quadmesh_planar.obj");
+    let setup = resolve(
+        &mesh,
+        &serde_json::to_string(&Setup::slab_bend(&mesh, 60.0)).unwrap(),
+    );
+    let opts = DeformOptions {
+        tol: 1e-10,
+        max_iters: 2000,
+        ..Default::default()
+    };
+    let mut d = Deformer::new(&mesh, &setup, &opts).unwrap();
+    let held = d.handle_vertices().to_vec();
+    let s = d.solve(&d.targets_from_setup(&setup)).unwrap();
+    assert!(s.report.converged);
+    let (_, stationarity, viol) = first_order_check(&mesh, &s, Energy::Arap, 1.0, &held);
+    assert!(viol <= 1e-12, "eq. 2 violated by {viol}");
+    assert!(stationarity <= 1e-8, "stationarity {stationarity:e}");
+    let r = &s.report;
+    assert!((r.input_planarity.max - 0.150).abs() < 0.001);
+    assert!(
+        (6.0..6.2).contains(&r.output_planarity.max),
+        "{}",
+        r.output_planarity.max
+    );
+    assert!(
+        (21.5..22.3).contains(&r.rigidity_error),
+        "{}",
+        r.rigidity_error
+    );
+    let topo = Topology::new(mesh.faces(), mesh.num_vertices());
+    let stretch = topo
+        .edges
+        .iter()
+        .map(|e| {
+            let [a, b] = e.vertices;
+            (s.positions[a] - s.positions[b]).norm()
+                / (mesh.positions[a] - mesh.positions[b]).norm()
+        })
+        .fold(0.0, f64::max);
+    assert!((18.0..18.4).contains(&stretch), "{stretch}");
+    eprintln!(
+        "quadmesh_planar bend: planarity {:.3} %, rigidity {:.2}, stretch {stretch:.2}, stationarity {stationarity:.1e}",
+        r.output_planarity.max, r.rigidity_error
+    );
 }

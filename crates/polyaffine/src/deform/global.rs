@@ -92,12 +92,23 @@ pub(crate) struct GlobalSystem {
     rhs: Mat<f64>,
     sol: Mat<f64>,
     pub factorize_ms: f64,
-    /// Refinement back-substitutions done so far (for the per-step profile).
-    pub refine_steps: usize,
+    /// Cumulative time and counts of the solve's parts (for the per-step profile).
+    pub profile: SolveProfile,
     /// Whether `solve` starts from the previous (scaled) solution `prev`.
     warm_start: bool,
     has_warm: bool,
     prev: Mat<f64>,
+}
+
+/// Cumulative cost of the global solves of one system: right-hand-side assembly, the first
+/// back-substitution (with the warm-start residual), and the iterative refinement.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct SolveProfile {
+    pub rhs_ms: f64,
+    pub solve_ms: f64,
+    pub refine_ms: f64,
+    pub solves: usize,
+    pub refine_steps: usize,
 }
 
 #[derive(Clone, Copy)]
@@ -107,7 +118,24 @@ enum Slot {
 }
 
 impl GlobalSystem {
+    /// The multiplier regularization δ (relative to the unit diagonal of the equilibrated H)
+    /// of [`GlobalSystem::new`].
+    pub const DEFAULT_DELTA: f64 = 1e-8;
+
     pub fn new(problem: &Problem, coords: Vec<usize>, held: &[bool]) -> Result<Self> {
+        Self::with_delta(problem, coords, held, Self::DEFAULT_DELTA)
+    }
+
+    /// Like `new`, with the multiplier regularization δ. Refinement contracts the error
+    /// along a constraint direction of (scaled) singular value σ by δ / (δ + σ²) per step,
+    /// so a smaller δ needs fewer refinement steps on nearly dependent rows (near-planar
+    /// faces), at the price of a less accurate first back-substitution.
+    pub fn with_delta(
+        problem: &Problem,
+        coords: Vec<usize>,
+        held: &[bool],
+        delta: f64,
+    ) -> Result<Self> {
         let nv = held.len();
         let np = problem.polygon_vertices.len();
         let mut free = vec![NONE; nv];
@@ -262,8 +290,6 @@ impl GlobalSystem {
                 }
             })
             .collect();
-        // δ relative to the unit diagonal of the scaled H.
-        let delta = 1e-8;
 
         // Compatibility rows. A row whose unknown part vanishes (every vertex held and the
         // face planar) carries no information about the unknowns: drop it; its residual is
@@ -369,7 +395,7 @@ impl GlobalSystem {
             rhs: Mat::zeros(n, k),
             sol: Mat::zeros(n, k),
             factorize_ms,
-            refine_steps: 0,
+            profile: SolveProfile::default(),
             warm_start: false,
             has_warm: false,
             prev: Mat::zeros(n, k),
@@ -381,6 +407,11 @@ impl GlobalSystem {
     pub fn set_warm_start(&mut self, on: bool) {
         self.warm_start = on;
         self.has_warm = false;
+    }
+
+    /// Stored entries of the LDLᵀ factor (its fill).
+    pub fn factor_nnz(&self) -> usize {
+        self.ldlt.factor_nnz()
     }
 
     pub fn num_unknowns(&self) -> usize {
@@ -426,6 +457,7 @@ impl GlobalSystem {
         accuracy: Accuracy,
     ) -> f64 {
         let k = self.coords.len();
+        let t_rhs = std::time::Instant::now();
         self.rhs.copy_from(base);
         for &(row, p, coef) in &self.t_terms {
             let tp = &t[p];
@@ -438,6 +470,8 @@ impl GlobalSystem {
                 self.rhs[(i, j)] *= d;
             }
         }
+        let t_solve = std::time::Instant::now();
+        self.profile.rhs_ms += (t_solve - t_rhs).as_secs_f64() * 1e3;
         if self.warm_start && self.has_warm {
             // Start from the previous solution: sol = prev + K_δ⁻¹ (rhs − K₀ prev). Between
             // local-global iterates the right-hand side changes less and less, so the
@@ -454,7 +488,11 @@ impl GlobalSystem {
         // Iterative refinement against the unregularized (δ = 0) KKT system. It converges
         // to the exact constrained solution when the constraints are consistent; when they
         // are not, the residual stalls at the least-squares violation and we stop.
+        let t_refine = std::time::Instant::now();
+        self.profile.solve_ms += (t_refine - t_solve).as_secs_f64() * 1e3;
+        self.profile.solves += 1;
         let rel = self.refine(accuracy);
+        self.profile.refine_ms += t_refine.elapsed().as_secs_f64() * 1e3;
         if self.warm_start {
             self.prev.copy_from(&self.sol);
             self.has_warm = true;
@@ -485,7 +523,7 @@ impl GlobalSystem {
                 break;
             }
             self.ldlt.solve_in_place(resid.as_mut());
-            self.refine_steps += 1;
+            self.profile.refine_steps += 1;
             self.sol += &resid;
             if step + 1 == steps && accuracy == Accuracy::Iterate {
                 // An iterate needs no report of its final residual: skip the product.
@@ -497,7 +535,7 @@ impl GlobalSystem {
             // singular value σ by δ / (δ + σ²): nearly dependent rows (near-planar faces)
             // contract slowly but steadily, while inconsistent rows stall at their
             // least-squares violation (ratio → 1), where we stop.
-            let stalled = new > 0.95 * rel;
+            let stalled = new > 0.5 * rel;
             rel = new;
             if stalled {
                 break;

@@ -75,6 +75,26 @@ pub struct Timings {
     pub total: f64,
 }
 
+/// Where the time of one solve went, per iteration (milliseconds, means over the
+/// iterations of the solve), and the size of the factor.
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
+pub struct StepProfile {
+    /// Local step and energy evaluation (closest rotations/similarities).
+    pub local_ms: f64,
+    /// Right-hand-side assembly of the global step.
+    pub rhs_ms: f64,
+    /// First back-substitution of the global step (with the warm-start residual).
+    pub solve_ms: f64,
+    /// Iterative refinement (residual products and further back-substitutions).
+    pub refine_ms: f64,
+    /// Anderson extrapolation (without the energy evaluation of its candidate).
+    pub anderson_ms: f64,
+    /// Refinement back-substitutions per iteration.
+    pub refine_steps: f64,
+    /// Stored entries of the LDLᵀ factor(s).
+    pub factor_nnz: usize,
+}
+
 /// The report of one solve; its JSON keys are a contract (`deform --report`).
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
 pub struct DeformReport {
@@ -95,6 +115,8 @@ pub struct DeformReport {
     pub accelerated_iterations: usize,
     pub unknowns: usize,
     pub constraints: usize,
+    /// Per-iteration cost breakdown (`bench deform` prints its medians).
+    pub profile: StepProfile,
 }
 
 /// The result of [`Deformer::solve`].
@@ -290,16 +312,36 @@ impl Deformer {
             deviation_dirichlet: false,
             vertex_rows: &[],
         };
+        // Every iterate is refined to the result's accuracy (see `solve_with_progress`); a
+        // smaller δ than the default makes that refinement contract faster (measured on
+        // six_planarized.obj, slab bend: 11.3 refinement steps per iteration at δ = 1e-8,
+        // 4.2 at δ = 1e-10, energies equal to 1e-11 relative).
+        const DEFORM_DELTA: f64 = 1e-10;
         let mut systems = Vec::new();
         if plane_held.is_empty() {
-            systems.push(GlobalSystem::new(&problem, vec![0, 1, 2], &held)?);
+            systems.push(GlobalSystem::with_delta(
+                &problem,
+                vec![0, 1, 2],
+                &held,
+                DEFORM_DELTA,
+            )?);
         } else {
-            systems.push(GlobalSystem::new(&problem, vec![0, 1], &held)?);
+            systems.push(GlobalSystem::with_delta(
+                &problem,
+                vec![0, 1],
+                &held,
+                DEFORM_DELTA,
+            )?);
             let mut held_z = held.clone();
             for &(v, _) in &plane_held {
                 held_z[v] = true;
             }
-            systems.push(GlobalSystem::new(&problem, vec![2], &held_z)?);
+            systems.push(GlobalSystem::with_delta(
+                &problem,
+                vec![2],
+                &held_z,
+                DEFORM_DELTA,
+            )?);
         }
         for s in &mut systems {
             s.set_warm_start(true);
@@ -453,6 +495,9 @@ impl Deformer {
         let mut x = self.pack(&q, &m);
         let mut gq = q.clone();
         let mut gm = m.clone();
+        let global_before: Vec<_> = self.systems.iter().map(|s| s.profile).collect();
+        let (mut local_ms, mut anderson_ms) = (0.0, 0.0);
+        let ms = |t: Instant| t.elapsed().as_secs_f64() * 1e3;
         while iterations < self.options.max_iters {
             iterations += 1;
             // Plain local-global step: g = G(x) = argmin E(·, T(x)), the global step, solved
@@ -472,9 +517,13 @@ impl Deformer {
             // feasible itself.
             let mut next = None;
             if self.options.anderson_depth > 0 && energy.is_finite() {
+                let ta = Instant::now();
                 let cand = aa.step(&x, &g);
                 let (cq, cm) = self.unpack(&cand, &held);
+                anderson_ms += ms(ta);
+                let tl = Instant::now();
                 let (t_c, e_c) = self.evaluate(&cq, &cm, energy_kind);
+                local_ms += ms(tl);
                 if e_c <= energy {
                     accelerated += 1;
                     next = Some((cand, t_c, e_c));
@@ -483,7 +532,9 @@ impl Deformer {
             let (nx, nt, ne) = match next {
                 Some(n) => n,
                 None => {
+                    let tl = Instant::now();
                     let (t_g, e_g) = self.evaluate(&gq, &gm, energy_kind);
+                    local_ms += ms(tl);
                     (g, t_g, e_g)
                 }
             };
@@ -505,6 +556,21 @@ impl Deformer {
         let mut solution = solution?;
         solution.report.energy_history = history;
         solution.report.accelerated_iterations = accelerated;
+        let its = iterations.max(1) as f64;
+        let mut profile = StepProfile {
+            local_ms: local_ms / its,
+            anderson_ms: anderson_ms / its,
+            ..Default::default()
+        };
+        for (s, before) in self.systems.iter().zip(&global_before) {
+            let p = s.profile;
+            profile.rhs_ms += (p.rhs_ms - before.rhs_ms) / its;
+            profile.solve_ms += (p.solve_ms - before.solve_ms) / its;
+            profile.refine_ms += (p.refine_ms - before.refine_ms) / its;
+            profile.refine_steps += (p.refine_steps - before.refine_steps) as f64 / its;
+            profile.factor_nnz += s.factor_nnz();
+        }
+        solution.report.profile = profile;
         solution.report.timings_ms = Timings {
             setup: self.setup_ms,
             factorize: self.factorize_ms,

@@ -1,10 +1,12 @@
 //! `polyaffine bench deform`: the README's deformation benchmark. For each mesh: hold the
 //! 10 % slab at one end of the longest bbox axis and rotate the opposite 10 % slab by 60°
 //! (`Setup::slab_bend`), then report setup/factor time, time per iteration, iterations,
-//! rigidity and planarity (input vs output), one JSON line per (mesh, λ).
+//! rigidity and planarity (input vs output), the largest edge stretch, the per-iteration
+//! step medians (local, rhs, solve, refine, anderson) and nnz(L), one JSON line per
+//! (mesh, λ).
 
 use crate::cmd::deform::{EnergyArg, WeightArg, options};
-use polyaffine::deform::Deformer;
+use polyaffine::deform::{Deformer, StepProfile};
 use polyaffine::generate::TranslationalParams;
 use polyaffine::io::read_mesh;
 use polyaffine::setup::Setup;
@@ -70,16 +72,30 @@ pub fn run(args: Args) -> Result<()> {
             let targets = d.targets_from_setup(&setup);
             let mut per_iter = Vec::with_capacity(args.runs);
             let mut totals = Vec::with_capacity(args.runs);
+            let mut steps: Vec<StepProfile> = Vec::with_capacity(args.runs);
             let mut s = None;
             for _ in 0..args.runs.max(1) {
                 d.reset();
                 let sol = d.solve(&targets)?;
                 per_iter.push(sol.report.timings_ms.per_iteration);
                 totals.push(sol.report.timings_ms.total);
+                steps.push(sol.report.profile);
                 s = Some(sol);
             }
             let s = s.expect("at least one run");
             let r = &s.report;
+            let step = |f: fn(&StepProfile) -> f64| super::median(steps.iter().map(f).collect());
+            // Largest edge stretch |q_i − q_j| / |p_i − p_j| (how far from rigid the worst
+            // edge went).
+            let max_edge_stretch = topo
+                .edges
+                .iter()
+                .map(|e| {
+                    let [a, b] = e.vertices;
+                    (s.positions[a] - s.positions[b]).norm()
+                        / (mesh.positions[a] - mesh.positions[b]).norm()
+                })
+                .fold(0.0, f64::max);
             let line = serde_json::json!({
                 "mesh": name,
                 "vertices": mesh.num_vertices(),
@@ -98,6 +114,16 @@ pub fn run(args: Args) -> Result<()> {
                 "output_planarity": r.output_planarity,
                 "max_constraint_error": r.max_constraint_error,
                 "solve_ms": super::median(totals),
+                "max_edge_stretch": max_edge_stretch,
+                "step_ms": {
+                    "local": step(|p| p.local_ms),
+                    "rhs": step(|p| p.rhs_ms),
+                    "solve": step(|p| p.solve_ms),
+                    "refine": step(|p| p.refine_ms),
+                    "anderson": step(|p| p.anderson_ms),
+                },
+                "refine_steps_per_iteration": step(|p| p.refine_steps),
+                "factor_nnz": r.profile.factor_nnz,
             });
             println!("{line}");
         }
