@@ -77,6 +77,17 @@ fn report_contract_and_planarize() {
     for key in ["setup", "factorize", "per_iteration", "total"] {
         assert!(r["timings_ms"][key].as_f64().is_some(), "timings_ms.{key}");
     }
+    for key in [
+        "local_ms",
+        "rhs_ms",
+        "solve_ms",
+        "refine_ms",
+        "anderson_ms",
+        "refine_steps",
+    ] {
+        assert!(r["profile"][key].as_f64().is_some(), "profile.{key}");
+    }
+    assert!(r["profile"]["factor_nnz"].as_u64().unwrap() > 0);
     // Pure hexagons are affinely rigid: the bend is met in least squares, and planarize
     // then makes every face exact.
     assert!(r["output_planarity"]["max"].as_f64().unwrap() > 1e-3);

@@ -447,7 +447,8 @@ impl GlobalSystem {
 
     /// Solves the global step for targets `t` (one per polygon; unused for inactive ones).
     /// `base` is `held_rhs(...)`. Writes the free vertex coordinates into `q` and the normal
-    /// images into `m`. Returns the relative constraint residual after refinement.
+    /// images into `m`. Returns the relative KKT residual after refinement (0 without
+    /// constraint rows: that solve is direct and its residual is not computed).
     pub fn solve(
         &mut self,
         t: &[Matrix3<f64>],
@@ -472,6 +473,22 @@ impl GlobalSystem {
         }
         let t_solve = std::time::Instant::now();
         self.profile.rhs_ms += (t_solve - t_rhs).as_secs_f64() * 1e3;
+        if self.ny == 0 {
+            // No constraint rows (a triangle mesh): the matrix is SPD and δ plays no part,
+            // so one back-substitution of its LDLᵀ (a Cholesky factor up to the diagonal
+            // scaling) is the exact solution: no warm start, no refinement.
+            self.sol.copy_from(&self.rhs);
+            self.ldlt.solve_in_place(self.sol.as_mut());
+            self.profile.solve_ms += t_solve.elapsed().as_secs_f64() * 1e3;
+            self.profile.solves += 1;
+            for j in 0..k {
+                for (i, d) in self.scale[..self.nx].iter().enumerate() {
+                    self.sol[(i, j)] *= d;
+                }
+            }
+            self.scatter(q, m);
+            return 0.0;
+        }
         if self.warm_start && self.has_warm {
             // Start from the previous solution: sol = prev + K_δ⁻¹ (rhs − K₀ prev). Between
             // local-global iterates the right-hand side changes less and less, so the

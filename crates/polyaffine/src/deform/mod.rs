@@ -312,11 +312,13 @@ impl Deformer {
             deviation_dirichlet: false,
             vertex_rows: &[],
         };
-        // Every iterate is refined to the result's accuracy (see `solve_with_progress`); a
-        // smaller δ than the default makes that refinement contract faster (measured on
-        // six_planarized.obj, slab bend: 11.3 refinement steps per iteration at δ = 1e-8,
-        // 4.2 at δ = 1e-10, energies equal to 1e-11 relative).
-        const DEFORM_DELTA: f64 = 1e-10;
+        // Every iterate is refined to the result's accuracy (see `solve_with_progress`). δ
+        // trades the accuracy of the first back-substitution against the contraction of the
+        // refinement on nearly dependent rows (δ / (δ + σ²) per step). Refinement steps per
+        // iteration, slab bend (`bench deform`): six.off 14.5 / 5.2 / 4.7 and
+        // dragon_quad.off 3.9 / 4.9 / 11.6 at δ = 1e-8 / 1e-9 / 1e-10, and at 1e-8
+        // gitter.off stalls at a constraint error of 4e-10 (3e-15 at 1e-9).
+        const DEFORM_DELTA: f64 = 1e-9;
         let mut systems = Vec::new();
         if plane_held.is_empty() {
             systems.push(GlobalSystem::with_delta(
@@ -656,25 +658,29 @@ impl Deformer {
     /// and the objective of eq. 6 with those targets (normalized weights).
     fn evaluate(&self, q: &[Vec3], m: &[Vec3], kind: Energy) -> (Vec<Matrix3<f64>>, f64) {
         let np = self.polygon_vertices.len();
-        let maps: Vec<Matrix3<f64>> = (0..np).map(|p| self.polygon_map(p, q, m)).collect();
-        let mut e = 0.0;
-        let targets: Vec<Matrix3<f64>> = (0..np)
+        // Per polygon: its map, its target and its weighted face term. (Splitting this loop
+        // over both cores with rayon was not faster on the shared 2-core machine: dragon
+        // local step 32–49 ms with two threads against 30–37 ms with one.)
+        let fits: Vec<(Matrix3<f64>, Matrix3<f64>, f64)> = (0..np)
             .map(|p| {
                 if !self.active[p] {
-                    return Matrix3::identity();
+                    return (Matrix3::identity(), Matrix3::identity(), 0.0);
                 }
-                let t = local::best_map(kind, &maps[p]);
-                e += self.weights[p] * (maps[p] - t).norm_squared();
-                t
+                let a = self.polygon_map(p, q, m);
+                let t = local::best_map(kind, &a);
+                (a, t, self.weights[p] * (a - t).norm_squared())
             })
             .collect();
+        let mut e: f64 = fits.iter().map(|f| f.2).sum();
+        let maps = |p: usize| &fits[p].0;
+        let targets: Vec<Matrix3<f64>> = fits.iter().map(|f| f.1).collect();
         for &(f, g, w) in &self.dirichlet {
             let ag = if g == NONE {
                 Matrix3::identity()
             } else {
-                maps[g]
+                *maps(g)
             };
-            e += self.options.lambda * w * (maps[f] - ag).norm_squared();
+            e += self.options.lambda * w * (maps(f) - ag).norm_squared();
         }
         (targets, if e.is_finite() { e } else { f64::INFINITY })
     }
