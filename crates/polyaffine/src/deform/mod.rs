@@ -75,6 +75,26 @@ pub struct Timings {
     pub total: f64,
 }
 
+/// Where the time of one solve went, per iteration (milliseconds, means over the
+/// iterations of the solve), and the size of the factor.
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
+pub struct StepProfile {
+    /// Local step and energy evaluation (closest rotations/similarities).
+    pub local_ms: f64,
+    /// Right-hand-side assembly of the global step.
+    pub rhs_ms: f64,
+    /// First back-substitution of the global step (with the warm-start residual).
+    pub solve_ms: f64,
+    /// Iterative refinement (residual products and further back-substitutions).
+    pub refine_ms: f64,
+    /// Anderson extrapolation (without the energy evaluation of its candidate).
+    pub anderson_ms: f64,
+    /// Refinement back-substitutions per iteration.
+    pub refine_steps: f64,
+    /// Stored entries of the LDLᵀ factor(s).
+    pub factor_nnz: usize,
+}
+
 /// The report of one solve; its JSON keys are a contract (`deform --report`).
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
 pub struct DeformReport {
@@ -89,12 +109,14 @@ pub struct DeformReport {
     pub max_constraint_error: f64,
     pub max_handle_error: f64,
     pub timings_ms: Timings,
-    /// Energy after each iteration (non-increasing).
+    /// Energy after each iteration (non-increasing); the last entry is the result's.
     pub energy_history: Vec<f64>,
     /// Iterations whose Anderson-accelerated step was accepted.
     pub accelerated_iterations: usize,
     pub unknowns: usize,
     pub constraints: usize,
+    /// Per-iteration cost breakdown (`bench deform` prints its medians).
+    pub profile: StepProfile,
 }
 
 /// The result of [`Deformer::solve`].
@@ -290,16 +312,41 @@ impl Deformer {
             deviation_dirichlet: false,
             vertex_rows: &[],
         };
+        // Every iterate is refined to the result's accuracy (see `solve_with_progress`). δ
+        // trades the accuracy of the first back-substitution against the contraction of the
+        // refinement on nearly dependent rows (δ / (δ + σ²) per step). Refinement steps per
+        // iteration, slab bend (`bench deform`): six.off 14.5 / 5.2 / 4.7 and
+        // dragon_quad.off 3.9 / 4.9 / 11.6 at δ = 1e-8 / 1e-9 / 1e-10, and at 1e-8
+        // gitter.off stalls at a constraint error of 4e-10 (3e-15 at 1e-9).
+        const DEFORM_DELTA: f64 = 1e-9;
         let mut systems = Vec::new();
         if plane_held.is_empty() {
-            systems.push(GlobalSystem::new(&problem, vec![0, 1, 2], &held)?);
+            systems.push(GlobalSystem::with_delta(
+                &problem,
+                vec![0, 1, 2],
+                &held,
+                DEFORM_DELTA,
+            )?);
         } else {
-            systems.push(GlobalSystem::new(&problem, vec![0, 1], &held)?);
+            systems.push(GlobalSystem::with_delta(
+                &problem,
+                vec![0, 1],
+                &held,
+                DEFORM_DELTA,
+            )?);
             let mut held_z = held.clone();
             for &(v, _) in &plane_held {
                 held_z[v] = true;
             }
-            systems.push(GlobalSystem::new(&problem, vec![2], &held_z)?);
+            systems.push(GlobalSystem::with_delta(
+                &problem,
+                vec![2],
+                &held_z,
+                DEFORM_DELTA,
+            )?);
+        }
+        for s in &mut systems {
+            s.set_warm_start(true);
         }
         let factorize_ms = systems.iter().map(|s| s.factorize_ms).sum();
         let setup_ms = t0.elapsed().as_secs_f64() * 1e3 - factorize_ms;
@@ -450,21 +497,35 @@ impl Deformer {
         let mut x = self.pack(&q, &m);
         let mut gq = q.clone();
         let mut gm = m.clone();
+        let global_before: Vec<_> = self.systems.iter().map(|s| s.profile).collect();
+        let (mut local_ms, mut anderson_ms) = (0.0, 0.0);
+        let ms = |t: Instant| t.elapsed().as_secs_f64() * 1e3;
         while iterations < self.options.max_iters {
             iterations += 1;
-            // Plain local-global step: g = G(x) = argmin E(·, T(x)), the global step.
+            // Plain local-global step: g = G(x) = argmin E(·, T(x)), the global step, solved
+            // to the accuracy of the result (iterative refinement to round-off or to the
+            // least-squares violation of inconsistent constraints). So every iterate is as
+            // feasible as the result, the energies in the history and the convergence test
+            // are measured on feasible points, and no final step is needed (issue 12 §3:
+            // a cheaper iterate followed by an exact polish raised the energy by ~1 %).
             for (s, base) in self.systems.iter_mut().zip(&bases) {
-                s.solve(&t_maps, base, &mut gq, &mut gm, Accuracy::Iterate);
+                s.solve(&t_maps, base, &mut gq, &mut gm, Accuracy::Exact);
             }
             let g = self.pack(&gq, &gm);
             // Anderson candidate, accepted only if its energy does not exceed the current
             // energy E(x); otherwise fall back to g, for which E(g) ≤ E(g, T(x)) ≤ E(x)
-            // holds by construction, so the energy never increases.
+            // holds by construction, so the energy never increases. The candidate is an
+            // affine combination of feasible iterates (coefficients summing to 1), hence
+            // feasible itself.
             let mut next = None;
             if self.options.anderson_depth > 0 && energy.is_finite() {
+                let ta = Instant::now();
                 let cand = aa.step(&x, &g);
                 let (cq, cm) = self.unpack(&cand, &held);
+                anderson_ms += ms(ta);
+                let tl = Instant::now();
                 let (t_c, e_c) = self.evaluate(&cq, &cm, energy_kind);
+                local_ms += ms(tl);
                 if e_c <= energy {
                     accelerated += 1;
                     next = Some((cand, t_c, e_c));
@@ -473,7 +534,9 @@ impl Deformer {
             let (nx, nt, ne) = match next {
                 Some(n) => n,
                 None => {
+                    let tl = Instant::now();
                     let (t_g, e_g) = self.evaluate(&gq, &gm, energy_kind);
+                    local_ms += ms(tl);
                     (g, t_g, e_g)
                 }
             };
@@ -488,23 +551,28 @@ impl Deformer {
                 break;
             }
         }
-        // Polish: one exact global step (with iterative refinement) from the final targets,
-        // so the result satisfies the compatibility conditions to round-off whenever they
-        // are consistent. Like every global step it does not increase the energy.
-        let (mut q, mut m) = self.unpack(&x, &held);
-        for (s, base) in self.systems.iter_mut().zip(&bases) {
-            s.solve(&t_maps, base, &mut q, &mut m, Accuracy::Exact);
-        }
-        let (t_final, e_final) = self.evaluate(&q, &m, energy_kind);
-        t_maps = t_final;
-        energy = e_final;
-        history.push(energy);
+        let (q, m) = self.unpack(&x, &held);
         let per_iteration = iter_start.elapsed().as_secs_f64() * 1e3 / iterations.max(1) as f64;
         let solution = self.finish(&q, &m, &t_maps, targets, energy, iterations, converged);
         self.warm = Some((q, m));
         let mut solution = solution?;
         solution.report.energy_history = history;
         solution.report.accelerated_iterations = accelerated;
+        let its = iterations.max(1) as f64;
+        let mut profile = StepProfile {
+            local_ms: local_ms / its,
+            anderson_ms: anderson_ms / its,
+            ..Default::default()
+        };
+        for (s, before) in self.systems.iter().zip(&global_before) {
+            let p = s.profile;
+            profile.rhs_ms += (p.rhs_ms - before.rhs_ms) / its;
+            profile.solve_ms += (p.solve_ms - before.solve_ms) / its;
+            profile.refine_ms += (p.refine_ms - before.refine_ms) / its;
+            profile.refine_steps += (p.refine_steps - before.refine_steps) as f64 / its;
+            profile.factor_nnz += s.factor_nnz();
+        }
+        solution.report.profile = profile;
         solution.report.timings_ms = Timings {
             setup: self.setup_ms,
             factorize: self.factorize_ms,
@@ -590,25 +658,29 @@ impl Deformer {
     /// and the objective of eq. 6 with those targets (normalized weights).
     fn evaluate(&self, q: &[Vec3], m: &[Vec3], kind: Energy) -> (Vec<Matrix3<f64>>, f64) {
         let np = self.polygon_vertices.len();
-        let maps: Vec<Matrix3<f64>> = (0..np).map(|p| self.polygon_map(p, q, m)).collect();
-        let mut e = 0.0;
-        let targets: Vec<Matrix3<f64>> = (0..np)
+        // Per polygon: its map, its target and its weighted face term. (Splitting this loop
+        // over both cores with rayon was not faster on the shared 2-core machine: dragon
+        // local step 32–49 ms with two threads against 30–37 ms with one.)
+        let fits: Vec<(Matrix3<f64>, Matrix3<f64>, f64)> = (0..np)
             .map(|p| {
                 if !self.active[p] {
-                    return Matrix3::identity();
+                    return (Matrix3::identity(), Matrix3::identity(), 0.0);
                 }
-                let t = local::best_map(kind, &maps[p], &self.compat.tangents[p]);
-                e += self.weights[p] * (maps[p] - t).norm_squared();
-                t
+                let a = self.polygon_map(p, q, m);
+                let t = local::best_map(kind, &a);
+                (a, t, self.weights[p] * (a - t).norm_squared())
             })
             .collect();
+        let mut e: f64 = fits.iter().map(|f| f.2).sum();
+        let maps = |p: usize| &fits[p].0;
+        let targets: Vec<Matrix3<f64>> = fits.iter().map(|f| f.1).collect();
         for &(f, g, w) in &self.dirichlet {
             let ag = if g == NONE {
                 Matrix3::identity()
             } else {
-                maps[g]
+                *maps(g)
             };
-            e += self.options.lambda * w * (maps[f] - ag).norm_squared();
+            e += self.options.lambda * w * (maps(f) - ag).norm_squared();
         }
         (targets, if e.is_finite() { e } else { f64::INFINITY })
     }
