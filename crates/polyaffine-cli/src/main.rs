@@ -31,6 +31,8 @@ enum Command {
     Interpolate(cmd::interpolate::Args),
     /// Explore the shape space of planar meshes: modes, planes, grids (paper §5)
     Explore(cmd::explore::Args),
+    /// The interactive editor in the browser (127.0.0.1 only)
+    Serve(cmd::serve::Args),
     /// Release-mode benchmarks (JSON lines)
     Bench(cmd::bench::Args),
 }
@@ -45,6 +47,7 @@ fn main() {
         Command::Planarize(a) => cmd::planarize::run(a),
         Command::Interpolate(a) => cmd::interpolate::run(a),
         Command::Explore(a) => cmd::explore::run(a),
+        Command::Serve(a) => cmd::serve::run(a),
         Command::Bench(a) => cmd::bench::run(a),
     };
     if let Err(e) = result {

@@ -6,3 +6,4 @@ pub mod generate;
 pub mod info;
 pub mod interpolate;
 pub mod planarize;
+pub mod serve;

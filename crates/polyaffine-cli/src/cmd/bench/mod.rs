@@ -3,6 +3,7 @@
 //! unit tests.
 
 pub mod deform;
+pub mod drag;
 pub mod explore;
 pub mod interpolate;
 pub mod load;
@@ -18,6 +19,8 @@ pub struct Args {
 pub enum Which {
     /// Bend benchmark of the deformation solver
     Deform(deform::Args),
+    /// Scripted handle drag through the editor's session code
+    Drag(drag::Args),
     /// Shape-space precomputation (null space, Hessian, modes)
     Explore(explore::Args),
     /// Time per interpolation frame vs one deformation iteration
@@ -31,6 +34,7 @@ pub enum Which {
 pub fn run(args: Args) -> polyaffine::Result<()> {
     match args.which {
         Which::Deform(a) => deform::run(a),
+        Which::Drag(a) => drag::run(a),
         Which::Explore(a) => explore::run(a),
         Which::Interpolate(a) => interpolate::run(a),
         Which::Load(a) => load::run(a),
