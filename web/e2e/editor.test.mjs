@@ -50,9 +50,11 @@ test('editor: handle drag, planarity, interpolation, shape space, broken upload'
 
     // Handles: a corner vertex (held), then a new group at the centre vertex (dragged).
     const CORNER = 0, CENTRE = 8 * 17 + 8;
+    // Click a vertex (a hair inside the mesh, towards the centre vertex, so that a corner
+    // click lands on its face); the page picks the nearest vertex of the face hit.
     const pick = async (v) => {
-      const p = await page.evaluate((v) => window.editor.vertexScreen(v), v);
-      await page.mouse.click(p.x, p.y);
+      const [p, c] = await page.evaluate((v) => [window.editor.vertexScreen(v), window.editor.vertexScreen(8 * 17 + 8)], v);
+      await page.mouse.click(p.x + 0.03 * (c.x - p.x), p.y + 0.03 * (c.y - p.y));
     };
     await pick(CORNER);
     await page.waitForFunction(() => window.editor.groups.length === 1 && window.editor.groups[0].length === 1);

@@ -28,6 +28,7 @@ view.appendChild(renderer.domElement);
 const scene = new THREE.Scene();
 scene.background = new THREE.Color('#1b1d22');
 const camera = new THREE.PerspectiveCamera(40, 1, 0.001, 1000);
+camera.up.set(0, 0, 1); // meshes are z-up; OrbitControls reads this when constructed
 scene.add(new THREE.HemisphereLight('#ffffff', '#445', 1.6));
 const sun = new THREE.DirectionalLight('#ffffff', 1.4);
 scene.add(sun);
@@ -116,9 +117,9 @@ function frameCamera() {
   surface.geometry.computeBoundingSphere();
   const s = surface.geometry.boundingSphere;
   orbit.target.copy(s.center);
-  const d = s.radius / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2)) * 1.05;
+  const fov = THREE.MathUtils.degToRad(Math.min(camera.fov, camera.fov * camera.aspect) / 2);
+  const d = s.radius / Math.sin(fov) * 1.3;
   camera.position.copy(s.center).add(new THREE.Vector3(0.55, -0.75, 0.75).normalize().multiplyScalar(d));
-  camera.up.set(0, 0, 1);
   camera.near = s.radius / 100; camera.far = s.radius * 100;
   camera.updateProjectionMatrix();
   sun.position.copy(camera.position);
@@ -463,6 +464,7 @@ animate();
 // Screen position of a mesh vertex or of the gizmo centre (for the end-to-end test).
 editor.screenOf = (p) => {
   const r = renderer.domElement.getBoundingClientRect();
+  camera.updateMatrixWorld(); // it may not have been rendered since it last moved
   const q = p.clone().project(camera);
   return { x: r.left + (q.x + 1) / 2 * r.width, y: r.top + (1 - q.y) / 2 * r.height };
 };
