@@ -269,7 +269,8 @@ function syncSelection(msg) {
   if (openEmpty) editor.groups.push([]);
   if (editor.active >= editor.groups.length) editor.active = editor.groups.length - 1;
   editor.roi = msg.roi;
-  if (!gizmo.dragging && gizmo.object && (editor.active < 0 || !editor.groups[editor.active].length)) gizmo.detach();
+  // Re-seat the gizmo on the active group (undo/redo may have moved it).
+  if (!gizmo.dragging && gizmo.object) attachGizmo();
   updateSelectionViews();
 }
 function mode() { return document.querySelector('input[name=mode]:checked').value; }

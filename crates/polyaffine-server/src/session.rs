@@ -18,8 +18,8 @@ use polyaffine::{Error, PolyMesh, Result, Topology, Vec3};
 use std::time::{Duration, Instant};
 
 /// Local/global iterations per `Deformer::solve` call. The frame budget is spent in calls
-/// of this size, each warm-started from the last, so an update never overruns the budget
-/// by more than one small call.
+/// of this size, each warm-started from the last; a call is started only if it is expected
+/// to end within the budget, and every update makes at least one.
 pub const ITERATIONS_PER_CALL: usize = 1;
 
 /// Default time budget of one update (solve), ms: a 60 Hz frame minus drawing time.
@@ -307,6 +307,8 @@ impl Session {
             };
             let mut d = Deformer::new(&self.rest, &resolved, &options)?;
             self.factorizations += 1;
+            // Budgeted slices: polish (exact constraints) only once converged.
+            d.set_lazy_polish(true);
             d.set_initial_positions(&self.positions)?;
             self.deformer = Some((key, d));
         }
@@ -567,10 +569,14 @@ impl Session {
         let budget = self.budget;
         let mut iterations = 0;
         let solved = self.deformer().and_then(|d| {
+            let start = Instant::now();
             loop {
+                let call = Instant::now();
                 let s = d.solve(&targets)?;
                 iterations += s.report.iterations;
-                if s.report.converged || t0.elapsed() >= budget {
+                // Stop before a call that would end past the budget (calls take about the
+                // same time each), so an update overruns only when one call alone does.
+                if s.report.converged || start.elapsed() + call.elapsed() > budget {
                     break Ok(s);
                 }
             }

@@ -65,5 +65,9 @@ pub fn run(args: Args) -> Result<()> {
             eprintln!("could not start a browser (xdg-open); open {url} by hand");
         }
     })
-    .map_err(Error::InvalidSetup)
+    .or_else(|message| {
+        // Not a setup error (a busy port, say): the message says what it is.
+        eprintln!("error: {message}");
+        std::process::exit(2)
+    })
 }

@@ -131,6 +131,8 @@ pub struct Deformer {
     warm: Option<(Vec<Vec3>, Vec<Vec3>)>,
     setup_ms: f64,
     factorize_ms: f64,
+    /// Skip the final exact step unless the iterations converged (interactive editing).
+    lazy_polish: bool,
 }
 
 impl Deformer {
@@ -323,6 +325,7 @@ impl Deformer {
             warm: None,
             setup_ms,
             factorize_ms,
+            lazy_polish: false,
         })
     }
 
@@ -343,6 +346,15 @@ impl Deformer {
 
     pub fn options(&self) -> &DeformOptions {
         &self.options
+    }
+
+    /// With `lazy`, a [`Deformer::solve`] that stops at `max_iters` before converging skips
+    /// the final exact global step (the polish, which costs a few iterations on large
+    /// meshes) and returns the last iterate, whose constraints hold to the iterative
+    /// global step's accuracy (residual 1e-10); a converged solve still polishes. For
+    /// editors that call `solve` in short warm-started slices. Off by default.
+    pub fn set_lazy_polish(&mut self, lazy: bool) {
+        self.lazy_polish = lazy;
     }
 
     /// Forgets the warm start: the next solve starts from the rest pose.
@@ -492,13 +504,15 @@ impl Deformer {
         // so the result satisfies the compatibility conditions to round-off whenever they
         // are consistent. Like every global step it does not increase the energy.
         let (mut q, mut m) = self.unpack(&x, &held);
-        for (s, base) in self.systems.iter_mut().zip(&bases) {
-            s.solve(&t_maps, base, &mut q, &mut m, Accuracy::Exact);
+        if converged || !self.lazy_polish {
+            for (s, base) in self.systems.iter_mut().zip(&bases) {
+                s.solve(&t_maps, base, &mut q, &mut m, Accuracy::Exact);
+            }
+            let (t_final, e_final) = self.evaluate(&q, &m, energy_kind);
+            t_maps = t_final;
+            energy = e_final;
+            history.push(energy);
         }
-        let (t_final, e_final) = self.evaluate(&q, &m, energy_kind);
-        t_maps = t_final;
-        energy = e_final;
-        history.push(energy);
         let per_iteration = iter_start.elapsed().as_secs_f64() * 1e3 / iterations.max(1) as f64;
         let solution = self.finish(&q, &m, &t_maps, targets, energy, iterations, converged);
         self.warm = Some((q, m));
