@@ -48,7 +48,8 @@ impl Default for Config {
         Config {
             max_upload_bytes: 64 << 20,
             max_faces: 200_000,
-            max_message_bytes: 1 << 20,
+            // Room for a whole-mesh ROI of a 200k-face mesh as JSON indices.
+            max_message_bytes: 16 << 20,
             frame_budget: Duration::from_secs_f64(crate::session::FRAME_BUDGET_MS / 1e3),
         }
     }

@@ -85,25 +85,30 @@ pub fn run(args: Args) -> Result<()> {
     check_errors(&r)?;
     let mut times = Vec::with_capacity(args.updates);
     let mut iterations = 0;
+    let mut stats = last_stats(&r);
     for k in 1..=args.updates {
         let t = Instant::now();
         let r = process_batch(&mut session, drag(k));
         times.push(t.elapsed().as_secs_f64() * 1e3);
         check_errors(&r)?;
-        iterations += last_stats(&r).map_or(0, |s| s.iterations);
+        if let Some(s) = last_stats(&r) {
+            iterations += s.iterations;
+            stats = Some(s);
+        }
     }
     // The hand stops: refine to convergence.
     let t = Instant::now();
-    let mut last = process_batch(&mut session, vec![ClientMsg::DragEnd]);
-    let mut refine_updates = 1;
+    check_errors(&process_batch(&mut session, vec![ClientMsg::DragEnd]))?;
+    let mut refine_updates = 0;
     while session.needs_refinement() {
-        last = process_batch(&mut session, vec![]);
-        check_errors(&last)?;
+        let r = process_batch(&mut session, vec![]);
+        check_errors(&r)?;
+        stats = last_stats(&r).or(stats);
         refine_updates += 1;
     }
     let refine_ms = t.elapsed().as_secs_f64() * 1e3;
-    let stats = last_stats(&last)
-        .ok_or_else(|| Error::Numerical("bench drag: no final positions".into()))?;
+    let stats =
+        stats.ok_or_else(|| Error::Numerical("bench drag: no solve produced positions".into()))?;
     let max_ms = times.iter().copied().fold(0.0, f64::max);
     let line = serde_json::json!({
         "bench": "drag",
