@@ -763,3 +763,100 @@ fn run_binds_loopback_only_and_serves_the_page() {
     assert!(response.starts_with("HTTP/1.1 200"), "{response}");
     assert!(response.contains("polyaffine editor"));
 }
+
+#[test]
+fn roi_keeps_outside_vertices_and_planar_loop_reaches_the_deformer() {
+    let rest = default_mesh().positions;
+    // ROI: the half x > -0.3; the corner (x = -1) is outside it and stays put by the ROI alone.
+    let roi: Vec<usize> = (0..rest.len()).filter(|&v| rest[v].x > -0.3).collect();
+    let mut s = session();
+    let r = process_batch(
+        &mut s,
+        vec![
+            ClientMsg::SetRoi {
+                vertices: Some(roi.clone()),
+            },
+            ClientMsg::SetHandles {
+                groups: vec![vec![CENTRE]],
+            },
+            drag(0, [0.0, 0.0, 0.2]),
+        ],
+    );
+    assert!(errors_of(&r).is_empty(), "{:?}", errors_of(&r));
+    refine(&mut s);
+    for v in 0..rest.len() {
+        if !roi.contains(&v) {
+            // (Round-off of the solver's unit-diagonal normalization, nothing more.)
+            let moved = (s.positions()[v] - rest[v]).norm();
+            assert!(moved < 1e-12, "vertex {v} outside the ROI moved by {moved}");
+        }
+    }
+    assert!((s.positions()[CENTRE].z - rest[CENTRE].z - 0.2).abs() < 1e-9);
+
+    // Planar boundary loop: the session's solve is the library's solve with that curve.
+    let mut s = session();
+    process_batch(
+        &mut s,
+        vec![
+            ClientMsg::SetPlanarLoop {
+                boundary_loop: Some(0),
+            },
+            ClientMsg::SetHandles {
+                groups: vec![vec![CORNER], vec![CENTRE]],
+            },
+            drag(1, [0.0, 0.0, 0.3]),
+        ],
+    );
+    refine(&mut s);
+    let mesh = default_mesh();
+    let topo = polyaffine::Topology::new(mesh.faces(), mesh.num_vertices());
+    let setup = polyaffine::setup::Setup::from_json(
+        &serde_json::json!({"handles": [{"vertices": [CORNER]},
+            {"vertices": [CENTRE], "translate": [0.0, 0.0, 0.3]}],
+            "planar_curves": [{"boundary_loop": 0}]})
+        .to_string(),
+    )
+    .unwrap()
+    .resolve(&mesh, &topo)
+    .unwrap();
+    let mut d = polyaffine::deform::Deformer::new(&mesh, &setup, &Default::default()).unwrap();
+    let full = d.solve(&d.targets_from_setup(&setup)).unwrap();
+    let diag = polyaffine::quality::bounding_box_diagonal(&mesh.positions);
+    let dev = full
+        .positions
+        .iter()
+        .zip(s.positions())
+        .map(|(a, b)| (a - b).norm())
+        .fold(0.0, f64::max);
+    assert!(dev < 5e-3 * diag, "deviation {dev}");
+    // Without the loop constraint the answer differs (so the constraint was passed on).
+    let mut free = session();
+    process_batch(
+        &mut free,
+        vec![
+            ClientMsg::SetHandles {
+                groups: vec![vec![CORNER], vec![CENTRE]],
+            },
+            drag(1, [0.0, 0.0, 0.3]),
+        ],
+    );
+    refine(&mut free);
+    // ...and much closer to it than the solve without the loop constraint is.
+    let diff = free
+        .positions()
+        .iter()
+        .zip(&full.positions)
+        .map(|(a, b)| (a - b).norm())
+        .fold(0.0, f64::max);
+    assert!(
+        diff > 3.0 * dev,
+        "loop constraint had no visible effect ({diff} vs {dev})"
+    );
+    let r = process_batch(
+        &mut s,
+        vec![ClientMsg::SetPlanarLoop {
+            boundary_loop: Some(5),
+        }],
+    );
+    assert!(errors_of(&r)[0].contains("boundary loop 5"));
+}
