@@ -784,10 +784,10 @@ fn roi_keeps_outside_vertices_and_planar_loop_reaches_the_deformer() {
     );
     assert!(errors_of(&r).is_empty(), "{:?}", errors_of(&r));
     refine(&mut s);
-    for v in 0..rest.len() {
+    for (v, r) in rest.iter().enumerate() {
         if !roi.contains(&v) {
             // (Round-off of the solver's unit-diagonal normalization, nothing more.)
-            let moved = (s.positions()[v] - rest[v]).norm();
+            let moved = (s.positions()[v] - r).norm();
             assert!(moved < 1e-12, "vertex {v} outside the ROI moved by {moved}");
         }
     }
