@@ -36,6 +36,8 @@ enum Command {
     Compare(cmd::compare::Args),
     /// Draw meshes side by side to a PNG, faces coloured by planarity
     Render(cmd::render::Args),
+    /// The interactive editor in the browser (127.0.0.1 only)
+    Serve(cmd::serve::Args),
     /// Release-mode benchmarks (JSON lines)
     Bench(cmd::bench::Args),
 }
@@ -72,6 +74,7 @@ fn main() {
         Command::Explore(a) => cmd::explore::run(a),
         Command::Compare(a) => cmd::compare::run(a),
         Command::Render(a) => cmd::render::run(a),
+        Command::Serve(a) => cmd::serve::run(a),
         Command::Bench(a) => cmd::bench::run(a),
     };
     if let Err(e) = result {

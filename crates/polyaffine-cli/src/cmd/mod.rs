@@ -8,3 +8,4 @@ pub mod info;
 pub mod interpolate;
 pub mod planarize;
 pub mod render;
+pub mod serve;

@@ -153,6 +153,8 @@ pub struct Deformer {
     warm: Option<(Vec<Vec3>, Vec<Vec3>)>,
     setup_ms: f64,
     factorize_ms: f64,
+    /// Skip the final exact step unless the iterations converged (interactive editing).
+    lazy_polish: bool,
 }
 
 impl Deformer {
@@ -370,6 +372,7 @@ impl Deformer {
             warm: None,
             setup_ms,
             factorize_ms,
+            lazy_polish: false,
         })
     }
 
@@ -390,6 +393,17 @@ impl Deformer {
 
     pub fn options(&self) -> &DeformOptions {
         &self.options
+    }
+
+    /// With `lazy`, each iterate's global step takes a single refinement step instead of
+    /// refining to the result's accuracy, so a [`Deformer::solve`] that stops at
+    /// `max_iters` before converging returns a cheap iterate whose constraints hold to
+    /// that step's accuracy (residual ~1e-10); a converged solve ends with one exact global
+    /// step (its energy is the history's last entry, which may then exceed the one before
+    /// by the iterates' infeasibility). For editors that call `solve` in short warm-started
+    /// slices. Off by default: then every iterate is feasible and the history monotone.
+    pub fn set_lazy_polish(&mut self, lazy: bool) {
+        self.lazy_polish = lazy;
     }
 
     /// Forgets the warm start: the next solve starts from the rest pose.
@@ -508,8 +522,13 @@ impl Deformer {
             // feasible as the result, the energies in the history and the convergence test
             // are measured on feasible points, and no final step is needed (issue 12 §3:
             // a cheaper iterate followed by an exact polish raised the energy by ~1 %).
+            let accuracy = if self.lazy_polish {
+                Accuracy::Iterate
+            } else {
+                Accuracy::Exact
+            };
             for (s, base) in self.systems.iter_mut().zip(&bases) {
-                s.solve(&t_maps, base, &mut gq, &mut gm, Accuracy::Exact);
+                s.solve(&t_maps, base, &mut gq, &mut gm, accuracy);
             }
             let g = self.pack(&gq, &gm);
             // Anderson candidate, accepted only if its energy does not exceed the current
@@ -551,7 +570,18 @@ impl Deformer {
                 break;
             }
         }
-        let (q, m) = self.unpack(&x, &held);
+        // Lazy mode (editors): iterates were only refined once, so a converged slice ends
+        // with one exact global step; an unconverged slice returns the cheap iterate.
+        let (mut q, mut m) = self.unpack(&x, &held);
+        if converged && self.lazy_polish {
+            for (s, base) in self.systems.iter_mut().zip(&bases) {
+                s.solve(&t_maps, base, &mut q, &mut m, Accuracy::Exact);
+            }
+            let (t_final, e_final) = self.evaluate(&q, &m, energy_kind);
+            t_maps = t_final;
+            energy = e_final;
+            history.push(energy);
+        }
         let per_iteration = iter_start.elapsed().as_secs_f64() * 1e3 / iterations.max(1) as f64;
         let solution = self.finish(&q, &m, &t_maps, targets, energy, iterations, converged);
         self.warm = Some((q, m));
