@@ -4,8 +4,25 @@
 use crate::mesh::{PolyMesh, Vec3};
 use nalgebra::Matrix3;
 
-/// Planarity of the quad (a, b, c, d) in percent: the distance between the diagonal lines
-/// ac and bd divided by the mean diagonal length, × 100 (paper §1).
+/// Below this ratio |ac × bd| / max corner cross product, [`quad_planarity`] leaves the
+/// paper's diagonal distance for a vertex-to-plane distance (continuously). 0.1 keeps the
+/// paper's figures on every mesh of the shared data set (SOURCES.md; catenoid3.off has
+/// windows with a ratio near 0.3 whose paper values are well-defined).
+pub const PARALLEL_DIAGONALS_RATIO: f64 = 0.1;
+
+/// Planarity of the 4-vertex window (a, b, c, d) in percent, over its mean diagonal length
+/// (the normalisation of paper §1).
+///
+/// The paper measures the distance between the diagonal lines ac and bd. That equals
+/// V / |ac × bd|, with V = |(b − a)·(ac × bd)| six times the tetrahedron's volume, and it
+/// is ill-defined when the diagonals are parallel: two parallel lines always lie in one
+/// plane, yet their distance is not 0 (a planar hexagon can read 3 %). We divide V by
+/// max(|ac × bd|, s₀ C) instead, where C is the largest of the four corner cross products
+/// |(b − a) × (d − a)|, … (V / C is the smallest vertex-to-plane-of-the-other-three
+/// distance) and s₀ = [`PARALLEL_DIAGONALS_RATIO`]. Hence the value is 0 exactly when the
+/// four points are coplanar (V = 0), it is continuous wherever the points are not all
+/// collinear, and it is the paper's measure whenever |ac × bd| ≥ s₀ C, i.e. unless the
+/// diagonals are close to parallel.
 pub fn quad_planarity(a: Vec3, b: Vec3, c: Vec3, d: Vec3) -> f64 {
     let d1 = c - a;
     let d2 = d - b;
@@ -13,23 +30,22 @@ pub fn quad_planarity(a: Vec3, b: Vec3, c: Vec3, d: Vec3) -> f64 {
     if mean_len == 0.0 {
         return 0.0;
     }
-    let n = d1.cross(&d2);
-    let nn = n.norm();
-    let w = b - a;
-    // Parallel diagonals (only in degenerate quads): use the distance between the lines.
-    let dist = if nn > 1e-300 && nn > 1e-14 * d1.norm() * d2.norm() {
-        w.dot(&n).abs() / nn
-    } else {
-        let l = d1.norm().max(d2.norm());
-        if l == 0.0 {
-            0.0
-        } else {
-            w.cross(&(if d1.norm() >= d2.norm() { d1 } else { d2 }))
-                .norm()
-                / l
-        }
-    };
-    100.0 * dist / mean_len
+    let diagonals = d1.cross(&d2);
+    let volume = (b - a).dot(&diagonals).abs();
+    let corners = [
+        (b - a).cross(&(d - a)).norm(),
+        (c - b).cross(&(a - b)).norm(),
+        (d - c).cross(&(b - c)).norm(),
+        (a - d).cross(&(c - d)).norm(),
+    ]
+    .into_iter()
+    .fold(0.0f64, f64::max);
+    let denominator = diagonals.norm().max(PARALLEL_DIAGONALS_RATIO * corners);
+    if denominator == 0.0 {
+        // All four points collinear: they lie in (infinitely many) planes.
+        return 0.0;
+    }
+    100.0 * volume / denominator / mean_len
 }
 
 /// Planarity of a polygon in percent: 0 for triangles, the quad measure for quads, and for
@@ -209,4 +225,114 @@ pub fn max_constraint_error(rest: &PolyMesh, deformed: &[Vec3], maps: &[Matrix3<
         }
     }
     worst
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Distance between the lines a + s(c − a) and b + t(d − b), by solving for the closest
+    /// points (an independent computation of the paper's measure).
+    fn diagonal_line_distance(a: Vec3, b: Vec3, c: Vec3, d: Vec3) -> f64 {
+        let (u, v, w) = (c - a, d - b, a - b);
+        let (uu, uv, vv, uw, vw) = (u.dot(&u), u.dot(&v), v.dot(&v), u.dot(&w), v.dot(&w));
+        let det = uu * vv - uv * uv;
+        let s = (uv * vw - vv * uw) / det;
+        let t = (uu * vw - uv * uw) / det;
+        ((a + u * s) - (b + v * t)).norm()
+    }
+
+    #[test]
+    fn planar_hexagon_with_parallel_window_diagonals_reads_zero() {
+        let p = |x: f64, y: f64| Vec3::new(x, y, 0.0);
+        let hex = [
+            p(0.0, 0.0),
+            p(1.0, 0.0),
+            p(2.0, 1.0),
+            p(3.0, 1.0),
+            p(2.0, 3.0),
+            p(-1.0, 2.0),
+        ];
+        // The window (0,0) (1,0) (2,1) (3,1) has parallel diagonals (both along (2,1)),
+        // 1/√5 apart: the distance between the lines is not a planarity measure there.
+        let dist = (hex[1] - hex[0])
+            .cross(&(hex[2] - hex[0]).normalize())
+            .norm();
+        assert!(dist > 0.4);
+        assert_eq!(polygon_planarity(&hex), 0.0);
+        // Lifted into a general plane, round-off only.
+        let r = nalgebra::Rotation3::from_euler_angles(0.3, -1.1, 0.7);
+        let t = Vec3::new(5.0, -2.0, 1.0);
+        let moved: Vec<Vec3> = hex.iter().map(|q| r * q + t).collect();
+        assert!(polygon_planarity(&moved) < 1e-13);
+    }
+
+    #[test]
+    fn equals_the_diagonal_distance_on_convex_windows() {
+        // A convex quad, twisted by ±h out of its plane.
+        for &h in &[1e-6, 1e-3, 0.05, 0.2] {
+            let (a, b, c, d) = (
+                Vec3::new(0.0, 0.0, h),
+                Vec3::new(1.2, 0.1, -h),
+                Vec3::new(1.0, 0.9, h),
+                Vec3::new(-0.1, 1.1, -h),
+            );
+            let mean = 0.5 * ((c - a).norm() + (d - b).norm());
+            let paper = 100.0 * diagonal_line_distance(a, b, c, d) / mean;
+            let ours = quad_planarity(a, b, c, d);
+            assert!(
+                (ours - paper).abs() <= 1e-9 * paper,
+                "h {h}: {ours} vs {paper}"
+            );
+        }
+    }
+
+    #[test]
+    fn continuous_as_diagonals_become_parallel() {
+        // Diagonal bd at angle θ to ac and offset z0 out of the plane: the four points
+        // leave a common plane by about z0·sin θ, so the measure must vanish with θ (the
+        // paper's line distance stays at z0 for every θ > 0 and jumps at θ = 0). From
+        // θ = 1e-3 on, |ac × bd| is below 0.1 × the largest corner cross product.
+        let z0 = 0.3;
+        let mut last = f64::INFINITY;
+        for k in 3..=14 {
+            let theta = 10f64.powi(-k);
+            let (a, c) = (Vec3::new(0.0, 0.0, 0.0), Vec3::new(2.0, 0.0, 0.0));
+            let b = Vec3::new(0.5, 1.0, z0);
+            let d = b + Vec3::new(theta.cos(), theta.sin(), 0.0) * 2.0;
+            let p = quad_planarity(a, b, c, d);
+            let mean = 2.0;
+            assert!(p > 0.0 && p < last, "θ {theta}: {p}");
+            // Bounded by the distance of d to the plane abc over s₀ (×100 / mean length),
+            // up to the round-off of forming d (1e-16 absolute).
+            let n = (b - a).cross(&(c - a)).normalize();
+            let dist_d = n.dot(&(d - a)).abs();
+            let bound = 100.0 * (dist_d + 1e-15) / PARALLEL_DIAGONALS_RATIO / mean;
+            assert!(p <= bound, "θ {theta}: {p} > {bound}");
+            last = p;
+        }
+        assert!(last < 1e-10, "{last}"); // the paper's measure reads 15 % here
+        let b = Vec3::new(0.5, 1.0, z0);
+        let parallel = quad_planarity(Vec3::zeros(), b, Vec3::new(2.0, 0.0, 0.0), b + Vec3::x());
+        assert_eq!(parallel, 0.0);
+    }
+
+    #[test]
+    fn positive_for_non_coplanar_windows() {
+        // A regular tetrahedron's vertices, and a skew hexagon.
+        let t = [
+            Vec3::new(1.0, 1.0, 1.0),
+            Vec3::new(1.0, -1.0, -1.0),
+            Vec3::new(-1.0, 1.0, -1.0),
+            Vec3::new(-1.0, -1.0, 1.0),
+        ];
+        assert!(quad_planarity(t[0], t[1], t[2], t[3]) > 10.0);
+        let hex: Vec<Vec3> = (0..6)
+            .map(|i| {
+                let a = i as f64 * std::f64::consts::PI / 3.0;
+                Vec3::new(a.cos(), a.sin(), if i % 2 == 0 { 0.01 } else { -0.01 })
+            })
+            .collect();
+        assert!(polygon_planarity(&hex) > 0.1);
+    }
 }
