@@ -1,5 +1,7 @@
-//! Planarization: move the vertices of a polygon mesh as little as possible so that every
-//! face becomes exactly planar (to round-off), optionally keeping some vertices fixed.
+//! Planarization: move the vertices of a polygon mesh so that every face becomes exactly
+//! planar (to the tolerance), optionally keeping some vertices fixed, ending at a
+//! first-order (KKT) point of the least-movement problem below where the optimality phase
+//! converges (see its limits).
 //!
 //! # Problem
 //!
@@ -39,16 +41,29 @@
 //! which is positive definite by construction. A factorization breakdown, an inaccurate
 //! solve or a failed line search triggers the fallback. The next iteration starts one level
 //! lower, as in Levenberg–Marquardt. None of these shifts moves the fixed point, which meets
-//! the KKT conditions of the problem above: the closest planar mesh.
+//! the KKT conditions of the problem above.
 //!
 //! Once the positions settle (step below 1e-3 of the displacement), or progress turns
 //! linear, a **snap** phase starts. Closeness is anchored at the current iterate, the
 //! multipliers are reset to zero, and ρ grows by 1e4. Each step is then a
 //! minimum-displacement Gauss–Newton projection onto the linearised constraints, which
-//! converges quadratically. It moves vertices only by about the remaining non-planarity, so
-//! the result stays the closest planar mesh to that accuracy. On the test and benchmark
-//! meshes, 1e-8 % takes 3–9 iterations. A local/global plane projection (ShapeOp, Kangaroo,
-//! libigl) converges linearly, at a rate near 1, and stalls far above 1e-8 %.
+//! converges quadratically to a planar mesh, but not to the closest one: the switch
+//! happens while faces are still far from planar, and a projection does not minimise the
+//! movement from the input (on hex_mesh.obj it left half of the displacement force
+//! unexplained by the constraints).
+//!
+//! An **optimality** phase therefore follows: SQP on the constraint manifold for the
+//! original problem (closeness anchored at the input again). Each iteration estimates the
+//! multipliers at the current planar mesh, takes the regularised SQP step with the
+//! Lagrangian curvature (or a proximal shift where that is indefinite), retracts it onto
+//! the planar set by the snap projection, and keeps it only if E decreased (halving it
+//! otherwise), so every iterate is planar to the tolerance and E never increases. It stops
+//! when the relative stationarity residual ‖∇E + Jᵀλ‖ / ‖∇E‖ with the multiplier estimate
+//! is ≤ 1e-6 (reported as `stationarity_residual`), after 60 iterations, or when no step
+//! decreases E. Tested by an independent least-squares multiplier fit
+//! (tests/planarize.rs, `result_is_a_kkt_point_of_least_movement`: ≤ 1e-6 on hex_mesh.obj
+//! and quadmesh_planar.obj). Not yet met on meshes whose faces have collinear runs of
+//! vertices (a 4/6/8 grid mesh stalls near 4e-2; an ignored test records it).
 //!
 //! `POLYAFFINE_PLANARIZE_TRACE=1` prints one line per iteration to stderr, for tuning.
 //!
@@ -80,6 +95,20 @@ const LEVELS: usize = 5;
 
 /// Penalty factor of the snap phase relative to the optimize phase.
 const SNAP_PENALTY_FACTOR: f64 = 1e4;
+
+/// Relative KKT stationarity residual (see `Planarizer::stationarity`) required on top of
+/// the planarity tolerance.
+const STATIONARITY_TOLERANCE: f64 = 1e-6;
+
+/// Penalty factor (the inverse regularisation 1/ρ of the multiplier block) of the
+/// optimality phase relative to the optimize phase.
+const OPTIMALITY_PENALTY_FACTOR: f64 = 1e2;
+
+/// Iteration limit of one retraction onto the planar set.
+const PROJECTION_MAX_ITERATIONS: usize = 8;
+
+/// Iteration limit of the optimality phase.
+const OPTIMALITY_MAX_ITERATIONS: usize = 60;
 
 /// Marker for "not an unknown" (fixed or unused vertex).
 const NOT_FREE: usize = usize::MAX;
@@ -132,6 +161,11 @@ pub struct PlanarizeReport {
     pub time_ms: f64,
     /// Why the tolerance was not reached (None when converged).
     pub message: Option<String>,
+    /// Relative KKT stationarity residual ‖∇E + Jᵀλ‖ / ‖∇E‖ of the result with the
+    /// solver's multiplier estimate (an upper bound of the least-squares one); None when
+    /// the input was already planar or the optimality phase did not run.
+    #[serde(default)]
+    pub stationarity_residual: Option<f64>,
 }
 
 /// Planarized positions and the report.
@@ -477,12 +511,12 @@ impl Planarizer {
         let movable_start = self.movable_planarity(&x0).max;
         let mut best_max = movable_start;
         let mut prev_max = movable_start;
-        // Phase 1 ("optimize") anchors closeness at the input and carries multipliers: it
-        // converges to the closest planar mesh. Phase 2 ("snap") starts once the positions
-        // have settled or progress has become linear: it anchors closeness at the current
-        // iterate with zero multipliers, i.e. minimum-displacement Gauss–Newton steps onto
-        // the constraint set, which converge quadratically. The snap moves vertices only by
-        // the order of the remaining non-planarity, so the result stays (near-)closest.
+        // Phase 1 ("optimize") anchors closeness at the input and carries multipliers.
+        // Phase 2 ("snap") starts once the positions have settled or progress has become
+        // linear: it anchors closeness at the current iterate with zero multipliers, i.e.
+        // minimum-displacement Gauss–Newton steps onto the constraint set, which converge
+        // quadratically to a planar, but not the closest planar, mesh. Phase 3
+        // ("optimality", after this loop) then moves along the planar set to a KKT point.
         let mut snap = false;
         self.penalty = self.base_penalty;
         let mut anchor = xn0.clone();
@@ -630,6 +664,21 @@ impl Planarizer {
                 }
             }
         }
+        // Phase 3 ("optimality"): the snap phase ends on a feasible mesh near, but not at,
+        // the closest one. From there, Lagrange–Newton steps on the KKT conditions of the
+        // original problem (closeness anchored at the input again): with α = 1 the
+        // regularised step below is the solution of
+        //   [H_L  Jᵀ; J  −I/ρ] [Δz; λ⁺] = [−∇E; −c],   H_L = ∇²E + Σ λ ∇²c,
+        // which converges fast near a KKT point. The first step starts from λ = 0 and
+        // gives the least-squares multipliers of the current point. A step is kept if it
+        // lowers the stationarity residual or the worst planarity without raising the
+        // other above its tolerance; otherwise it is halved.
+        let mut stationarity = f64::NAN;
+        if self.movable_planarity(&x).max <= tol.max(best_max) {
+            let polish = self.optimality_phase(&mut x, &xn0, tol, trace)?;
+            iterations += polish.0;
+            stationarity = polish.1;
+        }
         let out: Vec<Vec3> = (0..nv)
             .map(|v| {
                 if self.free_index[v] == NOT_FREE {
@@ -641,7 +690,236 @@ impl Planarizer {
             .collect();
         let stats = PlanarityStats::of_positions(&self.faces, &out);
         let message = (stats.max > tol).then(|| self.explain_failure(&out, iterations));
-        Ok(self.finish(positions, out, iterations, input_planarity, message, start))
+        let mut result = self.finish(positions, out, iterations, input_planarity, message, start);
+        result.report.stationarity_residual = stationarity.is_finite().then_some(stationarity);
+        Ok(result)
+    }
+
+    /// One regularised Newton step at `x` (closeness anchored at `anchor`) on step level
+    /// `level` (see the main loop): linearize, factor, solve, check the solve, and
+    /// back-substitute the plane steps. Returns false if this level's matrix is not
+    /// positive definite, the solve is inaccurate, or the direction is not a descent one.
+    fn newton_step(
+        &mut self,
+        x: &[Vec3],
+        anchor: &[Vec3],
+        level: usize,
+        step: &mut [Vec3],
+    ) -> Result<bool> {
+        let newton = level + 1 < LEVELS;
+        let shift = if newton && level > 0 {
+            self.options.closeness * 10f64.powi(level as i32 - 1)
+        } else {
+            0.0
+        };
+        self.shifted_step(x, anchor, newton, shift, step)
+    }
+
+    /// The step of [`Self::newton_step`] with an explicit proximal shift μ on the
+    /// positions (matrix H + μI + ρJᵀJ, Lagrangian curvature iff `newton`).
+    fn shifted_step(
+        &mut self,
+        x: &[Vec3],
+        anchor: &[Vec3],
+        newton: bool,
+        shift: f64,
+        step: &mut [Vec3],
+    ) -> Result<bool> {
+        let nf = self.free_vertices.len();
+        let mut rhs = vec![0.0; 3 * nf];
+        self.linearize(x, anchor, newton, &mut rhs)?;
+        for v in &mut self.values[self.closeness_offset..self.closeness_offset + 3 * nf] {
+            *v = self.options.closeness + shift;
+        }
+        let matrix = self.pattern.matrix(&self.values)?;
+        self.factorizations += 1;
+        if let Err(e) = self.ldlt.factorize(&matrix) {
+            return if newton { Ok(false) } else { Err(e) };
+        }
+        let mut sol = rhs.clone();
+        self.ldlt
+            .solve_in_place(faer::MatMut::from_column_major_slice_mut(
+                &mut sol,
+                3 * nf,
+                1,
+            ));
+        let res = residual_norm(&matrix, &sol, &rhs);
+        let rhs_norm = rhs.iter().map(|v| v * v).sum::<f64>().sqrt();
+        if !(sol.iter().all(|v| v.is_finite()) && res <= 1e-6 * rhs_norm) {
+            return Ok(false);
+        }
+        step.iter_mut().for_each(|s| *s = Vec3::zeros());
+        for (k, &v) in self.free_vertices.iter().enumerate() {
+            step[v] = Vec3::new(sol[3 * k], sol[3 * k + 1], sol[3 * k + 2]);
+        }
+        self.back_substitute(step);
+        Ok(true)
+    }
+
+    /// Objective E(x − x0) (closeness + fairness), without constraint terms.
+    fn objective(&self, x: &[Vec3], x0: &[Vec3]) -> f64 {
+        let o = &self.options;
+        let mut e = 0.0;
+        for &v in &self.free_vertices {
+            e += 0.5 * o.closeness * (x[v] - x0[v]).norm_squared();
+        }
+        if o.fairness > 0.0 {
+            for (v, nb) in &self.laplacian {
+                let w = 1.0 / nb.len() as f64;
+                let lv = (x[*v] - x0[*v]) - nb.iter().map(|&u| x[u] - x0[u]).sum::<Vec3>() * w;
+                e += 0.5 * o.fairness * lv.norm_squared();
+            }
+        }
+        e
+    }
+
+    /// Retraction onto the planar set: minimum-displacement Gauss–Newton projections
+    /// (closeness anchored at the current iterate, no multipliers, a large penalty), which
+    /// converge quadratically and move the vertices by the order of the violation. Returns
+    /// whether every movable face reached `tol`. Multipliers and penalty are restored.
+    fn project(&mut self, x: &mut [Vec3], tol: f64) -> Result<bool> {
+        let saved_lambda = std::mem::take(&mut self.lambda);
+        let saved_penalty = self.penalty;
+        self.lambda = vec![0.0; saved_lambda.len()];
+        self.penalty = self.base_penalty * SNAP_PENALTY_FACTOR;
+        self.fit_planes(x)?;
+        let mut step = vec![Vec3::zeros(); self.num_vertices];
+        let mut ok = self.movable_planarity(x).max <= tol;
+        for _ in 0..PROJECTION_MAX_ITERATIONS {
+            if ok {
+                break;
+            }
+            let anchor = x.to_vec();
+            self.lambda.iter_mut().for_each(|l| *l = 0.0);
+            if !self.shifted_step(x, &anchor, false, 0.0, &mut step)? {
+                break;
+            }
+            for &v in &self.free_vertices {
+                x[v] += step[v];
+            }
+            let mut planes = self.planes.clone();
+            self.trial_planes(1.0, &mut planes);
+            self.planes = planes;
+            ok = self.movable_planarity(x).max <= tol;
+        }
+        self.lambda = saved_lambda;
+        self.penalty = saved_penalty;
+        Ok(ok)
+    }
+
+    /// Sets λ to multiplier estimates at the (planar) `x` (planes refitted): the λ⁺ of a
+    /// Gauss–Newton step, (J H⁻¹ Jᵀ + I/ρ)⁻¹ (c − J H⁻¹ ∇E). For closeness alone (H = w_c I)
+    /// and c = 0 these are the least-squares multipliers argmin ‖∇E + Jᵀλ‖, up to a
+    /// relative w_c/(ρσ²) for a constraint direction of singular value σ; with fairness
+    /// they are a consistent estimate that vanishes with ∇E. A large proximal shift μ
+    /// gives another estimate of the same limit (better conditioned where a constraint
+    /// direction is weak, σ small); the one with the lower stationarity residual is kept
+    /// (any λ bounds the least-squares residual from above). `x` is not changed.
+    fn least_squares_multipliers(
+        &mut self,
+        x: &[Vec3],
+        x0: &[Vec3],
+        step: &mut [Vec3],
+    ) -> Result<()> {
+        self.fit_planes(x)?;
+        let mut best: Option<(f64, Vec<f64>)> = None;
+        for shift in [0.0, 1e4 * self.options.closeness] {
+            self.lambda.iter_mut().for_each(|l| *l = 0.0);
+            if self.shifted_step(x, x0, false, shift, step)? {
+                let rho = self.penalty;
+                for h in 0..self.lambda.len() {
+                    self.lambda[h] = rho * self.lin_residual[h];
+                }
+                let r = self.stationarity(x, x0);
+                if best.as_ref().is_none_or(|(b, _)| r < *b) {
+                    best = Some((r, self.lambda.clone()));
+                }
+            }
+        }
+        match best {
+            Some((_, l)) => self.lambda = l,
+            None => self.lambda.iter_mut().for_each(|l| *l = 0.0),
+        }
+        Ok(())
+    }
+
+    /// The optimality phase (see `solve`): SQP on the constraint manifold from the
+    /// feasible `x` towards a KKT point of min E(x − x0) subject to planarity. Each
+    /// iteration takes the regularised SQP step (tangent to the constraints, with the
+    /// Lagrangian curvature of the current multipliers, or a proximal shift where that is
+    /// indefinite), retracts it onto the planar set, and keeps it if E decreased (halving
+    /// it otherwise): every iterate is planar to `tol`, E decreases monotonically.
+    /// Returns (iterations, final relative stationarity residual).
+    fn optimality_phase(
+        &mut self,
+        x: &mut Vec<Vec3>,
+        x0: &[Vec3],
+        tol: f64,
+        trace: bool,
+    ) -> Result<(usize, f64)> {
+        let nv = self.num_vertices;
+        self.penalty = self.base_penalty * OPTIMALITY_PENALTY_FACTOR;
+        self.lambda.iter_mut().for_each(|l| *l = 0.0);
+        self.fit_planes(x)?;
+        let mut step = vec![Vec3::zeros(); nv];
+        // Least-squares multipliers first, so the SQP steps start with the right curvature.
+        self.least_squares_multipliers(x, x0, &mut step)?;
+        let mut current_e = self.objective(x, x0);
+        let mut current_kkt = self.stationarity(x, x0);
+        let mut iterations = 0;
+        let mut level: usize = 0;
+        while iterations < OPTIMALITY_MAX_ITERATIONS && current_kkt > STATIONARITY_TOLERANCE {
+            iterations += 1;
+            let mut lv = level.saturating_sub(1);
+            while lv < LEVELS && !self.newton_step(x, x0, lv, &mut step)? {
+                lv += 1;
+            }
+            if lv == LEVELS {
+                break;
+            }
+            level = lv;
+            let rho = self.penalty;
+            let new_lambda: Vec<f64> = (0..self.lambda.len())
+                .map(|h| self.lambda[h] + rho * self.lin_residual[h])
+                .collect();
+            let saved_planes = self.planes.clone();
+            let mut alpha = 1.0;
+            let mut accepted = None;
+            for _ in 0..20 {
+                let mut trial = x.clone();
+                for &v in &self.free_vertices {
+                    trial[v] = x[v] + step[v] * alpha;
+                }
+                let feasible = self.project(&mut trial, tol)?;
+                let e = self.objective(&trial, x0);
+                // Decrease, allowing round-off in E near the optimum.
+                if feasible && e < current_e + 1e-13 * current_e.abs() {
+                    accepted = Some((trial, e));
+                    break;
+                }
+                self.planes.copy_from_slice(&saved_planes);
+                alpha *= 0.5;
+            }
+            let Some((trial, e)) = accepted else {
+                self.planes.copy_from_slice(&saved_planes);
+                if trace {
+                    eprintln!("planarize optimality iter {iterations}: no decrease");
+                }
+                break;
+            };
+            *x = trial;
+            current_e = e;
+            self.lambda.copy_from_slice(&new_lambda);
+            self.least_squares_multipliers(x, x0, &mut step)?;
+            current_kkt = self.stationarity(x, x0);
+            if trace {
+                eprintln!(
+                    "planarize optimality iter {iterations}: level {level} alpha {alpha} \
+                     E {current_e:.9e} stationarity {current_kkt:.3e}"
+                );
+            }
+        }
+        Ok((iterations, current_kkt))
     }
 
     /// Planarity statistics over the faces that have at least one free vertex.
@@ -688,6 +966,7 @@ impl Planarizer {
             mean_displacement: if count > 0 { sum_d / count as f64 } else { 0.0 },
             time_ms: start.elapsed().as_secs_f64() * 1e3,
             message,
+            stationarity_residual: None,
         };
         PlanarizeResult { positions, report }
     }
@@ -723,11 +1002,18 @@ impl Planarizer {
                 "did not reach {tol:e} % within {iterations} iterations ({over} face(s) above \
                  it); raise --max-iters"
             )
+        } else if !self.options.fixed.is_empty() {
+            format!(
+                "stopped after {iterations} iterations without further progress ({over} face(s) \
+                 above {tol:e} %); the {} fixed vertices may make exact planarity impossible, \
+                 so this is the best least-squares result found",
+                self.options.fixed.len()
+            )
         } else {
             format!(
                 "stopped after {iterations} iterations without further progress ({over} face(s) \
-                 above {tol:e} %); the fixed vertices probably make exact planarity \
-                 impossible, so this is the best least-squares result"
+                 above {tol:e} %): no step reduced the merit function (no vertex is fixed, so \
+                 this is a solver limitation, e.g. round-off on nearly degenerate faces)"
             )
         }
     }
@@ -770,26 +1056,10 @@ impl Planarizer {
     /// it, this is Gauss–Newton. The gradient is always the exact one.
     fn linearize(&mut self, x: &[Vec3], x0: &[Vec3], newton: bool, rhs: &mut [f64]) -> Result<()> {
         let rho = self.penalty;
-        let nv = self.num_vertices;
-        let o = &self.options;
-        // Gradient of E (closeness + fairness of the displacement).
+        let mut g = std::mem::take(&mut self.grad);
+        self.objective_gradient(x, x0, &mut g);
+        self.grad = g;
         let g = &mut self.grad;
-        g.iter_mut().for_each(|v| *v = Vec3::zeros());
-        debug_assert_eq!(g.len(), nv);
-        for &v in &self.free_vertices {
-            g[v] = (x[v] - x0[v]) * o.closeness;
-        }
-        if o.fairness > 0.0 {
-            for (v, nb) in &self.laplacian {
-                let w = 1.0 / nb.len() as f64;
-                let lv = (x[*v] - x0[*v]) - nb.iter().map(|&u| x[u] - x0[u]).sum::<Vec3>() * w;
-                let lv = lv * o.fairness;
-                g[*v] += lv;
-                for &u in nb {
-                    g[u] -= lv * w;
-                }
-            }
-        }
         for (a, &f) in self.active_faces.iter().enumerate() {
             let s = self.faces.first_corner(f);
             let face = self.faces.face(f);
@@ -938,6 +1208,68 @@ impl Planarizer {
                 n: nn,
                 d: nn.dot(&loc.m) + loc.e + alpha * loc.dq[2],
             };
+        }
+    }
+
+    /// Gradient of E (closeness + fairness of the displacement x − x0) at `x`, on every
+    /// vertex (fixed ones included; callers read the free ones).
+    fn objective_gradient(&self, x: &[Vec3], x0: &[Vec3], g: &mut [Vec3]) {
+        let o = &self.options;
+        g.iter_mut().for_each(|v| *v = Vec3::zeros());
+        for &v in &self.free_vertices {
+            g[v] = (x[v] - x0[v]) * o.closeness;
+        }
+        if o.fairness > 0.0 {
+            for (v, nb) in &self.laplacian {
+                let w = 1.0 / nb.len() as f64;
+                let lv = (x[*v] - x0[*v]) - nb.iter().map(|&u| x[u] - x0[u]).sum::<Vec3>() * w;
+                let lv = lv * o.fairness;
+                g[*v] += lv;
+                for &u in nb {
+                    g[u] -= lv * w;
+                }
+            }
+        }
+    }
+
+    /// Relative KKT stationarity residual at (x, planes, λ): ‖∇E + Jᵀλ‖ / ‖∇E‖ over the
+    /// free positions and the plane parameters, with c_i = n_f·x_i − d_f. The plane part
+    /// is Σ_i λ_i ∂c_i/∂(a, b, e) = Σ_i λ_i (t₁·(x_i − m), t₂·(x_i − m), −1). The least-
+    /// squares multipliers could only do better, so this bounds the first-order optimality
+    /// error (0 when ∇E is 0, i.e. nothing moved).
+    fn stationarity(&self, x: &[Vec3], x0: &[Vec3]) -> f64 {
+        let mut g = vec![Vec3::zeros(); self.num_vertices];
+        self.objective_gradient(x, x0, &mut g);
+        let grad_norm2: f64 = self
+            .free_vertices
+            .iter()
+            .map(|&v| g[v].norm_squared())
+            .sum();
+        let mut plane_part = 0.0;
+        for &f in &self.active_faces {
+            let s = self.faces.first_corner(f);
+            let face = self.faces.face(f);
+            let n = self.planes[f].n;
+            let (t1, t2) = tangent_basis(n);
+            let m = face.iter().map(|&v| x[v]).sum::<Vec3>() / face.len() as f64;
+            let mut gq = Vector3::zeros();
+            for (i, &v) in face.iter().enumerate() {
+                let l = self.lambda[s + i];
+                g[v] += n * l;
+                gq += Vector3::new(t1.dot(&(x[v] - m)), t2.dot(&(x[v] - m)), -1.0) * l;
+            }
+            plane_part += gq.norm_squared();
+        }
+        let res2: f64 = self
+            .free_vertices
+            .iter()
+            .map(|&v| g[v].norm_squared())
+            .sum::<f64>()
+            + plane_part;
+        if grad_norm2 > 0.0 {
+            (res2 / grad_norm2).sqrt()
+        } else {
+            0.0
         }
     }
 

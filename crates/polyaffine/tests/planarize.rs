@@ -357,3 +357,225 @@ fn diagnose_reports_distance_from_planar() {
     let flat = diagnose(&translational(4, 4));
     assert_eq!(flat.non_planar_faces, 0);
 }
+
+/// Relative first-order optimality residual of `x` for min ½ w_c Σ|x − x₀|² + ½ w_f Σ|L(x −
+/// x₀)|² over the planar meshes, computed independently of the solver: the least-squares
+/// multipliers μ of min ‖g − G μ‖, with g the objective gradient on the free vertices and G
+/// spanning the constraint normals at the (planar) result. A face with unit normal n and
+/// vertices x_i lies in a plane iff n·x_i = d for all i; eliminating (n, d) leaves the
+/// multiplier vectors orthogonal to 1 and to the in-plane coordinates (u_i, v_i), and the
+/// force on vertex i is μ_i n. Returns ‖g − G μ‖ / ‖g‖, the unexplained fraction of the
+/// displacement force (0 at a KKT point).
+fn stationarity_residual(
+    mesh: &PolyMesh,
+    x0: &[Vec3],
+    x: &[Vec3],
+    options: &PlanarizeOptions,
+) -> f64 {
+    use nalgebra::{DMatrix, DVector};
+    let nv = mesh.num_vertices();
+    let fixed: std::collections::HashSet<usize> = options.fixed.iter().copied().collect();
+    let mut row = vec![usize::MAX; nv];
+    let mut nrows = 0;
+    for (v, r) in row.iter_mut().enumerate() {
+        if !fixed.contains(&v) && mesh.faces().iter().any(|f| f.contains(&v)) {
+            *r = nrows;
+            nrows += 1;
+        }
+    }
+    // Objective gradient: closeness, plus the uniform Laplacian of the displacement over
+    // interior vertices (LᵀL d).
+    let d: Vec<Vec3> = x.iter().zip(x0).map(|(a, b)| a - b).collect();
+    let mut g = vec![Vec3::zeros(); nv];
+    for v in 0..nv {
+        g[v] = d[v] * options.closeness;
+    }
+    if options.fairness > 0.0 {
+        let mut nb: Vec<std::collections::BTreeSet<usize>> = vec![Default::default(); nv];
+        let mut edge_faces: std::collections::HashMap<(usize, usize), usize> = Default::default();
+        for f in mesh.faces().iter() {
+            for k in 0..f.len() {
+                let (a, b) = (f[k], f[(k + 1) % f.len()]);
+                nb[a].insert(b);
+                nb[b].insert(a);
+                *edge_faces.entry((a.min(b), a.max(b))).or_insert(0) += 1;
+            }
+        }
+        let mut boundary = vec![false; nv];
+        for (&(a, b), &c) in &edge_faces {
+            if c == 1 {
+                boundary[a] = true;
+                boundary[b] = true;
+            }
+        }
+        for v in 0..nv {
+            if boundary[v] || nb[v].is_empty() {
+                continue;
+            }
+            let w = 1.0 / nb[v].len() as f64;
+            let lv = d[v] - nb[v].iter().map(|&u| d[u]).sum::<Vec3>() * w;
+            g[v] += lv * options.fairness;
+            for &u in &nb[v] {
+                g[u] -= lv * (options.fairness * w);
+            }
+        }
+    }
+    let mut columns: Vec<DVector<f64>> = Vec::new();
+    for face in mesh.faces().iter().filter(|f| f.len() >= 4) {
+        let k = face.len();
+        let m = face.iter().map(|&v| x[v]).sum::<Vec3>() / k as f64;
+        let mut scatter = nalgebra::Matrix3::zeros();
+        for &v in face {
+            scatter += (x[v] - m) * (x[v] - m).transpose();
+        }
+        let eig = scatter.symmetric_eigen();
+        let i = eig.eigenvalues.imin();
+        let n: Vec3 = eig.eigenvectors.column(i).into();
+        let (t1, t2) = (
+            eig.eigenvectors.column((i + 1) % 3).into_owned(),
+            eig.eigenvectors.column((i + 2) % 3).into_owned(),
+        );
+        let a = DMatrix::from_fn(k, 3, |r, c| match c {
+            0 => 1.0,
+            1 => t1.dot(&(x[face[r]] - m)),
+            _ => t2.dot(&(x[face[r]] - m)),
+        });
+        // Projector onto the complement of span{1, u, v}: its columns generate the
+        // admissible multiplier vectors of this face.
+        let ata_inv = (a.transpose() * &a).try_inverse().unwrap();
+        let p = DMatrix::identity(k, k) - &a * ata_inv * a.transpose();
+        for c in 0..k {
+            let mut col = DVector::zeros(3 * nrows);
+            for (r, &v) in face.iter().enumerate() {
+                if row[v] != usize::MAX {
+                    for j in 0..3 {
+                        col[3 * row[v] + j] = p[(r, c)] * n[j];
+                    }
+                }
+            }
+            columns.push(col);
+        }
+    }
+    // The residual of the least-squares fit is the part of g outside range(G): project
+    // g onto the left singular vectors of the numerically non-zero singular values.
+    let gmat = faer::Mat::<f64>::from_fn(3 * nrows, columns.len(), |r, c| columns[c][r]);
+    let mut rhs = vec![0.0; 3 * nrows];
+    for v in 0..nv {
+        if row[v] != usize::MAX {
+            for j in 0..3 {
+                rhs[3 * row[v] + j] = g[v][j];
+            }
+        }
+    }
+    let svd = gmat.thin_svd().unwrap();
+    let (u, sigma) = (svd.U(), svd.S().column_vector());
+    let smax = (0..sigma.nrows()).fold(0.0f64, |a, i| a.max(sigma[i]));
+    let mut residual = rhs.clone();
+    for k in 0..sigma.nrows() {
+        if sigma[k] > 1e-10 * smax {
+            let c: f64 = (0..rhs.len()).map(|r| u[(r, k)] * rhs[r]).sum();
+            for (r, value) in residual.iter_mut().enumerate() {
+                *value -= c * u[(r, k)];
+            }
+        }
+    }
+    let norm = |v: &[f64]| v.iter().map(|a| a * a).sum::<f64>().sqrt();
+    norm(&residual) / norm(&rhs)
+}
+
+fn data_mesh(name: &str) -> PolyMesh {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data");
+    polyaffine::io::read_mesh(&dir.join(name)).unwrap().mesh
+}
+
+/// Planarizes and checks first-order optimality independently (see
+/// `stationarity_residual`).
+fn assert_kkt_point(name: &str, mesh: &PolyMesh, options: &PlanarizeOptions) {
+    let res = planarize(mesh, options);
+    assert!(res.report.converged, "{name}: {:?}", res.report);
+    let r = stationarity_residual(mesh, &mesh.positions, &res.positions, options);
+    eprintln!("{name}: stationarity residual {r:.3e}");
+    assert!(r <= 1e-6, "{name}: stationarity residual {r:.3e}");
+    // The solver's own estimate bounds the least-squares residual from above.
+    let reported = res.report.stationarity_residual.unwrap();
+    assert!(
+        reported >= r * (1.0 - 1e-6),
+        "{name}: reported {reported:.3e} < {r:.3e}"
+    );
+}
+
+/// Issue 12 §1: planarize returns a KKT point of the least-movement problem, checked by an
+/// independent multiplier fit, on a hexagon-dominant mesh and a near-planar quad mesh.
+#[test]
+fn result_is_a_kkt_point_of_least_movement() {
+    let default = PlanarizeOptions::default();
+    assert_kkt_point("hex_mesh.obj", &data_mesh("hex_mesh.obj"), &default);
+    assert_kkt_point(
+        "quadmesh_planar.obj",
+        &data_mesh("quadmesh_planar.obj"),
+        &default,
+    );
+}
+
+/// Issue 12 §1 on a mixed 4/6/8 mesh whose hexagons and octagons have collinear runs of
+/// vertices: not met yet (the optimality phase stalls with shifted steps at a relative
+/// stationarity of about 4e-2).
+#[test]
+#[ignore = "issue 12 §1: stationarity 4e-2 on mixed_468, not yet met"]
+fn mixed_mesh_result_is_a_kkt_point() {
+    assert_kkt_point("mixed_468", &mixed_468(9, 7), &PlanarizeOptions::default());
+}
+
+/// Sum over interior vertices of |(L d)_v|² (uniform Laplacian of the displacement).
+fn second_differences(mesh: &PolyMesh, d: &[Vec3]) -> f64 {
+    let nv = mesh.num_vertices();
+    let mut nb: Vec<std::collections::BTreeSet<usize>> = vec![Default::default(); nv];
+    let mut edge_count: std::collections::HashMap<(usize, usize), usize> = Default::default();
+    for f in mesh.faces().iter() {
+        for k in 0..f.len() {
+            let (a, b) = (f[k], f[(k + 1) % f.len()]);
+            nb[a].insert(b);
+            nb[b].insert(a);
+            *edge_count.entry((a.min(b), a.max(b))).or_insert(0) += 1;
+        }
+    }
+    let mut boundary = vec![false; nv];
+    for (&(a, b), &c) in &edge_count {
+        if c == 1 {
+            boundary[a] = true;
+            boundary[b] = true;
+        }
+    }
+    (0..nv)
+        .filter(|&v| !boundary[v] && !nb[v].is_empty())
+        .map(|v| {
+            let mean = nb[v].iter().map(|&u| d[u]).sum::<Vec3>() / nb[v].len() as f64;
+            (d[v] - mean).norm_squared()
+        })
+        .sum()
+}
+
+/// Issue 12 §8: the fairness term makes the correction smoother (smaller second
+/// differences of the displacement) than closeness alone.
+#[test]
+fn fairness_gives_a_smoother_correction() {
+    let mesh = hex_paraboloid(6, 6);
+    let displacement = |options: &PlanarizeOptions| {
+        let res = planarize(&mesh, options);
+        assert!(res.report.converged, "{:?}", res.report);
+        let d: Vec<Vec3> = res
+            .positions
+            .iter()
+            .zip(&mesh.positions)
+            .map(|(a, b)| a - b)
+            .collect();
+        second_differences(&mesh, &d)
+    };
+    let plain = displacement(&PlanarizeOptions::default());
+    let fair = displacement(&PlanarizeOptions {
+        fairness: 1.0,
+        ..Default::default()
+    });
+    eprintln!("second differences: without fairness {plain:.4e}, with {fair:.4e}");
+    assert!(fair < 0.9 * plain, "{fair:.4e} vs {plain:.4e}");
+}
