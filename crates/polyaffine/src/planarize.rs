@@ -52,15 +52,17 @@
 //! movement from the input (on hex_mesh.obj it left half of the displacement force
 //! unexplained by the constraints).
 //!
-//! An **optimality** phase therefore follows: SQP on the constraint manifold for the
+//! With [`PlanarizeOptions::least_movement`], an **optimality** phase follows: SQP on the constraint manifold for the
 //! original problem (closeness anchored at the input again). Each iteration estimates the
 //! multipliers at the current planar mesh, takes the regularised SQP step with the
 //! Lagrangian curvature (or a proximal shift where that is indefinite), retracts it onto
 //! the planar set by the snap projection, and keeps it only if E decreased (halving it
 //! otherwise), so every iterate is planar to the tolerance and E never increases. It stops
 //! when the relative stationarity residual ‖∇E + Jᵀλ‖ / ‖∇E‖ with the multiplier estimate
-//! is ≤ 1e-6 (reported as `stationarity_residual`), after 60 iterations, or when no step
-//! decreases E. Tested by an independent least-squares multiplier fit
+//! is ≤ 1e-6 (reported as `stationarity_residual`), after 60 iterations, when E stops
+//! changing beyond round-off, or when no step decreases E. It costs many factorizations
+//! per iteration (multiplier estimates, shifted retries, a retraction per trial step), so
+//! it is off by default. Tested by an independent least-squares multiplier fit
 //! (tests/planarize.rs, `result_is_a_kkt_point_of_least_movement`: ≤ 1e-6 on hex_mesh.obj
 //! and quadmesh_planar.obj). Not yet met on meshes whose faces have collinear runs of
 //! vertices (a 4/6/8 grid mesh stalls near 4e-2; an ignored test records it).
@@ -128,6 +130,11 @@ pub struct PlanarizeOptions {
     pub fixed: Vec<usize>,
     /// Maximum number of Gauss–Newton iterations.
     pub max_iterations: usize,
+    /// Run the optimality phase after reaching the tolerance, so that the result is a KKT
+    /// point of the least-movement problem (slower: many factorizations per iteration).
+    /// Off, the result is planar but not the closest planar mesh.
+    #[serde(default)]
+    pub least_movement: bool,
 }
 
 impl Default for PlanarizeOptions {
@@ -138,6 +145,7 @@ impl Default for PlanarizeOptions {
             fairness: 0.0,
             fixed: Vec::new(),
             max_iterations: 100,
+            least_movement: false,
         }
     }
 }
@@ -674,7 +682,7 @@ impl Planarizer {
         // lowers the stationarity residual or the worst planarity without raising the
         // other above its tolerance; otherwise it is halved.
         let mut stationarity = f64::NAN;
-        if self.movable_planarity(&x).max <= tol.max(best_max) {
+        if self.options.least_movement && self.movable_planarity(&x).max <= tol {
             let polish = self.optimality_phase(&mut x, &xn0, tol, trace)?;
             iterations += polish.0;
             stationarity = polish.1;
@@ -868,6 +876,7 @@ impl Planarizer {
         let mut current_kkt = self.stationarity(x, x0);
         let mut iterations = 0;
         let mut level: usize = 0;
+        let mut flat = 0;
         while iterations < OPTIMALITY_MAX_ITERATIONS && current_kkt > STATIONARITY_TOLERANCE {
             iterations += 1;
             let mut lv = level.saturating_sub(1);
@@ -907,11 +916,20 @@ impl Planarizer {
                 }
                 break;
             };
+            // Stop when E no longer changes beyond round-off (3 iterations in a row).
+            if current_e - e <= 1e-12 * current_e.abs() {
+                flat += 1;
+            } else {
+                flat = 0;
+            }
             *x = trial;
             current_e = e;
             self.lambda.copy_from_slice(&new_lambda);
             self.least_squares_multipliers(x, x0, &mut step)?;
             current_kkt = self.stationarity(x, x0);
+            if flat >= 3 {
+                break;
+            }
             if trace {
                 eprintln!(
                     "planarize optimality iter {iterations}: level {level} alpha {alpha} \

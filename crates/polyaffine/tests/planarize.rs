@@ -508,7 +508,10 @@ fn assert_kkt_point(name: &str, mesh: &PolyMesh, options: &PlanarizeOptions) {
 /// independent multiplier fit, on a hexagon-dominant mesh and a near-planar quad mesh.
 #[test]
 fn result_is_a_kkt_point_of_least_movement() {
-    let default = PlanarizeOptions::default();
+    let default = PlanarizeOptions {
+        least_movement: true,
+        ..Default::default()
+    };
     assert_kkt_point("hex_mesh.obj", &data_mesh("hex_mesh.obj"), &default);
     assert_kkt_point(
         "quadmesh_planar.obj",
@@ -523,7 +526,11 @@ fn result_is_a_kkt_point_of_least_movement() {
 #[test]
 #[ignore = "issue 12 §1: stationarity 4e-2 on mixed_468, not yet met"]
 fn mixed_mesh_result_is_a_kkt_point() {
-    assert_kkt_point("mixed_468", &mixed_468(9, 7), &PlanarizeOptions::default());
+    let options = PlanarizeOptions {
+        least_movement: true,
+        ..Default::default()
+    };
+    assert_kkt_point("mixed_468", &mixed_468(9, 7), &options);
 }
 
 /// Sum over interior vertices of |(L d)_v|² (uniform Laplacian of the displacement).
@@ -571,9 +578,13 @@ fn fairness_gives_a_smoother_correction() {
             .collect();
         second_differences(&mesh, &d)
     };
-    let plain = displacement(&PlanarizeOptions::default());
+    let plain = displacement(&PlanarizeOptions {
+        least_movement: true,
+        ..Default::default()
+    });
     let fair = displacement(&PlanarizeOptions {
         fairness: 1.0,
+        least_movement: true,
         ..Default::default()
     });
     eprintln!("second differences: without fairness {plain:.4e}, with {fair:.4e}");

@@ -1,6 +1,6 @@
 //! `polyaffine planarize MESH -o OUT [--tol PERCENT] [--fixed SETUP.json] [--closeness W]
-//! [--fairness W] [--max-iters N] [--report REPORT.json]`: make every face planar with the
-//! least vertex movement. Everything is validated and solved before anything is written.
+//! [--fairness W] [--max-iters N] [--least-movement] [--report REPORT.json]`: make every
+//! face planar; with `--least-movement`, at a KKT point of the least-movement problem. Everything is validated and solved before anything is written.
 //! An impossible fixed set is not an error: the best least-squares result is written, the
 //! report says `"converged": false`, and the exit code is 0.
 
@@ -34,6 +34,9 @@ pub struct Args {
     /// Iteration limit
     #[arg(long, default_value_t = 100)]
     pub max_iters: usize,
+    /// Continue to a first-order optimum of the least-movement problem (KKT point; slower)
+    #[arg(long)]
+    pub least_movement: bool,
     /// Write the report as JSON
     #[arg(long)]
     pub report: Option<PathBuf>,
@@ -76,6 +79,7 @@ pub fn run(args: Args) -> Result<()> {
         fairness: args.fairness,
         fixed,
         max_iterations: args.max_iters,
+        least_movement: args.least_movement,
     };
     let result = crate::common::with_spinner("planarizing", || {
         Planarizer::new(&mesh, &options)?.solve(&mesh.positions, targets.as_deref())

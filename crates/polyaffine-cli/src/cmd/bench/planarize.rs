@@ -19,6 +19,9 @@ pub struct Args {
     /// Iteration limit
     #[arg(long, default_value_t = 100)]
     pub max_iters: usize,
+    /// Run the optimality phase (KKT point of least movement)
+    #[arg(long)]
+    pub least_movement: bool,
     /// Timed solves per mesh (median reported)
     #[arg(long, default_value_t = 3)]
     pub runs: usize,
@@ -30,6 +33,7 @@ pub fn run(args: Args) -> polyaffine::Result<()> {
         let options = PlanarizeOptions {
             tolerance: args.tol,
             max_iterations: args.max_iters,
+            least_movement: args.least_movement,
             ..Default::default()
         };
         let t = Instant::now();
@@ -59,6 +63,7 @@ pub fn run(args: Args) -> polyaffine::Result<()> {
             "input_planarity": r.input_planarity,
             "output_planarity": r.output_planarity,
             "max_displacement": r.max_displacement,
+            "stationarity_residual": r.stationarity_residual,
             "mean_displacement": r.mean_displacement,
         });
         println!("{line}");

@@ -1,0 +1,109 @@
+#!/usr/bin/env python3
+"""Least-movement planarization: mpfp (Make Planar Faces Plus, PyPI) vs polyaffine.
+
+Not part of the test suite. Needs `pip install mpfp numpy` and a release build
+(`cargo build --release`). For each mesh it runs
+
+  * mpfp `make_planar_faces(V, F, [], MakePlanarSettings())` with its defaults
+    (verbose off), timed around the call,
+  * `polyaffine planarize MESH -o OUT --least-movement --report R.json`, timed by the
+    report's `time_ms` (loading excluded for both),
+
+and measures both outputs here, independently of polyaffine: planarity in percent (the
+paper's diagonal distance over the mean diagonal length, with polyaffine's continuous
+fallback for near-parallel diagonals, mean over the 4-vertex windows of an n-gon) and the
+movement Σ|d|² in units of the squared bounding-box diagonal. Prints a Markdown table.
+
+    python3 scripts/compare_mpfp.py [--data ../shared/data] [MESH ...]
+"""
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from compare_libigl_planarize import read_mesh  # noqa: E402
+
+DEFAULT_MESHES = ["quadmesh.obj", "quadmesh_planar.obj", "hex_mesh.obj", "six.off",
+                  "six_planarized.obj", "YasIsland.off", "gitter.off",
+                  "eight-smoothed-quads.off"]
+
+
+def window_planarity(a, b, c, d):
+    d1, d2 = c - a, d - b
+    mean_len = 0.5 * (np.linalg.norm(d1) + np.linalg.norm(d2))
+    n = np.cross(d1, d2)
+    vol = abs(np.dot(b - a, n))
+    corners = max(np.linalg.norm(np.cross(b - a, d - a)), np.linalg.norm(np.cross(c - b, a - b)),
+                  np.linalg.norm(np.cross(d - c, b - c)), np.linalg.norm(np.cross(a - d, c - d)))
+    den = max(np.linalg.norm(n), 0.1 * corners)
+    return 0.0 if den == 0 or mean_len == 0 else 100.0 * vol / den / mean_len
+
+
+def planarity(V, faces):
+    vals = []
+    for f in faces:
+        k = len(f)
+        if k < 4:
+            continue
+        P = V[f]
+        vals.append(np.mean([window_planarity(P[i], P[(i + 1) % k], P[(i + 2) % k], P[(i + 3) % k])
+                             for i in range(k)]))
+    return max(vals), float(np.mean(vals))
+
+
+def read_obj_vertices(path):
+    return np.array([[float(c) for c in line.split()[1:4]]
+                     for line in open(path) if line.startswith("v ")])
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    root = os.path.dirname(here)
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--data", default=os.path.join(root, "..", "shared", "data"))
+    ap.add_argument("--binary", default=os.path.join(root, "target", "release", "polyaffine"))
+    ap.add_argument("meshes", nargs="*", default=DEFAULT_MESHES)
+    args = ap.parse_args()
+    import mpfp  # noqa: E402  (only needed here)
+
+    rows = []
+    for name in args.meshes:
+        path = name if os.path.exists(name) else os.path.join(args.data, name)
+        V, faces = read_mesh(path)
+        diag = np.linalg.norm(V.max(0) - V.min(0))
+        settings = mpfp.MakePlanarSettings()
+        settings.verbose = False
+        t = time.perf_counter()
+        W = np.array(mpfp.make_planar_faces(list(V), faces, [], settings)).reshape(-1, 3)
+        t_mpfp = (time.perf_counter() - t) * 1e3
+        with tempfile.TemporaryDirectory() as tmp:
+            out, rep = os.path.join(tmp, "out.obj"), os.path.join(tmp, "r.json")
+            subprocess.run([args.binary, "planarize", path, "-o", out, "--least-movement",
+                            "--report", rep], check=True, capture_output=True)
+            Q = read_obj_vertices(out)
+            report = json.load(open(rep))
+        used = sorted({v for f in faces for v in f})
+        move = lambda X: float(np.sum(np.linalg.norm((X - V)[used], axis=1) ** 2) / diag ** 2)
+        pm, po = planarity(W, faces), planarity(Q, faces)
+        rows.append((name, len(faces), planarity(V, faces)[0], t_mpfp, pm[0], move(W),
+                     report["time_ms"], po[0], move(Q), report.get("stationarity_residual")))
+        print(f"done {name}", file=sys.stderr)
+
+    print("| mesh | faces | input max % | mpfp ms | mpfp max % | mpfp Σ|d|² | polyaffine ms |"
+          " polyaffine max % | polyaffine Σ|d|² | stationarity | Σ|d|² ratio | speed-up |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        stat = "–" if r[9] is None else f"{r[9]:.1e}"
+        print(f"| {r[0]} | {r[1]} | {r[2]:.3g} | {r[3]:.0f} | {r[4]:.2g} | {r[5]:.3e} | {r[6]:.0f} |"
+              f" {r[7]:.2g} | {r[8]:.3e} | {stat} | {r[8] / r[5]:.3f} | {r[3] / r[6]:.1f}× |")
+
+
+if __name__ == "__main__":
+    main()
