@@ -127,3 +127,67 @@ fn bad_input_exits_2_and_writes_nothing() {
         assert!(!out.exists(), "case {k} wrote output");
     }
 }
+
+/// `--least-movement` runs the optimality phase: the report carries its stationarity
+/// residual (≤ 1e-6), and the movement is no larger than without it (the default stops at
+/// a planar mesh that is not the closest one).
+#[test]
+fn least_movement_reports_stationarity_and_moves_less() {
+    let dir = temp_dir("least-movement");
+    let mesh = bumpy_grid(&dir);
+    let solve = |flag: Option<&str>, name: &str| {
+        let (out, rep) = (
+            dir.join(format!("{name}.obj")),
+            dir.join(format!("{name}.json")),
+        );
+        let mut args = vec![p("planarize"), &mesh, p("-o"), &out, p("--report"), &rep];
+        if let Some(f) = flag {
+            args.push(p(f));
+        }
+        let o = run(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        report(&rep)
+    };
+    let plain = solve(None, "plain");
+    let least = solve(Some("--least-movement"), "least");
+    assert!(plain["stationarity_residual"].is_null());
+    let s = least["stationarity_residual"].as_f64().unwrap();
+    assert!(s <= 1e-6, "stationarity {s:.3e}");
+    assert!(least["converged"].as_bool().unwrap());
+    assert!(least["output_planarity"]["max"].as_f64().unwrap() <= 1e-8);
+    // Σ|d|², the objective, from the written meshes (vertex order is kept).
+    let vertices = |name: &str| -> Vec<[f64; 3]> {
+        std::fs::read_to_string(dir.join(name))
+            .unwrap()
+            .lines()
+            .filter(|l| l.starts_with("v "))
+            .map(|l| {
+                let c: Vec<f64> = l
+                    .split_whitespace()
+                    .skip(1)
+                    .map(|t| t.parse().unwrap())
+                    .collect();
+                [c[0], c[1], c[2]]
+            })
+            .collect()
+    };
+    let input: Vec<[f64; 3]> = (0..16)
+        .map(|k| {
+            let (i, j) = (k % 4, k / 4);
+            let lifted = (1..3).contains(&i) && (1..3).contains(&j);
+            [i as f64, j as f64, if lifted { 0.3 } else { 0.0 }]
+        })
+        .collect();
+    let movement = |name: &str| -> f64 {
+        vertices(name)
+            .iter()
+            .zip(&input)
+            .map(|(a, b)| (0..3).map(|c| (a[c] - b[c]).powi(2)).sum::<f64>())
+            .sum()
+    };
+    let (m_plain, m_least) = (movement("plain.obj"), movement("least.obj"));
+    assert!(
+        m_least <= m_plain * (1.0 + 1e-9),
+        "{m_least:.6e} > {m_plain:.6e}"
+    );
+}

@@ -52,12 +52,13 @@
 //! movement from the input (on hex_mesh.obj it left half of the displacement force
 //! unexplained by the constraints).
 //!
-//! With [`PlanarizeOptions::least_movement`], an **optimality** phase follows: SQP on the constraint manifold for the
-//! original problem (closeness anchored at the input again). Each iteration estimates the
-//! multipliers at the current planar mesh, takes the regularised SQP step with the
-//! Lagrangian curvature (or a proximal shift where that is indefinite), retracts it onto
-//! the planar set by the snap projection, and keeps it only if E decreased (halving it
-//! otherwise), so every iterate is planar to the tolerance and E never increases. It stops
+//! With [`PlanarizeOptions::least_movement`], an **optimality** phase follows: SQP on the
+//! constraint manifold for the original problem (closeness anchored at the input again).
+//! Each iteration estimates the multipliers at the current planar mesh, takes the
+//! regularised SQP step with the Lagrangian curvature (or a proximal shift where that is
+//! indefinite), retracts it onto the planar set by the snap projection, and keeps it only
+//! if E decreased (halving it otherwise), so every iterate is planar to the tolerance and
+//! E never increases (beyond a 1e-13 relative round-off allowance). It stops
 //! when the relative stationarity residual ‖∇E + Jᵀλ‖ / ‖∇E‖ with the multiplier estimate
 //! is ≤ 1e-6 (reported as `stationarity_residual`), after 60 iterations, when E stops
 //! changing beyond round-off, or when no step decreases E. It costs many factorizations
@@ -856,7 +857,7 @@ impl Planarizer {
     /// iteration takes the regularised SQP step (tangent to the constraints, with the
     /// Lagrangian curvature of the current multipliers, or a proximal shift where that is
     /// indefinite), retracts it onto the planar set, and keeps it if E decreased (halving
-    /// it otherwise): every iterate is planar to `tol`, E decreases monotonically.
+    /// it otherwise): every iterate is planar to `tol`, E does not increase beyond a 1e-13 relative round-off allowance.
     /// Returns (iterations, final relative stationarity residual).
     fn optimality_phase(
         &mut self,
