@@ -743,6 +743,9 @@ impl Planarizer {
         let matrix = self.pattern.matrix(&self.values)?;
         self.factorizations += 1;
         if let Err(e) = self.ldlt.factorize(&matrix) {
+            if std::env::var_os("POLYAFFINE_PLANARIZE_TRACE").is_some() {
+                eprintln!("    factorization failed (newton {newton}, shift {shift})");
+            }
             return if newton { Ok(false) } else { Err(e) };
         }
         let mut sol = rhs.clone();
@@ -755,6 +758,9 @@ impl Planarizer {
         let res = residual_norm(&matrix, &sol, &rhs);
         let rhs_norm = rhs.iter().map(|v| v * v).sum::<f64>().sqrt();
         if !(sol.iter().all(|v| v.is_finite()) && res <= 1e-6 * rhs_norm) {
+            if std::env::var_os("POLYAFFINE_PLANARIZE_TRACE").is_some() {
+                eprintln!("    step rejected: residual {res:.2e}, rhs {rhs_norm:.2e}");
+            }
             return Ok(false);
         }
         step.iter_mut().for_each(|s| *s = Vec3::zeros());
