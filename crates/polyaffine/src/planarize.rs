@@ -65,8 +65,9 @@
 //! per iteration (multiplier estimates, shifted retries, a retraction per trial step), so
 //! it is off by default. Tested by an independent least-squares multiplier fit
 //! (tests/planarize.rs, `result_is_a_kkt_point_of_least_movement`: ≤ 1e-6 on hex_mesh.obj
-//! and quadmesh_planar.obj). Not yet met on meshes whose faces have collinear runs of
-//! vertices (a 4/6/8 grid mesh stalls near 4e-2; an ignored test records it).
+//! and quadmesh_planar.obj and on a 4/6/8 mixed mesh). The SQP matrix is shifted by the
+//! smallest μ of a ×4 ladder that makes it positive definite (Levenberg–Marquardt-like;
+//! fixed ×10 levels stalled on faces with collinear runs of vertices).
 //!
 //! `POLYAFFINE_PLANARIZE_TRACE=1` prints one line per iteration to stderr, for tuning.
 //!
@@ -704,28 +705,10 @@ impl Planarizer {
         Ok(result)
     }
 
-    /// One regularised Newton step at `x` (closeness anchored at `anchor`) on step level
-    /// `level` (see the main loop): linearize, factor, solve, check the solve, and
-    /// back-substitute the plane steps. Returns false if this level's matrix is not
-    /// positive definite, the solve is inaccurate, or the direction is not a descent one.
-    fn newton_step(
-        &mut self,
-        x: &[Vec3],
-        anchor: &[Vec3],
-        level: usize,
-        step: &mut [Vec3],
-    ) -> Result<bool> {
-        let newton = level + 1 < LEVELS;
-        let shift = if newton && level > 0 {
-            self.options.closeness * 10f64.powi(level as i32 - 1)
-        } else {
-            0.0
-        };
-        self.shifted_step(x, anchor, newton, shift, step)
-    }
-
-    /// The step of [`Self::newton_step`] with an explicit proximal shift μ on the
-    /// positions (matrix H + μI + ρJᵀJ, Lagrangian curvature iff `newton`).
+    /// One regularised Newton step at `x` (closeness anchored at `anchor`) with a proximal
+    /// shift μ on the positions (matrix H + μI + ρJᵀJ, Lagrangian curvature iff `newton`):
+    /// linearize, factor, solve, check the solve, and back-substitute the plane steps.
+    /// Returns false if the matrix is not positive definite or the solve is inaccurate.
     fn shifted_step(
         &mut self,
         x: &[Vec3],
@@ -882,18 +865,31 @@ impl Planarizer {
         let mut current_e = self.objective(x, x0);
         let mut current_kkt = self.stationarity(x, x0);
         let mut iterations = 0;
-        let mut level: usize = 0;
+        let mut shift = 0.0f64;
         let mut flat = 0;
         while iterations < OPTIMALITY_MAX_ITERATIONS && current_kkt > STATIONARITY_TOLERANCE {
             iterations += 1;
-            let mut lv = level.saturating_sub(1);
-            while lv < LEVELS && !self.newton_step(x, x0, lv, &mut step)? {
-                lv += 1;
+            // Levenberg–Marquardt-like shift on the SQP matrix: the smallest of a ×4 ladder
+            // that is positive definite, starting a quarter below the last one (the
+            // indefinite part comes from the constraint curvature λ ∇²c).
+            let w = self.options.closeness;
+            let mut trial_shift = if shift < 1e-2 * w { 0.0 } else { shift / 4.0 };
+            let mut ok = false;
+            while trial_shift <= 1e4 * w {
+                if self.shifted_step(x, x0, true, trial_shift, &mut step)? {
+                    ok = true;
+                    break;
+                }
+                trial_shift = if trial_shift == 0.0 {
+                    1e-2 * w
+                } else {
+                    4.0 * trial_shift
+                };
             }
-            if lv == LEVELS {
+            if !ok && !self.shifted_step(x, x0, false, 0.0, &mut step)? {
                 break;
             }
-            level = lv;
+            shift = trial_shift;
             let rho = self.penalty;
             let new_lambda: Vec<f64> = (0..self.lambda.len())
                 .map(|h| self.lambda[h] + rho * self.lin_residual[h])
@@ -939,7 +935,7 @@ impl Planarizer {
             }
             if trace {
                 eprintln!(
-                    "planarize optimality iter {iterations}: level {level} alpha {alpha} \
+                    "planarize optimality iter {iterations}: curvature {ok} shift {shift:.2e} alpha {alpha} \
                      E {current_e:.9e} stationarity {current_kkt:.3e}"
                 );
             }

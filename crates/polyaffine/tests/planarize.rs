@@ -521,10 +521,8 @@ fn result_is_a_kkt_point_of_least_movement() {
 }
 
 /// Issue 12 §1 on a mixed 4/6/8 mesh whose hexagons and octagons have collinear runs of
-/// vertices: not met yet (the optimality phase stalls with shifted steps at a relative
-/// stationarity of about 4e-2).
+/// vertices (weakly constrained directions, strongly indefinite Lagrangian Hessian).
 #[test]
-#[ignore = "issue 12 §1: stationarity 4e-2 on mixed_468, not yet met"]
 fn mixed_mesh_result_is_a_kkt_point() {
     let options = PlanarizeOptions {
         least_movement: true,
