@@ -430,6 +430,21 @@ impl ResolvedSetup {
             .filter(|&v| held[v] || !self.in_roi[v])
             .collect()
     }
+
+    /// The vertices to hold fixed when planarizing with this setup
+    /// ([`Self::constrained_vertices`]) and where they go: handle vertices to their targets
+    /// (where they are for an untransformed handle), vertices outside the ROI where they are.
+    pub fn fixed_targets(&self, rest: &[Vec3]) -> (Vec<usize>, Vec<Vec3>) {
+        let fixed = self.constrained_vertices();
+        let mut target: Vec<Vec3> = rest.to_vec();
+        for (h, t) in self.handles.iter().zip(self.handle_targets(rest)) {
+            for (&v, p) in h.vertices.iter().zip(t) {
+                target[v] = p;
+            }
+        }
+        let targets = fixed.iter().map(|&v| target[v]).collect();
+        (fixed, targets)
+    }
 }
 
 fn check_vertex(what: &str, v: usize, nv: usize) -> Result<()> {

@@ -8,7 +8,7 @@ use crate::common::{check_outputs, write_mesh_and_report};
 use polyaffine::io::read_mesh;
 use polyaffine::planarize::{PlanarizeOptions, Planarizer};
 use polyaffine::setup::Setup;
-use polyaffine::{Error, Result, Topology, Vec3};
+use polyaffine::{Error, Result, Topology};
 use std::path::PathBuf;
 
 #[derive(clap::Args)]
@@ -53,20 +53,7 @@ pub fn run(args: Args) -> Result<()> {
             let setup = Setup::load(path)?
                 .resolve(&mesh, &topo)
                 .map_err(|e| in_file(path, e))?;
-            let fixed = setup.constrained_vertices();
-            // Handle vertices go to their targets (identity for untransformed handles);
-            // vertices outside the ROI stay where they are.
-            let mut target: Vec<Vec3> = mesh.positions.clone();
-            for (h, t) in setup
-                .handles
-                .iter()
-                .zip(setup.handle_targets(&mesh.positions))
-            {
-                for (&v, p) in h.vertices.iter().zip(t) {
-                    target[v] = p;
-                }
-            }
-            let targets: Vec<Vec3> = fixed.iter().map(|&v| target[v]).collect();
+            let (fixed, targets) = setup.fixed_targets(&mesh.positions);
             (fixed, Some(targets))
         }
     };
