@@ -269,6 +269,35 @@ def test_shape_space_equals_cli(cli, tmp_path, generated):
     assert space4.report["dimension"] == modes_json["dimension"]
 
 
+# ---------------------------------------------------------------- ../shared/data
+
+
+@pytest.mark.parametrize(
+    "name", ["YasIsland.off", "six.off", "hex_mesh.obj", "catenoid3.off", "dragon_quad.off"]
+)
+def test_shared_info_equals_cli(cli, name):
+    path = shared(name)
+    assert pa.info(path) == json.loads(cli("info", "--json", path))
+
+
+def test_shared_planarize_six_equals_cli(cli, tmp_path):
+    path = shared("six.off")
+    out = tmp_path / "p.obj"
+    cli("planarize", path, "-o", out)
+    V, F = pa.read_mesh(path)
+    X, report = pa.planarize(V, F)
+    assert_close(X, pa.read_mesh(out)[0], V)
+    assert report["converged"]
+
+
+def test_shared_shape_space_yas_equals_cli(cli, tmp_path):
+    path = shared("YasIsland.off")
+    out = tmp_path / "at.obj"
+    cli("explore", path, "--pair", "1,2", "--at", "0.02,0.01", "-o", out)
+    V, F = pa.read_mesh(path)
+    assert_close(pa.ShapeSpace(V, F).at(1, 2, 0.02, 0.01), pa.read_mesh(out)[0], V)
+
+
 # ---------------------------------------------------------------- errors
 
 
@@ -279,6 +308,10 @@ def test_parse_errors_carry_file_and_line(tmp_path):
         pa.read_mesh(bad)
     with pytest.raises(FileNotFoundError, match="missing.off"):
         pa.read_mesh(tmp_path / "missing.off")
+    V, F = pa.read_mesh(TEST_DATA / "quadmesh.obj")
+    with pytest.raises(ValueError, match=r"copy\.stl: unknown mesh format '\.stl'"):
+        pa.write_mesh(tmp_path / "copy.stl", V, F)
+    assert not (tmp_path / "copy.stl").exists()
 
 
 def test_invalid_mesh_errors_name_the_element():
