@@ -430,6 +430,15 @@ def test_solves_release_the_gil(cli, tmp_path_factory):
 # ---------------------------------------------------------------- COMPAS
 
 
+def test_import_does_not_need_compas():
+    import subprocess
+    import sys
+
+    code = "import sys, polyaffine; print('compas' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
+
+
 def test_compas_round_trip(generated):
     pytest.importorskip("compas")
     from polyaffine.compas import from_compas, to_compas
