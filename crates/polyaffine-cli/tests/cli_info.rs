@@ -209,3 +209,64 @@ fn bad_weld_tolerance_exits_2() {
         "{stderr}"
     );
 }
+
+/// `info` lists every boundary loop: in JSON with its vertices, in text without them.
+#[test]
+fn info_lists_the_boundary_loops() {
+    let mesh =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../polyaffine/tests/data/six_planarized.obj");
+    let out = run(&["info".as_ref(), mesh.as_os_str(), "--json".as_ref()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let loops = v["loops"].as_array().unwrap();
+    assert_eq!(loops.len(), 2);
+    for (k, l) in loops.iter().enumerate() {
+        assert_eq!(l["index"], k);
+        let keys: Vec<&str> = l.as_object().unwrap().keys().map(|s| s.as_str()).collect();
+        for key in [
+            "index",
+            "vertex_count",
+            "length",
+            "centroid",
+            "bbox",
+            "vertices",
+        ] {
+            assert!(keys.contains(&key), "loop {k} lacks {key}: {keys:?}");
+        }
+        assert_eq!(l["vertices"].as_array().unwrap().len(), l["vertex_count"]);
+        assert_eq!(l["bbox"]["min"].as_array().unwrap().len(), 3);
+        assert_eq!(l["bbox"]["max"].as_array().unwrap().len(), 3);
+    }
+    assert_eq!(
+        (
+            loops[0]["vertex_count"].as_u64(),
+            loops[1]["vertex_count"].as_u64()
+        ),
+        (Some(96), Some(32))
+    );
+
+    let out = run(&["info".as_ref(), mesh.as_os_str()]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = text
+        .lines()
+        .filter(|l| l.contains("boundary loop "))
+        .collect();
+    assert_eq!(lines.len(), 2, "{text}");
+    assert!(
+        lines[0].contains("boundary loop 0: 96 vertices, length 118.59"),
+        "{}",
+        lines[0]
+    );
+    assert!(
+        lines[1].contains("boundary loop 1: 32 vertices, length 19.33"),
+        "{}",
+        lines[1]
+    );
+    // No vertex lists in the text output.
+    assert!(text.len() < 2000, "{text}");
+}

@@ -65,6 +65,57 @@ pub struct MeshInfo {
     /// How many faces are above the planarizer's default tolerance (1e-8 %) and whether
     /// `polyaffine planarize` can bring the mesh to it.
     pub planarize: crate::planarize::Diagnosis,
+    /// Every boundary loop, in the numbering that a setup's `"boundary_loop": k` uses
+    /// (`Topology::boundary_loops`).
+    #[serde(default)]
+    pub loops: Vec<BoundaryLoopInfo>,
+}
+
+/// One boundary loop, as `info` lists it so that a user can pick `"boundary_loop": k`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BoundaryLoopInfo {
+    /// The loop's number `k` (its position in `Topology::boundary_loops`).
+    pub index: usize,
+    pub vertex_count: usize,
+    /// Sum of the loop's edge lengths, the closing edge (last vertex to first) included.
+    pub length: f64,
+    /// Mean of the loop's vertex positions.
+    pub centroid: [f64; 3],
+    /// Axis-aligned bounding box of the loop's vertices.
+    pub bbox: LoopBox,
+    /// The vertex indices in walking order (0-based, the order `"boundary_loop"` uses).
+    pub vertices: Vec<usize>,
+}
+
+/// An axis-aligned box, `{"min": [x,y,z], "max": [x,y,z]}` as in setups.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LoopBox {
+    pub min: [f64; 3],
+    pub max: [f64; 3],
+}
+
+impl BoundaryLoopInfo {
+    /// The summary of loop `index` whose vertices are `vertices` (in walking order).
+    pub fn of_loop(mesh: &PolyMesh, index: usize, vertices: &[usize]) -> Self {
+        let points: Vec<_> = vertices.iter().map(|&v| mesh.positions[v]).collect();
+        let n = points.len();
+        let length = (0..n)
+            .map(|i| (points[(i + 1) % n] - points[i]).norm())
+            .sum();
+        let centroid = points.iter().sum::<crate::mesh::Vec3>() / n.max(1) as f64;
+        let (lo, hi) = quality::bounding_box(&points);
+        BoundaryLoopInfo {
+            index,
+            vertex_count: n,
+            length,
+            centroid: centroid.into(),
+            bbox: LoopBox {
+                min: lo.into(),
+                max: hi.into(),
+            },
+            vertices: vertices.to_vec(),
+        }
+    }
 }
 
 impl MeshInfo {
@@ -104,6 +155,12 @@ impl MeshInfo {
             bbox_diagonal: quality::bounding_box_diagonal(&mesh.positions),
             weld: None,
             planarize: crate::planarize::diagnose(mesh),
+            loops: topo
+                .boundary_loops
+                .iter()
+                .enumerate()
+                .map(|(k, l)| BoundaryLoopInfo::of_loop(mesh, k, l))
+                .collect(),
         }
     }
 }

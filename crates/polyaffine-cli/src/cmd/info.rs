@@ -126,6 +126,15 @@ fn human(name: &str, i: &MeshInfo) -> String {
             p.max, p.mean, p.p95, p.over_1_percent, i.planarity_faces
         );
     }
+    for l in &i.loops {
+        let [cx, cy, cz] = l.centroid;
+        let (lo, hi) = (l.bbox.min, l.bbox.max);
+        let _ = writeln!(
+            s,
+            "  boundary loop {}: {} vertices, length {:.6}, centroid ({cx:.6}, {cy:.6}, {cz:.6}), bbox ({:.6}, {:.6}, {:.6}) to ({:.6}, {:.6}, {:.6})  [\"boundary_loop\": {}]",
+            l.index, l.vertex_count, l.length, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], l.index
+        );
+    }
     let d = &i.planarize;
     let verdict = match (&d.reason, d.non_planar_faces) {
         (Some(why), _) => format!("planarize cannot run: {why}"),
