@@ -4,15 +4,18 @@
 //!
 //! ```json
 //! { "roi": "all" | {"vertices":[...]} | {"box":{"min":[x,y,z],"max":[x,y,z]}},
-//!   "handles": [ { "vertices":[...] | "box":{...} | "boundary_loop":k,
+//!   "handles": [ { "vertices":[...] | "box":{...} | "boundary_loop":k | "nearest":[[x,y,z],...]
+//!                  | "plane":{"normal":[x,y,z],"point":[x,y,z],"side":"above"|"below"},
 //!                  "translate":[x,y,z], "rotate":{"axis":[x,y,z],"degrees":a,"center":[x,y,z]},
 //!                  "scale":s, "positions":[[x,y,z],...] } ],
 //!   "planar_curves": [ { "vertices":[...] | "boundary_loop":k,
 //!                        "plane":{"normal":[...],"point":[...]} } ],
 //!   "relative": true }
 //! ```
-//! With `"relative": true`, box corners are fractions (0–1 per axis) of the mesh's bounding
-//! box. A handle transform applies scale, then rotation, then translation, about a centre that
+//! With `"relative": true`, selector positions (box corners, `nearest` points, a selector
+//! plane's `point`) are fractions (0–1 per axis) of the mesh's bounding box; everything else
+//! (a selector plane's normal, translations, rotation centres, `positions`, planar-curve
+//! planes) stays in mesh units. The ROI takes the same selectors as a handle. A handle transform applies scale, then rotation, then translation, about a centre that
 //! defaults to the group's centroid. Boundary loops are numbered as `Topology` (and `info`)
 //! orders them.
 
@@ -70,6 +73,30 @@ pub struct Selection {
     pub bbox: Option<BoxSpec>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub boundary_loop: Option<usize>,
+    /// The used vertex closest to each point (ties: the lowest index); a vertex picked by
+    /// two points is selected once.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nearest: Option<Vec<[f64; 3]>>,
+    /// The used vertices on one side of a plane (on the plane counts for both sides).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub plane: Option<PlaneSelect>,
+}
+
+/// `"plane": {"normal": [x,y,z], "point": [x,y,z], "side": "above"|"below"}`: "above" is
+/// the side the normal points to.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct PlaneSelect {
+    pub normal: [f64; 3],
+    pub point: [f64; 3],
+    pub side: PlaneSide,
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum PlaneSide {
+    Above,
+    Below,
 }
 
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
@@ -369,10 +396,12 @@ impl Setup {
         let nv = mesh.num_vertices();
         let given = sel.vertices.is_some() as u8
             + sel.bbox.is_some() as u8
-            + sel.boundary_loop.is_some() as u8;
+            + sel.boundary_loop.is_some() as u8
+            + sel.nearest.is_some() as u8
+            + sel.plane.is_some() as u8;
         if given != 1 {
             return Err(Error::InvalidSetup(format!(
-                "{what}: give exactly one of \"vertices\", \"box\" or \"boundary_loop\""
+                "{what}: give exactly one of \"vertices\", \"box\", \"boundary_loop\", \"nearest\" or \"plane\""
             )));
         }
         if let Some(vs) = &sel.vertices {
@@ -389,19 +418,68 @@ impl Setup {
             out.sort_unstable();
             return Ok(out);
         }
+        // Selector positions (box corners, nearest points, the plane's point) are fractions
+        // of the bounding box under "relative": true; directions (the plane's normal) are not.
+        let to_mesh = |p: [f64; 3]| {
+            let p = Vec3::from(p);
+            if self.relative {
+                bbox.0 + p.component_mul(&(bbox.1 - bbox.0))
+            } else {
+                p
+            }
+        };
+        let used = mesh.used_vertices();
+        if let Some(points) = &sel.nearest {
+            if points.is_empty() {
+                return Err(Error::InvalidSetup(format!(
+                    "{what}: \"nearest\" needs at least one point"
+                )));
+            }
+            check_finite(what, "nearest", points.iter().flatten().copied())?;
+            let mut out = Vec::with_capacity(points.len());
+            for &p in points {
+                let p = to_mesh(p);
+                let closest = (0..nv)
+                    .filter(|&v| used[v])
+                    .min_by(|&a, &b| {
+                        let (da, db) = (
+                            (mesh.positions[a] - p).norm_squared(),
+                            (mesh.positions[b] - p).norm_squared(),
+                        );
+                        da.total_cmp(&db).then(a.cmp(&b))
+                    })
+                    .ok_or_else(|| {
+                        Error::InvalidSetup(format!("{what}: the mesh has no used vertices"))
+                    })?;
+                out.push(closest);
+            }
+            out.sort_unstable();
+            out.dedup();
+            return Ok(out);
+        }
+        let slack = 1e-12 * (bbox.1 - bbox.0).norm();
+        if let Some(pl) = &sel.plane {
+            check_finite(what, "plane", pl.normal.iter().chain(&pl.point).copied())?;
+            let n = Vec3::from(pl.normal);
+            if n.norm() == 0.0 {
+                return Err(Error::InvalidSetup(format!(
+                    "{what}: \"plane\" normal is zero"
+                )));
+            }
+            let (n, origin) = (n.normalize(), to_mesh(pl.point));
+            let sign = match pl.side {
+                PlaneSide::Above => 1.0,
+                PlaneSide::Below => -1.0,
+            };
+            return Ok((0..nv)
+                .filter(|&v| used[v] && sign * (mesh.positions[v] - origin).dot(&n) >= -slack)
+                .collect());
+        }
         let b = sel.bbox.expect("one selector");
         check_finite(what, "box", b.min.iter().chain(&b.max).copied())?;
-        let (mut lo, mut hi) = (Vec3::from(b.min), Vec3::from(b.max));
-        if self.relative {
-            let (blo, bhi) = bbox;
-            let ext = bhi - blo;
-            lo = blo + lo.component_mul(&ext);
-            hi = blo + hi.component_mul(&ext);
-        }
-        // A tiny slack so that relative boxes with corners at 0 or 1 include the extreme
+        let (lo, hi) = (to_mesh(b.min), to_mesh(b.max));
+        // The slack (above) lets relative boxes with corners at 0 or 1 include the extreme
         // vertices despite round-off.
-        let slack = 1e-12 * (bbox.1 - bbox.0).norm();
-        let used = mesh.used_vertices();
         Ok((0..nv)
             .filter(|&v| {
                 let p = mesh.positions[v];
