@@ -42,3 +42,69 @@ fn demo_runs_and_is_exact() {
     assert_eq!(o.status.code(), Some(2));
     assert_eq!(std::fs::read_dir(&other).unwrap().count(), 1);
 }
+
+/// The demo writes the setups it used next to its meshes, and `deform` with them on those
+/// meshes reproduces the demo's edits.
+#[test]
+fn demo_setups_reproduce_its_edits() {
+    let base = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli-demo-setups");
+    let _ = std::fs::remove_dir_all(&base);
+    let out = base.join("demo");
+    let o = demo(&out);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // (mesh, setup, energy, the demo's own result)
+    let cases = [
+        (
+            "vase.obj",
+            "vase-setup.json",
+            "asap",
+            Some("vase-deformed.obj"),
+        ),
+        ("hex.obj", "hex-setup.json", "arap", Some("hex-bent.obj")),
+        ("net.obj", "compare-setup.json", "asap", None),
+    ];
+    for (mesh, setup, energy, expected) in cases {
+        let result = base.join(format!("re-{mesh}"));
+        let report = base.join(format!("re-{mesh}.json"));
+        let o = Command::new(env!("CARGO_BIN_EXE_polyaffine"))
+            .arg("deform")
+            .arg(out.join(mesh))
+            .arg("--setup")
+            .arg(out.join(setup))
+            .args(["--energy", energy, "-o"])
+            .arg(&result)
+            .arg("--report")
+            .arg(&report)
+            .output()
+            .unwrap();
+        assert!(
+            o.status.success(),
+            "{setup}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let got = polyaffine::io::read_mesh(&result).unwrap().mesh;
+        match expected {
+            Some(name) => {
+                let want = polyaffine::io::read_mesh(&out.join(name)).unwrap().mesh;
+                let diag = polyaffine::quality::bounding_box_diagonal(&want.positions);
+                let worst = got
+                    .positions
+                    .iter()
+                    .zip(&want.positions)
+                    .map(|(a, b)| (a - b).norm())
+                    .fold(0.0, f64::max);
+                // Both went through the same text format: agreement to its printed digits.
+                assert!(worst <= 1e-9 * diag, "{setup}: {worst} from {name}");
+            }
+            None => {
+                // The Fig. 1 edit is inside the affine space: exactly planar.
+                let r: serde_json::Value =
+                    serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+                assert!(
+                    r["output_planarity"]["max"].as_f64().unwrap() <= 1e-8,
+                    "{r}"
+                );
+            }
+        }
+    }
+}

@@ -57,11 +57,12 @@ pub fn run(args: Args) -> Result<()> {
     //    while the heights are free: this edit lies in the exact affine shape space and
     //    the result is exactly planar (a widening of one ring alone would not be).
     let topo = Topology::new(vase.faces(), vase.num_vertices());
-    let setup = Setup::from_json(
+    let vase_setup = Setup::from_json(
         r#"{"roi":"all","handles":[{"boundary_loop":0},
             {"boundary_loop":1,"translate":[0,0,0.8]}]}"#,
-    )?
-    .resolve(&vase, &topo)?;
+    )?;
+    save_setup(dir, "vase-setup.json", &vase_setup)?;
+    let setup = vase_setup.resolve(&vase, &topo)?;
     let opts = DeformOptions {
         energy: Energy::Asap,
         ..Default::default()
@@ -164,7 +165,9 @@ pub fn run(args: Args) -> Result<()> {
     .build()?;
     save(dir, "hex.obj", &hex)?;
     let htopo = Topology::new(hex.faces(), hex.num_vertices());
-    let hsetup = Setup::slab_bend(&hex, 40.0).resolve(&hex, &htopo)?;
+    let hex_setup = Setup::slab_bend(&hex, 40.0);
+    save_setup(dir, "hex-setup.json", &hex_setup)?;
+    let hsetup = hex_setup.resolve(&hex, &htopo)?;
     let mut hdef = Deformer::new(&hex, &hsetup, &DeformOptions::default())?;
     let hsol = hdef.solve(&hdef.targets_from_setup(&hsetup))?;
     let fixed = hsetup.constrained_vertices();
@@ -234,16 +237,18 @@ pub fn run(args: Args) -> Result<()> {
         ..Default::default()
     }
     .build()?;
+    save(dir, "net.obj", &net)?;
     let center: [f64; 3] = net.positions[0].into();
     let (row, col): (Vec<usize>, Vec<usize>) =
         ((0..=16).collect(), (1..=10).map(|j| j * 17).collect());
-    let nsetup = Setup::from_json(
+    let net_setup = Setup::from_json(
         &serde_json::json!({"roi": "all", "handles": [
             {"vertices": row},
             {"vertices": col, "rotate": {"axis": [1, 0, 0], "degrees": 60, "center": center}}]})
         .to_string(),
-    )?
-    .resolve(&net, &Topology::new(net.faces(), net.num_vertices()))?;
+    )?;
+    save_setup(dir, "compare-setup.json", &net_setup)?;
+    let nsetup = net_setup.resolve(&net, &Topology::new(net.faces(), net.num_vertices()))?;
     let methods = crate::common::with_spinner("Fig. 1 comparison", || {
         crate::cmd::compare::run_methods(&net, &nsetup, Energy::Asap, "obj")
     })?;
@@ -299,6 +304,14 @@ pub fn run(args: Args) -> Result<()> {
 
 fn save(dir: &Path, name: &str, mesh: &PolyMesh) -> Result<()> {
     write_mesh(&dir.join(name), mesh)
+}
+
+/// Writes a setup the demo used next to its meshes, so that the same edit can be re-run
+/// with `polyaffine deform MESH --setup NAME`.
+fn save_setup(dir: &Path, name: &str, setup: &Setup) -> Result<()> {
+    let text = serde_json::to_string_pretty(setup)
+        .map_err(|e| Error::InvalidSetup(format!("cannot encode the setup: {e}")))?;
+    write_json(&dir.join(name), &text)
 }
 
 fn json<T: serde::Serialize>(v: &T) -> Result<serde_json::Value> {
