@@ -37,6 +37,10 @@ enum Command {
     Render(cmd::render::Args),
     /// Release-mode benchmarks (JSON lines)
     Bench(cmd::bench::Args),
+    /// Print a shell completion script (bash, zsh, fish, elvish, powershell)
+    Completions(cmd::completions::Args),
+    /// Print the manual page, or write one per command with --dir
+    Man(cmd::man::Args),
 }
 
 fn main() {
@@ -52,6 +56,10 @@ fn main() {
         Command::Compare(a) => cmd::compare::run(a),
         Command::Render(a) => cmd::render::run(a),
         Command::Bench(a) => cmd::bench::run(a),
+        Command::Completions(a) => {
+            cmd::completions::run(a, <Cli as clap::CommandFactory>::command())
+        }
+        Command::Man(a) => cmd::man::run(a, <Cli as clap::CommandFactory>::command()),
     };
     if let Err(e) = result {
         eprintln!("error: {e}");

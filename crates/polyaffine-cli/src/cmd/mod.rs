@@ -1,10 +1,12 @@
 pub mod bench;
 pub mod compare;
+pub mod completions;
 pub mod deform;
 pub mod demo;
 pub mod explore;
 pub mod generate;
 pub mod info;
 pub mod interpolate;
+pub mod man;
 pub mod planarize;
 pub mod render;
