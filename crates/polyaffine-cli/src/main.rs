@@ -41,6 +41,8 @@ enum Command {
     Completions(cmd::completions::Args),
     /// Print the manual page, or write one per command with --dir
     Man(cmd::man::Args),
+    /// Convert between formats, optionally welding, dropping unused vertices, orienting
+    Convert(cmd::convert::Args),
 }
 
 fn main() {
@@ -59,6 +61,7 @@ fn main() {
         Command::Completions(a) => {
             cmd::completions::run(a, <Cli as clap::CommandFactory>::command())
         }
+        Command::Convert(a) => cmd::convert::run(a),
         Command::Man(a) => cmd::man::run(a, <Cli as clap::CommandFactory>::command()),
     };
     if let Err(e) = result {

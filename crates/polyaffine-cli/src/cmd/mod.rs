@@ -1,6 +1,7 @@
 pub mod bench;
 pub mod compare;
 pub mod completions;
+pub mod convert;
 pub mod deform;
 pub mod demo;
 pub mod explore;
