@@ -13,7 +13,8 @@ use std::path::PathBuf;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Mesh files
+    /// Mesh files (at least one, or --generated-pq)
+    #[arg(required_unless_present = "generated_pq")]
     pub meshes: Vec<PathBuf>,
     /// Also benchmark a generated translational planar-quad mesh with about N faces
     #[arg(long, value_name = "N")]

@@ -9,7 +9,8 @@ use std::path::PathBuf;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Mesh files (.obj, .off or .ply)
+    /// Mesh files (.obj, .off or .ply; at least one, or --generated)
+    #[arg(required_unless_present = "generated")]
     pub meshes: Vec<PathBuf>,
     /// Also benchmark generated translational quad grids with about this many faces
     #[arg(long, value_delimiter = ',')]
