@@ -1,8 +1,9 @@
 //! `MeshInfo`: the summary `polyaffine info` prints. Its JSON key names are a contract
 //! (issue 2): `vertices, faces, edges, boundary_loops, components, euler_characteristic,
 //! genus, face_degrees, non_manifold_edges, inconsistent_edges, unused_vertices, one_based,
-//! planarity {max, mean, p95, over_1_percent}, affine_dof_lower_bound`. The other keys are
-//! extras and may grow.
+//! planarity {max, mean, p95, over_1_percent}, affine_dof_lower_bound, loops [{index,
+//! vertex_count, length, centroid, bbox {min, max}, vertices}]`. The other keys are extras
+//! and may grow.
 
 use crate::mesh::{PolyMesh, Topology};
 use crate::quality::{self, PlanaritySummary};

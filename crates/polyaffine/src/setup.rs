@@ -8,7 +8,7 @@
 //!                  | "plane":{"normal":[x,y,z],"point":[x,y,z],"side":"above"|"below"},
 //!                  "translate":[x,y,z], "rotate":{"axis":[x,y,z],"degrees":a,"center":[x,y,z]},
 //!                  "scale":s, "positions":[[x,y,z],...] } ],
-//!   "planar_curves": [ { "vertices":[...] | "boundary_loop":k,
+//!   "planar_curves": [ { "vertices":[...] | "boundary_loop":k, "closed":bool,
 //!                        "plane":{"normal":[...],"point":[...]} } ],
 //!   "relative": true }
 //! ```

@@ -126,9 +126,17 @@ fn human(name: &str, i: &MeshInfo) -> String {
             p.max, p.mean, p.p95, p.over_1_percent, i.planarity_faces
         );
     }
+    // Round-off below 1e-9 of the diagonal prints as 0, not as "-0.000000".
+    let tidy = |x: f64| {
+        if x.abs() < 1e-9 * i.bbox_diagonal {
+            0.0
+        } else {
+            x
+        }
+    };
     for l in &i.loops {
-        let [cx, cy, cz] = l.centroid;
-        let (lo, hi) = (l.bbox.min, l.bbox.max);
+        let [cx, cy, cz] = l.centroid.map(tidy);
+        let (lo, hi) = (l.bbox.min.map(tidy), l.bbox.max.map(tidy));
         let _ = writeln!(
             s,
             "  boundary loop {}: {} vertices, length {:.6}, centroid ({cx:.6}, {cy:.6}, {cz:.6}), bbox ({:.6}, {:.6}, {:.6}) to ({:.6}, {:.6}, {:.6})  [\"boundary_loop\": {}]",
