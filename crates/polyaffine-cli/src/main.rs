@@ -40,6 +40,12 @@ enum Command {
     Serve(cmd::serve::Args),
     /// Release-mode benchmarks (JSON lines)
     Bench(cmd::bench::Args),
+    /// Print a shell completion script (bash, zsh, fish, elvish, powershell)
+    Completions(cmd::completions::Args),
+    /// Print the manual page, or write one per command with --dir
+    Man(cmd::man::Args),
+    /// Convert between formats, optionally welding, dropping unused vertices, orienting
+    Convert(cmd::convert::Args),
 }
 
 /// Unix conventions the Rust runtime does not follow by default: a closed stdout pipe
@@ -76,6 +82,11 @@ fn main() {
         Command::Render(a) => cmd::render::run(a),
         Command::Serve(a) => cmd::serve::run(a),
         Command::Bench(a) => cmd::bench::run(a),
+        Command::Completions(a) => {
+            cmd::completions::run(a, <Cli as clap::CommandFactory>::command())
+        }
+        Command::Convert(a) => cmd::convert::run(a),
+        Command::Man(a) => cmd::man::run(a, <Cli as clap::CommandFactory>::command()),
     };
     if let Err(e) = result {
         // Messages may quote paths and file contents: never pass control bytes through.
