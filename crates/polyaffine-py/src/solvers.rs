@@ -254,6 +254,7 @@ pub fn planarize<'py>(
                 fairness,
                 fixed,
                 max_iterations: max_iters,
+                ..PlanarizeOptions::default()
             };
             Planarizer::new(&mesh, &options)?.solve(&mesh.positions, targets.as_deref())
         })
@@ -324,6 +325,7 @@ impl Interpolator {
         let options = InterpOptions {
             lambda: lam,
             weighting: named("weights", weights)?,
+            ..InterpOptions::default()
         };
         let inner = py
             .detach(|| interp::Interpolator::new(&source, &targets, &options))
