@@ -150,9 +150,11 @@ fn least_movement_reports_stationarity_and_moves_less() {
     };
     let plain = solve(None, "plain");
     let least = solve(Some("--least-movement"), "least");
-    assert!(plain["stationarity_residual"].is_null());
+    // Both reports carry a finite residual (never null); the optimality phase lowers it.
+    let s_plain = plain["stationarity_residual"].as_f64().unwrap();
     let s = least["stationarity_residual"].as_f64().unwrap();
     assert!(s <= 1e-6, "stationarity {s:.3e}");
+    assert!(s < s_plain, "least {s:.3e} vs plain {s_plain:.3e}");
     assert!(least["converged"].as_bool().unwrap());
     assert!(least["output_planarity"]["max"].as_f64().unwrap() <= 1e-8);
     // Σ|d|², the objective, from the written meshes (vertex order is kept).

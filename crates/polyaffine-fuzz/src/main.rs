@@ -554,6 +554,7 @@ fn run_setup(input: &[u8], meshes: &[PolyMesh]) -> Result<(), String> {
                 fairness: f("fairness"),
                 fixed,
                 max_iterations: u("max_iters"),
+                least_movement: false,
             };
             let r = Planarizer::new(mesh, &opts).and_then(|mut p| p.solve(&mesh.positions, None));
             if let Ok(r) = &r {

@@ -88,7 +88,7 @@ use crate::error::{Error, Result};
 use crate::linalg::{SparseLdlt, SymmetricPattern};
 use crate::mesh::{FaceList, PolyMesh, Topology, Vec3};
 use crate::quality::{bounding_box, polygon_planarity};
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{DMatrix, Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 use std::time::Instant;
@@ -102,7 +102,7 @@ const SNAP_PENALTY_FACTOR: f64 = 1e4;
 
 /// Relative KKT stationarity residual (see `Planarizer::stationarity`) required on top of
 /// the planarity tolerance.
-const STATIONARITY_TOLERANCE: f64 = 1e-6;
+const STATIONARITY_TOLERANCE: f64 = 1e-7;
 
 /// Penalty factor (the inverse regularisation 1/ρ of the multiplier block) of the
 /// optimality phase relative to the optimize phase.
@@ -172,9 +172,11 @@ pub struct PlanarizeReport {
     /// Why the tolerance was not reached (None when converged).
     pub message: Option<String>,
     /// Relative KKT stationarity residual ‖∇E + Jᵀλ‖ / ‖∇E‖ of the result with the
-    /// solver's multiplier estimate (an upper bound of the least-squares one); None when
-    /// the input was already planar or the optimality phase did not run.
-    #[serde(default)]
+    /// solver's multiplier estimate (an upper bound of the least-squares one). Always
+    /// computed: by the optimality phase, else by one multiplier estimate at the result
+    /// (0 when the input was already planar: nothing moves). The key is omitted, never
+    /// null, if it were not finite.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stationarity_residual: Option<f64>,
 }
 
@@ -234,6 +236,12 @@ pub struct Planarizer {
     base_penalty: f64,
     penalty: f64,
     factorizations: usize,
+    /// Project each face's block of the SQP matrix onto the positive semi-definite cone
+    /// (optimality phase only; see `linearize`).
+    convexify: bool,
+    /// Per vertex: number of active faces it belongs to (shares the closeness diagonal
+    /// among them for the per-face projection).
+    active_valence: Vec<u32>,
     // State and work buffers (per face / corner / vertex), allocated once.
     planes: Vec<Plane>,
     face_local: Vec<FaceLocal>,
@@ -397,6 +405,12 @@ impl Planarizer {
         ldlt.set_regularization(1e-9 * o.closeness, o.closeness);
         let penalty = 1e6 * (o.closeness + 16.0 * o.fairness);
         let nc = faces.num_corners();
+        let mut active_valence = vec![0u32; nv];
+        for &f in &active_faces {
+            for &v in faces.face(f) {
+                active_valence[v] += 1;
+            }
+        }
         let mut values = vec![0.0; entries.len()];
         values[closeness_offset..].copy_from_slice(&constant_values);
         let planarizer = Planarizer {
@@ -425,6 +439,8 @@ impl Planarizer {
             base_penalty: penalty,
             penalty,
             factorizations: 0,
+            convexify: false,
+            active_valence,
         };
         // Degenerate faces are rejected up front, in the mesh's own positions.
         let (centre, scale) = normalization(&mesh.positions);
@@ -499,7 +515,10 @@ impl Planarizer {
         let tol = self.options.tolerance;
         let start_stats = PlanarityStats::of_positions(&self.faces, &x0);
         if start_stats.max <= tol {
-            return Ok(self.finish(positions, x0, 0, input_planarity, None, start));
+            // Nothing moves, so ∇E = 0: a KKT point with zero multipliers.
+            let mut result = self.finish(positions, x0, 0, input_planarity, None, start);
+            result.report.stationarity_residual = Some(0.0);
+            return Ok(result);
         }
 
         // Normalized copy: unit bounding-box diagonal, centred at the origin.
@@ -683,12 +702,18 @@ impl Planarizer {
         // gives the least-squares multipliers of the current point. A step is kept if it
         // lowers the stationarity residual or the worst planarity without raising the
         // other above its tolerance; otherwise it is halved.
-        let mut stationarity = f64::NAN;
-        if self.options.least_movement && self.movable_planarity(&x).max <= tol {
+        let stationarity = if self.options.least_movement && self.movable_planarity(&x).max <= tol {
             let polish = self.optimality_phase(&mut x, &xn0, tol, trace)?;
             iterations += polish.0;
-            stationarity = polish.1;
-        }
+            polish.1
+        } else {
+            // Without the optimality phase, one multiplier estimate (a single
+            // factorization) still tells how far the result is from first-order optimal.
+            self.penalty = self.base_penalty * OPTIMALITY_PENALTY_FACTOR;
+            let mut step = vec![Vec3::zeros(); nv];
+            self.least_squares_multipliers(&x, &xn0, &[0.0], &mut step)?;
+            self.stationarity(&x, &xn0)
+        };
         let out: Vec<Vec3> = (0..nv)
             .map(|v| {
                 if self.free_index[v] == NOT_FREE {
@@ -817,11 +842,12 @@ impl Planarizer {
         &mut self,
         x: &[Vec3],
         x0: &[Vec3],
+        shifts: &[f64],
         step: &mut [Vec3],
     ) -> Result<()> {
         self.fit_planes(x)?;
         let mut best: Option<(f64, Vec<f64>)> = None;
-        for shift in [0.0, 1e4 * self.options.closeness] {
+        for &shift in shifts {
             self.lambda.iter_mut().for_each(|l| *l = 0.0);
             if self.shifted_step(x, x0, false, shift, step)? {
                 let rho = self.penalty;
@@ -841,13 +867,16 @@ impl Planarizer {
         Ok(())
     }
 
-    /// The optimality phase (see `solve`): SQP on the constraint manifold from the
-    /// feasible `x` towards a KKT point of min E(x − x0) subject to planarity. Each
-    /// iteration takes the regularised SQP step (tangent to the constraints, with the
-    /// Lagrangian curvature of the current multipliers, or a proximal shift where that is
-    /// indefinite), retracts it onto the planar set, and keeps it if E decreased (halving
-    /// it otherwise): every iterate is planar to `tol`, E does not increase beyond a 1e-13 relative round-off allowance.
-    /// Returns (iterations, final relative stationarity residual).
+    /// The optimality phase (see `solve`): SQP from the feasible `x` towards a KKT point
+    /// of min E(x − x0) subject to planarity. It starts from least-squares multipliers and
+    /// takes projected-Newton SQP steps (the Lagrangian curvature with each face's block
+    /// clamped to positive semi-definite, see `linearize`; a proximal shift only if the
+    /// factorization still fails), with a backtracking line search on the
+    /// augmented-Lagrangian merit and the proximal multiplier update, one factorization per
+    /// iteration. It stops when the relative stationarity residual is ≤
+    /// `STATIONARITY_TOLERANCE` and every movable face is within `tol`, then polishes
+    /// feasibility by the snap projection if needed. Returns (iterations, final relative
+    /// stationarity residual with the solver's multipliers).
     fn optimality_phase(
         &mut self,
         x: &mut Vec<Vec3>,
@@ -860,22 +889,24 @@ impl Planarizer {
         self.lambda.iter_mut().for_each(|l| *l = 0.0);
         self.fit_planes(x)?;
         let mut step = vec![Vec3::zeros(); nv];
+        let w = self.options.closeness;
         // Least-squares multipliers first, so the SQP steps start with the right curvature.
-        self.least_squares_multipliers(x, x0, &mut step)?;
-        let mut current_e = self.objective(x, x0);
-        let mut current_kkt = self.stationarity(x, x0);
+        self.least_squares_multipliers(x, x0, &[0.0, 1e4 * w], &mut step)?;
+        let mut kkt = self.stationarity(x, x0);
+        let mut trial = x.clone();
         let mut iterations = 0;
         let mut shift = 0.0f64;
-        let mut flat = 0;
-        while iterations < OPTIMALITY_MAX_ITERATIONS && current_kkt > STATIONARITY_TOLERANCE {
+        while iterations < OPTIMALITY_MAX_ITERATIONS
+            && !(kkt <= STATIONARITY_TOLERANCE && self.movable_planarity(x).max <= tol)
+        {
             iterations += 1;
-            // Levenberg–Marquardt-like shift on the SQP matrix: the smallest of a ×4 ladder
-            // that is positive definite, starting a quarter below the last one (the
-            // indefinite part comes from the constraint curvature λ ∇²c).
-            let w = self.options.closeness;
             let mut trial_shift = if shift < 1e-2 * w { 0.0 } else { shift / 4.0 };
-            let mut ok = false;
-            while trial_shift <= 1e4 * w {
+            // Exact Lagrangian curvature first; where it is indefinite, the per-face
+            // projection (and only then a proximal shift).
+            self.convexify = false;
+            let mut ok = trial_shift == 0.0 && self.shifted_step(x, x0, true, 0.0, &mut step)?;
+            self.convexify = true;
+            while !ok && trial_shift <= 1e4 * w {
                 if self.shifted_step(x, x0, true, trial_shift, &mut step)? {
                     ok = true;
                     break;
@@ -889,58 +920,67 @@ impl Planarizer {
             if !ok && !self.shifted_step(x, x0, false, 0.0, &mut step)? {
                 break;
             }
-            shift = trial_shift;
+            shift = if ok { trial_shift } else { 1e4 * w };
+            // The step is tangent to the linearised constraints; the snap projection
+            // (quadratically convergent, usually one or two factorizations) takes it back
+            // onto the planar set, which also avoids the Maratos effect of a penalty merit.
+            // On the planar set E itself is the merit: the step is kept if E decreased
+            // (allowing round-off), else halved.
             let rho = self.penalty;
             let new_lambda: Vec<f64> = (0..self.lambda.len())
                 .map(|h| self.lambda[h] + rho * self.lin_residual[h])
                 .collect();
             let saved_planes = self.planes.clone();
-            let mut alpha = 1.0;
+            let current_e = self.objective(x, x0);
             let mut accepted = None;
+            let mut alpha = 1.0;
             for _ in 0..20 {
-                let mut trial = x.clone();
                 for &v in &self.free_vertices {
                     trial[v] = x[v] + step[v] * alpha;
                 }
                 let feasible = self.project(&mut trial, tol)?;
                 let e = self.objective(&trial, x0);
-                // Decrease, allowing round-off in E near the optimum.
                 if feasible && e < current_e + 1e-13 * current_e.abs() {
-                    accepted = Some((trial, e));
+                    accepted = Some(alpha);
                     break;
                 }
                 self.planes.copy_from_slice(&saved_planes);
                 alpha *= 0.5;
             }
-            let Some((trial, e)) = accepted else {
+            let Some(alpha) = accepted else {
                 self.planes.copy_from_slice(&saved_planes);
                 if trace {
                     eprintln!("planarize optimality iter {iterations}: no decrease");
                 }
                 break;
             };
-            // Stop when E no longer changes beyond round-off (3 iterations in a row).
-            if current_e - e <= 1e-12 * current_e.abs() {
-                flat += 1;
-            } else {
-                flat = 0;
+            std::mem::swap(x, &mut trial);
+            // λ⁺ of the full step; for a shorter one, interpolate (λ⁺ is the Newton
+            // estimate at the new point, so only full steps converge quadratically).
+            for (l, nl) in self.lambda.iter_mut().zip(&new_lambda) {
+                *l += alpha * (nl - *l);
             }
-            *x = trial;
-            current_e = e;
-            self.lambda.copy_from_slice(&new_lambda);
-            self.least_squares_multipliers(x, x0, &mut step)?;
-            current_kkt = self.stationarity(x, x0);
-            if flat >= 3 {
-                break;
-            }
+            kkt = self.stationarity(x, x0);
             if trace {
                 eprintln!(
                     "planarize optimality iter {iterations}: curvature {ok} shift {shift:.2e} alpha {alpha} \
-                     E {current_e:.9e} stationarity {current_kkt:.3e}"
+                     E {:.9e} stationarity {kkt:.3e} max {:.3e} %",
+                    self.objective(x, x0),
+                    self.movable_planarity(x).max
                 );
             }
         }
-        Ok((iterations, current_kkt))
+        self.convexify = false;
+        if self.movable_planarity(x).max > tol {
+            // Feasibility polish: the snap projection moves the vertices by the order of
+            // the remaining violation.
+            self.project(x, tol)?;
+        }
+        // The reported residual uses multipliers re-estimated at the final mesh with its
+        // best-fit planes (λ⁺ of the last step belongs to the step's planes), so it bounds
+        // the least-squares residual from above.
+        self.least_squares_multipliers(x, x0, &[0.0, 1e4 * w], &mut step)?;
+        Ok((iterations, self.stationarity(x, x0)))
     }
 
     /// Planarity statistics over the faces that have at least one free vertex.
@@ -1152,34 +1192,75 @@ impl Planarizer {
                 gq,
                 dq: Vector3::zeros(),
             };
-            // Schur complement blocks S_ij = δ_ij ρ n nᵀ − M_i H⁻¹ M_jᵀ (free vertices only).
-            let mut off = self.face_value_offset[a];
+            // Schur complement blocks S_ij = δ_ij ρ n nᵀ − M_i H⁻¹ M_jᵀ (free vertices only),
+            // assembled densely over the face's free vertices.
             let nn = n * n.transpose() * rho;
             let hinv_gq = hinv * gq;
-            for i in 0..k {
+            let local: Vec<usize> = (0..k)
+                .filter(|&i| self.free_index[face[i]] != NOT_FREE)
+                .collect();
+            let kf = local.len();
+            let mut block = DMatrix::<f64>::zeros(3 * kf, 3 * kf);
+            for (li, &i) in local.iter().enumerate() {
                 let vi = face[i];
-                if self.free_index[vi] == NOT_FREE {
-                    continue;
-                }
                 let mi_h = self.corner_m[s + i] * hinv;
                 g[vi] += n * self.corner_y[s + i] - self.corner_m[s + i] * hinv_gq;
-                for j in 0..=i {
-                    if self.free_index[face[j]] == NOT_FREE {
-                        continue;
-                    }
+                for (lj, &j) in local.iter().enumerate().take(li + 1) {
                     let mut b = -(mi_h * self.corner_m[s + j].transpose());
                     if i == j {
                         b += nn;
+                    }
+                    block.fixed_view_mut::<3, 3>(3 * li, 3 * lj).copy_from(&b);
+                    if li != lj {
+                        block
+                            .fixed_view_mut::<3, 3>(3 * lj, 3 * li)
+                            .copy_from(&b.transpose());
+                    }
+                }
+            }
+            if self.convexify && use_curv {
+                // Projected Newton: the face's share of the closeness diagonal plus its
+                // block, with negative eigenvalues clamped to zero, minus the share again.
+                // The sum over faces stays ⪰ 0 (⪰ w_c I with the closeness term), so the
+                // step is a descent direction without a global shift; faces whose local
+                // Lagrangian Hessian is convex keep their exact curvature. It changes the
+                // matrix, not the gradient, so not the fixed point.
+                for (li, &i) in local.iter().enumerate() {
+                    let share = self.options.closeness / self.active_valence[face[i]] as f64;
+                    for r in 0..3 {
+                        block[(3 * li + r, 3 * li + r)] += share;
+                    }
+                }
+                let eig = block.clone().symmetric_eigen();
+                if eig.eigenvalues.iter().any(|&l| l < 0.0) {
+                    let clamped = eig.eigenvalues.map(|l| l.max(0.0));
+                    block = &eig.eigenvectors
+                        * DMatrix::from_diagonal(&clamped)
+                        * eig.eigenvectors.transpose();
+                }
+                for (li, &i) in local.iter().enumerate() {
+                    let share = self.options.closeness / self.active_valence[face[i]] as f64;
+                    for r in 0..3 {
+                        block[(3 * li + r, 3 * li + r)] -= share;
+                    }
+                }
+            }
+            // Values in the order of `new`: for each free i, for each free j ≤ i, the
+            // 3×3 block (lower half on the diagonal).
+            let mut off = self.face_value_offset[a];
+            for li in 0..kf {
+                for lj in 0..=li {
+                    if li == lj {
                         for r in 0..3 {
                             for c in 0..=r {
-                                self.values[off] = b[(r, c)];
+                                self.values[off] = block[(3 * li + r, 3 * li + c)];
                                 off += 1;
                             }
                         }
                     } else {
                         for r in 0..3 {
                             for c in 0..3 {
-                                self.values[off] = b[(r, c)];
+                                self.values[off] = block[(3 * li + r, 3 * lj + c)];
                                 off += 1;
                             }
                         }

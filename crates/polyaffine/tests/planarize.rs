@@ -144,6 +144,8 @@ fn planar_input_comes_back_unchanged() {
     }
     assert!(res.report.converged);
     assert_eq!(res.report.iterations, 0);
+    // Nothing moved, so the gradient of the movement vanishes: exactly stationary.
+    assert_eq!(res.report.stationarity_residual, Some(0.0));
 }
 
 #[test]
