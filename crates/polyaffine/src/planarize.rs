@@ -54,20 +54,30 @@
 //!
 //! With [`PlanarizeOptions::least_movement`], an **optimality** phase follows: SQP on the
 //! constraint manifold for the original problem (closeness anchored at the input again).
-//! Each iteration estimates the multipliers at the current planar mesh, takes the
-//! regularised SQP step with the Lagrangian curvature (or a proximal shift where that is
-//! indefinite), retracts it onto the planar set by the snap projection, and keeps it only
-//! if E decreased (halving it otherwise), so every iterate is planar to the tolerance and
-//! E never increases (beyond a 1e-13 relative round-off allowance). It stops
-//! when the relative stationarity residual ‖∇E + Jᵀλ‖ / ‖∇E‖ with the multiplier estimate
-//! is ≤ 1e-6 (reported as `stationarity_residual`), after 60 iterations, when E stops
-//! changing beyond round-off, or when no step decreases E. It costs many factorizations
-//! per iteration (multiplier estimates, shifted retries, a retraction per trial step), so
-//! it is off by default. Tested by an independent least-squares multiplier fit
-//! (tests/planarize.rs, `result_is_a_kkt_point_of_least_movement`: ≤ 1e-6 on hex_mesh.obj
-//! and quadmesh_planar.obj and on a 4/6/8 mixed mesh). The SQP matrix is shifted by the
-//! smallest μ of a ×4 ladder that makes it positive definite (Levenberg–Marquardt-like;
-//! fixed ×10 levels stalled on faces with collinear runs of vertices).
+//! It starts from least-squares multiplier estimates at the planar mesh. Each iteration
+//! takes one SQP step with the Lagrangian curvature; where that matrix is indefinite (its
+//! factorization fails), each face's block of it (with the face's share of the closeness
+//! diagonal) is projected onto the positive semi-definite cone by a small eigen
+//! decomposition ("projected Newton", so no global shift slows every direction; a proximal
+//! shift μI is only the last resort). The step is retracted onto the planar set by the snap
+//! projection; it is kept only if the retraction reaches the tolerance and E decreased
+//! (up to a 1e-13 relative round-off allowance), and halved otherwise.
+//! The multipliers are updated by the step (λ⁺), with no refit per iteration. It stops
+//! when the relative stationarity residual ‖∇E + Jᵀλ⁺‖ / ‖∇E‖ is ≤ 1e-7, after 60
+//! iterations, or when no step decreases E. The reported `stationarity_residual` is then
+//! recomputed with multipliers re-estimated at the final mesh and its best-fit planes
+//! (one factorization and two refining solves, `refine_multipliers`). Tested by an
+//! independent least-squares multiplier fit with the planes eliminated (tests/planarize.rs,
+//! `result_is_a_kkt_point_of_least_movement`: ≤ 1e-6 on hex_mesh.obj and
+//! quadmesh_planar.obj, `mixed_mesh_result_is_a_kkt_point` on a 4/6/8 mixed mesh), which
+//! also checks that the reported value agrees with the independent one within a factor 2.
+//! On dragon_quad.off the exact SQP matrix is indefinite at every iteration and the
+//! projected steps converge only linearly (60 iterations without reaching 1e-7), so the
+//! phase stays opt-in (docs/planarize.md has the measurements).
+//!
+//! Without the optimality phase, one multiplier estimate (one factorization) at the result
+//! still gives a finite `stationarity_residual`, which tells how far from first-order
+//! optimal the snap result is.
 //!
 //! `POLYAFFINE_PLANARIZE_TRACE=1` prints one line per iteration to stderr, for tuning.
 //!
@@ -111,6 +121,9 @@ const OPTIMALITY_PENALTY_FACTOR: f64 = 1e2;
 /// Iteration limit of one retraction onto the planar set.
 const PROJECTION_MAX_ITERATIONS: usize = 8;
 
+/// Proximal refinements of the final multiplier estimate (solves with one factorization).
+const MULTIPLIER_REFINEMENTS: usize = 2;
+
 /// Iteration limit of the optimality phase.
 const OPTIMALITY_MAX_ITERATIONS: usize = 60;
 
@@ -133,8 +146,9 @@ pub struct PlanarizeOptions {
     /// Maximum number of Gauss–Newton iterations.
     pub max_iterations: usize,
     /// Run the optimality phase after reaching the tolerance, so that the result is a KKT
-    /// point of the least-movement problem (slower: many factorizations per iteration).
-    /// Off, the result is planar but not the closest planar mesh.
+    /// point of the least-movement problem (slower: two or more factorizations per
+    /// iteration, up to 60 iterations). Off, the result is planar but not the closest
+    /// planar mesh.
     #[serde(default)]
     pub least_movement: bool,
 }
@@ -172,9 +186,10 @@ pub struct PlanarizeReport {
     /// Why the tolerance was not reached (None when converged).
     pub message: Option<String>,
     /// Relative KKT stationarity residual ‖∇E + Jᵀλ‖ / ‖∇E‖ of the result with the
-    /// solver's multiplier estimate (an upper bound of the least-squares one). Always
-    /// computed: by the optimality phase, else by one multiplier estimate at the result
-    /// (0 when the input was already planar: nothing moves). The key is omitted, never
+    /// solver's multiplier estimate at the result (planes and positions as unknowns; it
+    /// agrees with an independent least-squares fit within a factor 2 in the tests).
+    /// Always computed: after the optimality phase, else by one multiplier estimate at the
+    /// result (0 when the input was already planar: nothing moves). The key is omitted, never
     /// null, if it were not finite.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stationarity_residual: Option<f64>,
@@ -693,15 +708,9 @@ impl Planarizer {
                 }
             }
         }
-        // Phase 3 ("optimality"): the snap phase ends on a feasible mesh near, but not at,
-        // the closest one. From there, Lagrange–Newton steps on the KKT conditions of the
-        // original problem (closeness anchored at the input again): with α = 1 the
-        // regularised step below is the solution of
-        //   [H_L  Jᵀ; J  −I/ρ] [Δz; λ⁺] = [−∇E; −c],   H_L = ∇²E + Σ λ ∇²c,
-        // which converges fast near a KKT point. The first step starts from λ = 0 and
-        // gives the least-squares multipliers of the current point. A step is kept if it
-        // lowers the stationarity residual or the worst planarity without raising the
-        // other above its tolerance; otherwise it is halved.
+        // Phase 3 ("optimality", opt-in): the snap phase ends on a feasible mesh near, but
+        // not at, the closest one; `optimality_phase` moves along the planar set to a KKT
+        // point of the original problem (closeness anchored at the input again).
         let stationarity = if self.options.least_movement && self.movable_planarity(&x).max <= tol {
             let polish = self.optimality_phase(&mut x, &xn0, tol, trace)?;
             iterations += polish.0;
@@ -712,6 +721,7 @@ impl Planarizer {
             self.penalty = self.base_penalty * OPTIMALITY_PENALTY_FACTOR;
             let mut step = vec![Vec3::zeros(); nv];
             self.least_squares_multipliers(&x, &xn0, &[0.0], &mut step)?;
+            self.refine_multipliers(&x, &xn0, MULTIPLIER_REFINEMENTS)?;
             self.stationarity(&x, &xn0)
         };
         let out: Vec<Vec3> = (0..nv)
@@ -867,6 +877,45 @@ impl Planarizer {
         Ok(())
     }
 
+    /// Refines the multipliers at the fixed planar `x` by `rounds` proximal iterations
+    /// λ ← λ + ρ (c + J Δz) of the Gauss–Newton system, whose matrix does not depend on λ:
+    /// the factorization of the last `least_squares_multipliers` call with shift 0 is
+    /// reused, so each round is an assembly and a solve. Each round divides the error of a
+    /// constraint direction with singular value σ by 1 + ρσ²/w_c, which removes the bias of
+    /// the single estimate in weakly constrained directions. Keeps the best λ seen.
+    fn refine_multipliers(&mut self, x: &[Vec3], x0: &[Vec3], rounds: usize) -> Result<()> {
+        let nf = self.free_vertices.len();
+        let mut rhs = vec![0.0; 3 * nf];
+        let mut step = vec![Vec3::zeros(); self.num_vertices];
+        let mut best = (self.stationarity(x, x0), self.lambda.clone());
+        let rho = self.penalty;
+        for _ in 0..rounds {
+            self.linearize(x, x0, false, &mut rhs)?;
+            self.ldlt
+                .solve_in_place(faer::MatMut::from_column_major_slice_mut(
+                    &mut rhs,
+                    3 * nf,
+                    1,
+                ));
+            if !rhs.iter().all(|v| v.is_finite()) {
+                break;
+            }
+            for (k, &v) in self.free_vertices.iter().enumerate() {
+                step[v] = Vec3::new(rhs[3 * k], rhs[3 * k + 1], rhs[3 * k + 2]);
+            }
+            self.back_substitute(&step);
+            for h in 0..self.lambda.len() {
+                self.lambda[h] += rho * self.lin_residual[h];
+            }
+            let r = self.stationarity(x, x0);
+            if r < best.0 {
+                best = (r, self.lambda.clone());
+            }
+        }
+        self.lambda = best.1;
+        Ok(())
+    }
+
     /// The optimality phase (see `solve`): SQP from the feasible `x` towards a KKT point
     /// of min E(x − x0) subject to planarity. It starts from least-squares multipliers and
     /// takes projected-Newton SQP steps (the Lagrangian curvature with each face's block
@@ -979,7 +1028,8 @@ impl Planarizer {
         // The reported residual uses multipliers re-estimated at the final mesh with its
         // best-fit planes (λ⁺ of the last step belongs to the step's planes), so it bounds
         // the least-squares residual from above.
-        self.least_squares_multipliers(x, x0, &[0.0, 1e4 * w], &mut step)?;
+        self.least_squares_multipliers(x, x0, &[0.0], &mut step)?;
+        self.refine_multipliers(x, x0, MULTIPLIER_REFINEMENTS)?;
         Ok((iterations, self.stationarity(x, x0)))
     }
 

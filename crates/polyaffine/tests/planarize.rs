@@ -498,11 +498,12 @@ fn assert_kkt_point(name: &str, mesh: &PolyMesh, options: &PlanarizeOptions) {
     let r = stationarity_residual(mesh, &mesh.positions, &res.positions, options);
     eprintln!("{name}: stationarity residual {r:.3e}");
     assert!(r <= 1e-6, "{name}: stationarity residual {r:.3e}");
-    // The solver's own estimate bounds the least-squares residual from above.
+    // The reported residual (the solver's own multipliers, planes as unknowns) measures
+    // the same thing as the independent fit (planes eliminated): within a factor 2.
     let reported = res.report.stationarity_residual.unwrap();
     assert!(
-        reported >= r * (1.0 - 1e-6),
-        "{name}: reported {reported:.3e} < {r:.3e}"
+        reported <= 2.0 * r && r <= 2.0 * reported,
+        "{name}: reported {reported:.3e} vs independent {r:.3e}"
     );
 }
 
