@@ -188,6 +188,9 @@ fn quads_hexagons_and_mixed_meshes_reach_tolerance() {
         let res = planarize(&mesh, &PlanarizeOptions::default());
         assert!(res.report.converged, "{name}: {:?}", res.report);
         assert!(max_planarity(&mesh, &res.positions) <= TOL, "{name}");
+        // The default report measures first-order optimality too (finite, never null).
+        let s = res.report.stationarity_residual.unwrap();
+        assert!(s.is_finite() && s >= 0.0, "{name}: {s}");
         eprintln!("{name} {degrees:?}: {:?}", res.report);
     }
 }
@@ -283,6 +286,16 @@ fn second_solve_reuses_the_symbolic_analysis() {
     assert!(second.report.converged, "{:?}", second.report);
     assert!(max_planarity(&mesh, &second.positions) <= TOL);
     assert!(p.numeric_factorizations() > n1);
+    // Nothing of the first solve (multipliers, penalty, planes) leaks into the second: a
+    // fresh planarizer gives the same result.
+    let fresh = Planarizer::new(&mesh, &PlanarizeOptions::default())
+        .unwrap()
+        .solve(&moved, None)
+        .unwrap();
+    assert_eq!(fresh.report.iterations, second.report.iterations);
+    for (a, b) in fresh.positions.iter().zip(&second.positions) {
+        assert!((a - b).norm() <= 1e-12, "{a:?} vs {b:?}");
+    }
 }
 
 #[test]
