@@ -971,7 +971,7 @@ impl Planarizer {
             }
             shift = if ok { trial_shift } else { 1e4 * w };
             // The step is tangent to the linearised constraints; the snap projection
-            // (quadratically convergent, usually one or two factorizations) takes it back
+            // (quadratically convergent, at most 8 factorizations) takes it back
             // onto the planar set, which also avoids the Maratos effect of a penalty merit.
             // On the planar set E itself is the merit: the step is kept if E decreased
             // (allowing round-off), else halved.
