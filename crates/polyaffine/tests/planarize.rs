@@ -144,6 +144,8 @@ fn planar_input_comes_back_unchanged() {
     }
     assert!(res.report.converged);
     assert_eq!(res.report.iterations, 0);
+    // Nothing moved, so the gradient of the movement vanishes: exactly stationary.
+    assert_eq!(res.report.stationarity_residual, Some(0.0));
 }
 
 #[test]
@@ -186,6 +188,9 @@ fn quads_hexagons_and_mixed_meshes_reach_tolerance() {
         let res = planarize(&mesh, &PlanarizeOptions::default());
         assert!(res.report.converged, "{name}: {:?}", res.report);
         assert!(max_planarity(&mesh, &res.positions) <= TOL, "{name}");
+        // The default report measures first-order optimality too (finite, never null).
+        let s = res.report.stationarity_residual.unwrap();
+        assert!(s.is_finite() && s >= 0.0, "{name}: {s}");
         eprintln!("{name} {degrees:?}: {:?}", res.report);
     }
 }
@@ -281,6 +286,16 @@ fn second_solve_reuses_the_symbolic_analysis() {
     assert!(second.report.converged, "{:?}", second.report);
     assert!(max_planarity(&mesh, &second.positions) <= TOL);
     assert!(p.numeric_factorizations() > n1);
+    // Nothing of the first solve (multipliers, penalty, planes) leaks into the second: a
+    // fresh planarizer gives the same result.
+    let fresh = Planarizer::new(&mesh, &PlanarizeOptions::default())
+        .unwrap()
+        .solve(&moved, None)
+        .unwrap();
+    assert_eq!(fresh.report.iterations, second.report.iterations);
+    for (a, b) in fresh.positions.iter().zip(&second.positions) {
+        assert!((a - b).norm() <= 1e-12, "{a:?} vs {b:?}");
+    }
 }
 
 #[test]
@@ -496,11 +511,12 @@ fn assert_kkt_point(name: &str, mesh: &PolyMesh, options: &PlanarizeOptions) {
     let r = stationarity_residual(mesh, &mesh.positions, &res.positions, options);
     eprintln!("{name}: stationarity residual {r:.3e}");
     assert!(r <= 1e-6, "{name}: stationarity residual {r:.3e}");
-    // The solver's own estimate bounds the least-squares residual from above.
+    // The reported residual (the solver's own multipliers, planes as unknowns) measures
+    // the same thing as the independent fit (planes eliminated): within a factor 2.
     let reported = res.report.stationarity_residual.unwrap();
     assert!(
-        reported >= r * (1.0 - 1e-6),
-        "{name}: reported {reported:.3e} < {r:.3e}"
+        reported <= 2.0 * r && r <= 2.0 * reported,
+        "{name}: reported {reported:.3e} vs independent {r:.3e}"
     );
 }
 
