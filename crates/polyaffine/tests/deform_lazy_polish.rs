@@ -78,3 +78,41 @@ fn lazy_polish_skips_only_unconverged_polishes_and_ends_exact() {
         .fold(0.0, f64::max);
     assert!(dev < 2e-3 * diag, "deviation {dev} of diagonal {diag}");
 }
+
+/// `Deformer::reset` forgets every warm start (the iterate and the global systems' last
+/// solutions), so a used, reset Deformer solves bit for bit as a fresh one.
+#[test]
+fn reset_deformer_solves_exactly_as_a_fresh_one() {
+    let mesh = TranslationalParams {
+        nx: 12,
+        ny: 8,
+        ..Default::default()
+    }
+    .build()
+    .unwrap();
+    let topo = Topology::new(mesh.faces(), mesh.num_vertices());
+    let json = r#"{"roi": "all", "relative": true, "handles": [
+        {"box": {"min": [0, 0, 0], "max": [0.1, 1, 1]}},
+        {"box": {"min": [0.9, 0, 0], "max": [1, 1, 1]}, "rotate": {"axis": [0, 1, 0], "degrees": 40}}]}"#;
+    let setup = Setup::from_json(json)
+        .unwrap()
+        .resolve(&mesh, &topo)
+        .unwrap();
+    let opts = DeformOptions::default();
+    let mut used = Deformer::new(&mesh, &setup, &opts).unwrap();
+    let targets = used.targets_from_setup(&setup);
+    // A different pose first, so the warm starts hold something else.
+    let other: Vec<_> = targets
+        .iter()
+        .map(|p| p + polyaffine::Vec3::new(0.0, 0.0, 0.3))
+        .collect();
+    used.solve(&other).unwrap();
+    used.reset();
+    let again = used.solve(&targets).unwrap().positions;
+    let fresh = Deformer::new(&mesh, &setup, &opts)
+        .unwrap()
+        .solve(&targets)
+        .unwrap()
+        .positions;
+    assert_eq!(again, fresh);
+}

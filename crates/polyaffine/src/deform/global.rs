@@ -409,6 +409,11 @@ impl GlobalSystem {
         self.has_warm = false;
     }
 
+    /// Forgets the previous solution, so the next solve starts cold (as a fresh system).
+    pub fn forget_previous(&mut self) {
+        self.has_warm = false;
+    }
+
     /// Stored entries of the LDLᵀ factor (its fill).
     pub fn factor_nnz(&self) -> usize {
         self.ldlt.factor_nnz()

@@ -409,6 +409,11 @@ impl Deformer {
     /// Forgets the warm start: the next solve starts from the rest pose.
     pub fn reset(&mut self) {
         self.warm = None;
+        // The global systems also start their refinement from their last solution: forget
+        // it too, so a reset Deformer solves exactly (bit for bit) as a fresh one.
+        for s in &mut self.systems {
+            s.forget_previous();
+        }
     }
 
     /// Starts the next solve from these positions (e.g. a known solution), mesh units.
