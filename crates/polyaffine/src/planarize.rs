@@ -1427,18 +1427,7 @@ impl Planarizer {
 
     /// Augmented-Lagrangian merit E(x) + Σ λ c + ½ ρ Σ c², c_i = n_f·x_i − d_f.
     fn merit(&self, x: &[Vec3], x0: &[Vec3], planes: &[Plane]) -> f64 {
-        let o = &self.options;
-        let mut e = 0.0;
-        for &v in &self.free_vertices {
-            e += 0.5 * o.closeness * (x[v] - x0[v]).norm_squared();
-        }
-        if o.fairness > 0.0 {
-            for (v, nb) in &self.laplacian {
-                let w = 1.0 / nb.len() as f64;
-                let lv = (x[*v] - x0[*v]) - nb.iter().map(|&u| x[u] - x0[u]).sum::<Vec3>() * w;
-                e += 0.5 * o.fairness * lv.norm_squared();
-            }
-        }
+        let mut e = self.objective(x, x0);
         for &f in &self.active_faces {
             let s = self.faces.first_corner(f);
             let Plane { n, d } = planes[f];
