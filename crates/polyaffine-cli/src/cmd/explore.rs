@@ -270,7 +270,6 @@ pub fn run(args: Args) -> Result<()> {
             ));
         }
         crate::cmd::render::check_png_output(path, &[args.mesh.as_path()])?;
-        crate::common::check_files(&[path.as_path()], &[args.mesh.as_path()])?;
     }
     // Validate everything cheap before the computation.
     let opts = args.space.options()?;

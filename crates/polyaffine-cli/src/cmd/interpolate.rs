@@ -202,7 +202,6 @@ pub fn run(args: Args) -> Result<()> {
     check_dir_outputs(&args.output, &names, &inputs)?;
     if let Some(png) = &args.render {
         crate::cmd::render::check_png_output(png, &inputs)?;
-        crate::common::check_files(&[png.as_path()], &inputs)?;
     }
     let source = read_mesh(&args.source)?.mesh;
     let targets: Vec<PolyMesh> = args
@@ -258,7 +257,7 @@ pub fn run(args: Args) -> Result<()> {
     };
     let text = report_json(&report)?;
     let strip = match &args.render {
-        Some(path) => Some((path, strip_png(path, &inputs, &meshes, &report)?)),
+        Some(path) => Some((path, strip_png(&meshes, &report)?)),
         None => None,
     };
     let mut files = mesh_files(&meshes)?;
@@ -303,13 +302,8 @@ pub fn run(args: Args) -> Result<()> {
 }
 
 /// The `--render` strip: one panel per frame, captioned with its t or weights.
-fn strip_png(
-    path: &Path,
-    inputs: &[&Path],
-    meshes: &[(String, PolyMesh)],
-    report: &Report,
-) -> Result<Vec<u8>> {
-    crate::cmd::render::check_png_output(path, inputs)?;
+/// The path was checked (`check_png_output`) before any work.
+fn strip_png(meshes: &[(String, PolyMesh)], report: &Report) -> Result<Vec<u8>> {
     let panels: Vec<(&PolyMesh, String)> = meshes
         .iter()
         .zip(&report.frames)

@@ -4,7 +4,6 @@
 //! Every mesh is read before anything is drawn; the PNG is written atomically and never over
 //! an input.
 
-use crate::common::ensure_not_input;
 use polyaffine::{Error, PolyMesh, Result};
 use polyaffine_render::{ColorMode, Panel, RenderOptions, View};
 use std::path::{Path, PathBuf};
@@ -113,7 +112,8 @@ pub fn file_name(p: &Path) -> String {
         .unwrap_or_else(|| p.display().to_string())
 }
 
-/// A picture output must end in .png and must not be an input.
+/// A picture output must end in .png, must not be an input, and must be writable (the
+/// checks every file output gets, `check_files`).
 pub fn check_png_output(output: &Path, inputs: &[&Path]) -> Result<()> {
     let is_png = output
         .extension()
@@ -124,7 +124,7 @@ pub fn check_png_output(output: &Path, inputs: &[&Path]) -> Result<()> {
             output.display()
         )));
     }
-    ensure_not_input(output, inputs)
+    crate::common::check_files(&[output], inputs)
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32)> {
