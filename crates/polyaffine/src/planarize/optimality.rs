@@ -1,0 +1,245 @@
+//! The optimality phase of the planarizer ([`PlanarizeOptions::least_movement`]): multiplier
+//! estimates, the KKT stationarity residual, and SQP on the constraint manifold.
+
+use super::*;
+
+impl Planarizer {
+    /// Sets λ to multiplier estimates at the (planar) `x` (planes refitted): the λ⁺ of a
+    /// Gauss–Newton step, (J H⁻¹ Jᵀ + I/ρ)⁻¹ (c − J H⁻¹ ∇E). For closeness alone (H = w_c I)
+    /// and c = 0 these are the least-squares multipliers argmin ‖∇E + Jᵀλ‖, up to a
+    /// relative w_c/(ρσ²) for a constraint direction of singular value σ; with fairness
+    /// they are a consistent estimate that vanishes with ∇E. A large proximal shift μ
+    /// gives another estimate of the same limit (better conditioned where a constraint
+    /// direction is weak, σ small); the one with the lower stationarity residual is kept
+    /// (any λ bounds the least-squares residual from above). `x` is not changed.
+    pub(super) fn least_squares_multipliers(
+        &mut self,
+        x: &[Vec3],
+        x0: &[Vec3],
+        shifts: &[f64],
+        step: &mut [Vec3],
+    ) -> Result<()> {
+        self.fit_planes(x)?;
+        let mut best: Option<(f64, Vec<f64>)> = None;
+        for &shift in shifts {
+            self.lambda.iter_mut().for_each(|l| *l = 0.0);
+            if self.shifted_step(x, x0, false, shift, step)? {
+                let rho = self.penalty;
+                for h in 0..self.lambda.len() {
+                    self.lambda[h] = rho * self.lin_residual[h];
+                }
+                let r = self.stationarity(x, x0);
+                if best.as_ref().is_none_or(|(b, _)| r < *b) {
+                    best = Some((r, self.lambda.clone()));
+                }
+            }
+        }
+        match best {
+            Some((_, l)) => self.lambda = l,
+            None => self.lambda.iter_mut().for_each(|l| *l = 0.0),
+        }
+        Ok(())
+    }
+
+    /// Refines the multipliers at the fixed planar `x` by `rounds` proximal iterations
+    /// λ ← λ + ρ (c + J Δz) of the Gauss–Newton system, whose matrix does not depend on λ:
+    /// the factorization of the last `least_squares_multipliers` call with shift 0 is
+    /// reused, so each round is an assembly and a solve. Each round divides the error of a
+    /// constraint direction with singular value σ by 1 + ρσ²/w_c, which removes the bias of
+    /// the single estimate in weakly constrained directions. Keeps the best λ seen.
+    pub(super) fn refine_multipliers(
+        &mut self,
+        x: &[Vec3],
+        x0: &[Vec3],
+        rounds: usize,
+    ) -> Result<()> {
+        let nf = self.free_vertices.len();
+        let mut rhs = vec![0.0; 3 * nf];
+        let mut step = vec![Vec3::zeros(); self.num_vertices];
+        let mut best = (self.stationarity(x, x0), self.lambda.clone());
+        let rho = self.penalty;
+        for _ in 0..rounds {
+            self.linearize(x, x0, false, &mut rhs)?;
+            self.ldlt
+                .solve_in_place(faer::MatMut::from_column_major_slice_mut(
+                    &mut rhs,
+                    3 * nf,
+                    1,
+                ));
+            if !rhs.iter().all(|v| v.is_finite()) {
+                break;
+            }
+            for (k, &v) in self.free_vertices.iter().enumerate() {
+                step[v] = Vec3::new(rhs[3 * k], rhs[3 * k + 1], rhs[3 * k + 2]);
+            }
+            self.back_substitute(&step);
+            for h in 0..self.lambda.len() {
+                self.lambda[h] += rho * self.lin_residual[h];
+            }
+            let r = self.stationarity(x, x0);
+            if r < best.0 {
+                best = (r, self.lambda.clone());
+            }
+        }
+        self.lambda = best.1;
+        Ok(())
+    }
+
+    /// The optimality phase (see `solve`): SQP from the feasible `x` towards a KKT point
+    /// of min E(x − x0) subject to planarity. It starts from least-squares multipliers and
+    /// takes projected-Newton SQP steps (the Lagrangian curvature with each face's block
+    /// clamped to positive semi-definite, see `linearize`; a proximal shift only if the
+    /// factorization still fails), with a backtracking line search on the
+    /// augmented-Lagrangian merit and the proximal multiplier update, one factorization per
+    /// iteration. It stops when the relative stationarity residual is ≤
+    /// `STATIONARITY_TOLERANCE` and every movable face is within `tol`, then polishes
+    /// feasibility by the snap projection if needed. Returns (iterations, final relative
+    /// stationarity residual with the solver's multipliers).
+    pub(super) fn optimality_phase(
+        &mut self,
+        x: &mut Vec<Vec3>,
+        x0: &[Vec3],
+        tol: f64,
+        trace: bool,
+    ) -> Result<(usize, f64)> {
+        let nv = self.num_vertices;
+        self.penalty = self.base_penalty * OPTIMALITY_PENALTY_FACTOR;
+        self.lambda.iter_mut().for_each(|l| *l = 0.0);
+        self.fit_planes(x)?;
+        let mut step = vec![Vec3::zeros(); nv];
+        let w = self.options.closeness;
+        // Least-squares multipliers first, so the SQP steps start with the right curvature.
+        self.least_squares_multipliers(x, x0, &[0.0, 1e4 * w], &mut step)?;
+        let mut kkt = self.stationarity(x, x0);
+        let mut trial = x.clone();
+        let mut iterations = 0;
+        let mut shift = 0.0f64;
+        while iterations < OPTIMALITY_MAX_ITERATIONS
+            && !(kkt <= STATIONARITY_TOLERANCE && self.movable_planarity(x).max <= tol)
+        {
+            iterations += 1;
+            let mut trial_shift = if shift < 1e-2 * w { 0.0 } else { shift / 4.0 };
+            // Exact Lagrangian curvature first; where it is indefinite, the per-face
+            // projection (and only then a proximal shift).
+            self.convexify = false;
+            let mut ok = trial_shift == 0.0 && self.shifted_step(x, x0, true, 0.0, &mut step)?;
+            self.convexify = true;
+            while !ok && trial_shift <= 1e4 * w {
+                if self.shifted_step(x, x0, true, trial_shift, &mut step)? {
+                    ok = true;
+                    break;
+                }
+                trial_shift = if trial_shift == 0.0 {
+                    1e-2 * w
+                } else {
+                    4.0 * trial_shift
+                };
+            }
+            if !ok && !self.shifted_step(x, x0, false, 0.0, &mut step)? {
+                break;
+            }
+            shift = if ok { trial_shift } else { 1e4 * w };
+            // The step is tangent to the linearised constraints; the snap projection
+            // (quadratically convergent, at most 8 factorizations) takes it back
+            // onto the planar set, which also avoids the Maratos effect of a penalty merit.
+            // On the planar set E itself is the merit: the step is kept if E decreased
+            // (allowing round-off), else halved.
+            let rho = self.penalty;
+            let new_lambda: Vec<f64> = (0..self.lambda.len())
+                .map(|h| self.lambda[h] + rho * self.lin_residual[h])
+                .collect();
+            let saved_planes = self.planes.clone();
+            let current_e = self.objective(x, x0);
+            let mut accepted = None;
+            let mut alpha = 1.0;
+            for _ in 0..20 {
+                for &v in &self.free_vertices {
+                    trial[v] = x[v] + step[v] * alpha;
+                }
+                let feasible = self.project(&mut trial, tol)?;
+                let e = self.objective(&trial, x0);
+                if feasible && e < current_e + 1e-13 * current_e.abs() {
+                    accepted = Some(alpha);
+                    break;
+                }
+                self.planes.copy_from_slice(&saved_planes);
+                alpha *= 0.5;
+            }
+            let Some(alpha) = accepted else {
+                self.planes.copy_from_slice(&saved_planes);
+                if trace {
+                    eprintln!("planarize optimality iter {iterations}: no decrease");
+                }
+                break;
+            };
+            std::mem::swap(x, &mut trial);
+            // λ⁺ of the full step; for a shorter one, interpolate (λ⁺ is the Newton
+            // estimate at the new point, so only full steps converge quadratically).
+            for (l, nl) in self.lambda.iter_mut().zip(&new_lambda) {
+                *l += alpha * (nl - *l);
+            }
+            kkt = self.stationarity(x, x0);
+            if trace {
+                eprintln!(
+                    "planarize optimality iter {iterations}: curvature {ok} shift {shift:.2e} alpha {alpha} \
+                     E {:.9e} stationarity {kkt:.3e} max {:.3e} %",
+                    self.objective(x, x0),
+                    self.movable_planarity(x).max
+                );
+            }
+        }
+        self.convexify = false;
+        if self.movable_planarity(x).max > tol {
+            // Feasibility polish: the snap projection moves the vertices by the order of
+            // the remaining violation.
+            self.project(x, tol)?;
+        }
+        // The reported residual uses multipliers re-estimated at the final mesh with its
+        // best-fit planes (λ⁺ of the last step belongs to the step's planes), so it bounds
+        // the least-squares residual from above.
+        self.least_squares_multipliers(x, x0, &[0.0], &mut step)?;
+        self.refine_multipliers(x, x0, MULTIPLIER_REFINEMENTS)?;
+        Ok((iterations, self.stationarity(x, x0)))
+    }
+
+    /// Relative KKT stationarity residual at (x, planes, λ): ‖∇E + Jᵀλ‖ / ‖∇E‖ over the
+    /// free positions and the plane parameters, with c_i = n_f·x_i − d_f. The plane part
+    /// is Σ_i λ_i ∂c_i/∂(a, b, e) = Σ_i λ_i (t₁·(x_i − m), t₂·(x_i − m), −1). The least-
+    /// squares multipliers could only do better, so this bounds the first-order optimality
+    /// error (0 when ∇E is 0, i.e. nothing moved).
+    pub(super) fn stationarity(&self, x: &[Vec3], x0: &[Vec3]) -> f64 {
+        let mut g = vec![Vec3::zeros(); self.num_vertices];
+        self.objective_gradient(x, x0, &mut g);
+        let grad_norm2: f64 = self
+            .free_vertices
+            .iter()
+            .map(|&v| g[v].norm_squared())
+            .sum();
+        let mut plane_part = 0.0;
+        for &f in &self.active_faces {
+            let s = self.faces.first_corner(f);
+            let face = self.faces.face(f);
+            let n = self.planes[f].n;
+            let (t1, t2) = tangent_basis(n);
+            let m = face.iter().map(|&v| x[v]).sum::<Vec3>() / face.len() as f64;
+            let mut gq = Vector3::zeros();
+            for (i, &v) in face.iter().enumerate() {
+                let l = self.lambda[s + i];
+                g[v] += n * l;
+                gq += Vector3::new(t1.dot(&(x[v] - m)), t2.dot(&(x[v] - m)), -1.0) * l;
+            }
+            plane_part += gq.norm_squared();
+        }
+        let res2: f64 = self
+            .free_vertices
+            .iter()
+            .map(|&v| g[v].norm_squared())
+            .sum::<f64>()
+            + plane_part;
+        if grad_norm2 > 0.0 {
+            (res2 / grad_norm2).sqrt()
+        } else {
+            0.0
+        }
+    }
+}

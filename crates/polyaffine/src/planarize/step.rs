@@ -1,0 +1,417 @@
+//! One regularised SQP step of the planarizer: the best-fit planes, the reduced Newton
+//! system with the per-face plane unknowns eliminated, its solve and back-substitution,
+//! the objective and the augmented-Lagrangian merit, and the retraction onto the planar set.
+
+use super::*;
+
+impl Planarizer {
+    /// One regularised Newton step at `x` (closeness anchored at `anchor`) with a proximal
+    /// shift μ on the positions (matrix H + μI + ρJᵀJ, Lagrangian curvature iff `newton`):
+    /// linearize, factor, solve, check the solve, and back-substitute the plane steps.
+    /// Returns false if the matrix is not positive definite or the solve is inaccurate.
+    pub(super) fn shifted_step(
+        &mut self,
+        x: &[Vec3],
+        anchor: &[Vec3],
+        newton: bool,
+        shift: f64,
+        step: &mut [Vec3],
+    ) -> Result<bool> {
+        let nf = self.free_vertices.len();
+        let mut rhs = vec![0.0; 3 * nf];
+        self.linearize(x, anchor, newton, &mut rhs)?;
+        for v in &mut self.values[self.closeness_offset..self.closeness_offset + 3 * nf] {
+            *v = self.options.closeness + shift;
+        }
+        let matrix = self.pattern.matrix(&self.values)?;
+        self.factorizations += 1;
+        if let Err(e) = self.ldlt.factorize(&matrix) {
+            if std::env::var_os("POLYAFFINE_PLANARIZE_TRACE").is_some() {
+                eprintln!("    factorization failed (newton {newton}, shift {shift})");
+            }
+            return if newton { Ok(false) } else { Err(e) };
+        }
+        let mut sol = rhs.clone();
+        self.ldlt
+            .solve_in_place(faer::MatMut::from_column_major_slice_mut(
+                &mut sol,
+                3 * nf,
+                1,
+            ));
+        let res = residual_norm(&matrix, &sol, &rhs);
+        let rhs_norm = rhs.iter().map(|v| v * v).sum::<f64>().sqrt();
+        if !(sol.iter().all(|v| v.is_finite()) && res <= 1e-6 * rhs_norm) {
+            if std::env::var_os("POLYAFFINE_PLANARIZE_TRACE").is_some() {
+                eprintln!("    step rejected: residual {res:.2e}, rhs {rhs_norm:.2e}");
+            }
+            return Ok(false);
+        }
+        step.iter_mut().for_each(|s| *s = Vec3::zeros());
+        for (k, &v) in self.free_vertices.iter().enumerate() {
+            step[v] = Vec3::new(sol[3 * k], sol[3 * k + 1], sol[3 * k + 2]);
+        }
+        self.back_substitute(step);
+        Ok(true)
+    }
+
+    /// Objective E(x − x0) (closeness + fairness), without constraint terms.
+    pub(super) fn objective(&self, x: &[Vec3], x0: &[Vec3]) -> f64 {
+        let o = &self.options;
+        let mut e = 0.0;
+        for &v in &self.free_vertices {
+            e += 0.5 * o.closeness * (x[v] - x0[v]).norm_squared();
+        }
+        if o.fairness > 0.0 {
+            for (v, nb) in &self.laplacian {
+                let w = 1.0 / nb.len() as f64;
+                let lv = (x[*v] - x0[*v]) - nb.iter().map(|&u| x[u] - x0[u]).sum::<Vec3>() * w;
+                e += 0.5 * o.fairness * lv.norm_squared();
+            }
+        }
+        e
+    }
+
+    /// Retraction onto the planar set: minimum-displacement Gauss–Newton projections
+    /// (closeness anchored at the current iterate, no multipliers, a large penalty), which
+    /// converge quadratically and move the vertices by the order of the violation. Returns
+    /// whether every movable face reached `tol`. Multipliers and penalty are restored.
+    pub(super) fn project(&mut self, x: &mut [Vec3], tol: f64) -> Result<bool> {
+        let saved_lambda = std::mem::take(&mut self.lambda);
+        let saved_penalty = self.penalty;
+        self.lambda = vec![0.0; saved_lambda.len()];
+        self.penalty = self.base_penalty * SNAP_PENALTY_FACTOR;
+        self.fit_planes(x)?;
+        let mut step = vec![Vec3::zeros(); self.num_vertices];
+        let mut ok = self.movable_planarity(x).max <= tol;
+        for _ in 0..PROJECTION_MAX_ITERATIONS {
+            if ok {
+                break;
+            }
+            let anchor = x.to_vec();
+            self.lambda.iter_mut().for_each(|l| *l = 0.0);
+            if !self.shifted_step(x, &anchor, false, 0.0, &mut step)? {
+                break;
+            }
+            for &v in &self.free_vertices {
+                x[v] += step[v];
+            }
+            let mut planes = self.planes.clone();
+            self.trial_planes(1.0, &mut planes);
+            self.planes = planes;
+            ok = self.movable_planarity(x).max <= tol;
+        }
+        self.lambda = saved_lambda;
+        self.penalty = saved_penalty;
+        Ok(ok)
+    }
+
+    /// Best-fit planes of all active faces at `x` (normalized coordinates): the centroid
+    /// and the eigenvector of the smallest eigenvalue of the scatter matrix. Fails on
+    /// zero-area or collinear faces, which have no plane.
+    pub(super) fn fit_planes(&mut self, x: &[Vec3]) -> Result<()> {
+        for &f in &self.active_faces {
+            let face = self.faces.face(f);
+            let c = face.iter().map(|&v| x[v]).sum::<Vec3>() / face.len() as f64;
+            let mut scatter = Matrix3::zeros();
+            for &v in face {
+                let d = x[v] - c;
+                scatter += d * d.transpose();
+            }
+            let eig = scatter.symmetric_eigen();
+            let mut order = [0usize, 1, 2];
+            order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
+            let (l1, l2) = (eig.eigenvalues[order[1]], eig.eigenvalues[order[2]]);
+            if !(l1 > 1e-28 && l1 > 1e-14 * l2) {
+                return Err(Error::InvalidMesh(format!(
+                    "face {f} is degenerate (zero area or collinear vertices); it has no plane"
+                )));
+            }
+            let n: Vec3 = eig.eigenvectors.column(order[0]).into();
+            self.planes[f] = Plane { n, d: n.dot(&c) };
+        }
+        Ok(())
+    }
+
+    /// Builds the reduced Newton system at (x, planes): per face, the plane unknowns
+    /// q = (a, b, e) (normal rotation n ← normalize(n + a t₁ + b t₂), offset e relative to
+    /// the face centroid m) are eliminated by a 3×3 Schur complement, leaving a block on the
+    /// face's free vertices. Writes the face blocks into `values` and the right-hand side
+    /// −∇ (after elimination) into `rhs`. With `newton`, the Hessian includes the constraint
+    /// curvature λ_i ∂²c_i with the current multipliers (the Hessian of the Lagrangian, as
+    /// in SQP; the exact augmented-Lagrangian Hessian would weight it by λ + ρc, which is
+    /// huge and indefinite far from feasibility and equal at a feasible point); without
+    /// it, this is Gauss–Newton. The gradient is always the exact one.
+    pub(super) fn linearize(
+        &mut self,
+        x: &[Vec3],
+        x0: &[Vec3],
+        newton: bool,
+        rhs: &mut [f64],
+    ) -> Result<()> {
+        let rho = self.penalty;
+        let mut g = std::mem::take(&mut self.grad);
+        self.objective_gradient(x, x0, &mut g);
+        self.grad = g;
+        let g = &mut self.grad;
+        for (a, &f) in self.active_faces.iter().enumerate() {
+            let s = self.faces.first_corner(f);
+            let face = self.faces.face(f);
+            let k = face.len();
+            let Plane { n, d } = self.planes[f];
+            let (t1, t2) = tangent_basis(n);
+            let m = face.iter().map(|&v| x[v]).sum::<Vec3>() / k as f64;
+            let e = d - n.dot(&m);
+            let mut hqq = Matrix3::zeros();
+            let mut gq = Vector3::zeros();
+            let (mut curv, mut spread) = (0.0, 0.0);
+            for (i, &v) in face.iter().enumerate() {
+                let xt = x[v] - m;
+                let w = n.dot(&xt);
+                let c = w - e;
+                let (u, vv) = (t1.dot(&xt), t2.dot(&xt));
+                let y = self.lambda[s + i] + rho * c;
+                let gi = Vector3::new(u, vv, -1.0);
+                hqq += gi * gi.transpose() * rho;
+                gq += gi * y;
+                curv += self.lambda[s + i] * w;
+                spread += u * u + vv * vv;
+                self.corner_g[s + i] = gi;
+                self.corner_y[s + i] = y;
+            }
+            // A vanishing proximal term on the plane step keeps the 3×3 block invertible
+            // for any face shape; it changes the path, not the fixed point.
+            let reg = 1e-10 * rho;
+            hqq[(0, 0)] += reg * spread;
+            hqq[(1, 1)] += reg * spread;
+            hqq[(2, 2)] += reg * k as f64;
+            let mut use_curv = newton;
+            let hinv = loop {
+                let mut h = hqq;
+                if use_curv {
+                    // ∂²c_i/∂a² = ∂²c_i/∂b² = −n·(x_i − m) (the normal moves on a sphere).
+                    h[(0, 0)] -= curv;
+                    h[(1, 1)] -= curv;
+                }
+                match h.cholesky() {
+                    Some(ch) => break ch.inverse(),
+                    None if use_curv => use_curv = false,
+                    None => {
+                        return Err(Error::Numerical(format!(
+                            "planarize: the plane system of face {f} is singular"
+                        )));
+                    }
+                }
+            };
+            // M_i = ∂²Φ/∂x_i∂q = ρ n g_iᵀ + y_i [t₁ t₂ 0].
+            for i in 0..k {
+                let gi = self.corner_g[s + i];
+                let mut mi = n * gi.transpose() * rho;
+                if use_curv {
+                    let y = self.lambda[s + i];
+                    for r in 0..3 {
+                        mi[(r, 0)] += y * t1[r];
+                        mi[(r, 1)] += y * t2[r];
+                    }
+                }
+                self.corner_m[s + i] = mi;
+            }
+            self.face_local[f] = FaceLocal {
+                t1,
+                t2,
+                m,
+                e,
+                hinv,
+                gq,
+                dq: Vector3::zeros(),
+            };
+            // Schur complement blocks S_ij = δ_ij ρ n nᵀ − M_i H⁻¹ M_jᵀ (free vertices only),
+            // assembled densely over the face's free vertices.
+            let nn = n * n.transpose() * rho;
+            let hinv_gq = hinv * gq;
+            let local: Vec<usize> = (0..k)
+                .filter(|&i| self.free_index[face[i]] != NOT_FREE)
+                .collect();
+            let kf = local.len();
+            let mut block = DMatrix::<f64>::zeros(3 * kf, 3 * kf);
+            for (li, &i) in local.iter().enumerate() {
+                let vi = face[i];
+                let mi_h = self.corner_m[s + i] * hinv;
+                g[vi] += n * self.corner_y[s + i] - self.corner_m[s + i] * hinv_gq;
+                for (lj, &j) in local.iter().enumerate().take(li + 1) {
+                    let mut b = -(mi_h * self.corner_m[s + j].transpose());
+                    if i == j {
+                        b += nn;
+                    }
+                    block.fixed_view_mut::<3, 3>(3 * li, 3 * lj).copy_from(&b);
+                    if li != lj {
+                        block
+                            .fixed_view_mut::<3, 3>(3 * lj, 3 * li)
+                            .copy_from(&b.transpose());
+                    }
+                }
+            }
+            if self.convexify && use_curv {
+                // Projected Newton: the face's share of the closeness diagonal plus its
+                // block, with negative eigenvalues clamped to zero, minus the share again.
+                // The sum over faces stays ⪰ 0 (⪰ w_c I with the closeness term), so the
+                // step is a descent direction without a global shift; faces whose local
+                // Lagrangian Hessian is convex keep their exact curvature. It changes the
+                // matrix, not the gradient, so not the fixed point.
+                for (li, &i) in local.iter().enumerate() {
+                    let share = self.options.closeness / self.active_valence[face[i]] as f64;
+                    for r in 0..3 {
+                        block[(3 * li + r, 3 * li + r)] += share;
+                    }
+                }
+                let eig = block.clone().symmetric_eigen();
+                if eig.eigenvalues.iter().any(|&l| l < 0.0) {
+                    let clamped = eig.eigenvalues.map(|l| l.max(0.0));
+                    block = &eig.eigenvectors
+                        * DMatrix::from_diagonal(&clamped)
+                        * eig.eigenvectors.transpose();
+                }
+                for (li, &i) in local.iter().enumerate() {
+                    let share = self.options.closeness / self.active_valence[face[i]] as f64;
+                    for r in 0..3 {
+                        block[(3 * li + r, 3 * li + r)] -= share;
+                    }
+                }
+            }
+            // Values in the order of `new`: for each free i, for each free j ≤ i, the
+            // 3×3 block (lower half on the diagonal).
+            let mut off = self.face_value_offset[a];
+            for li in 0..kf {
+                for lj in 0..=li {
+                    if li == lj {
+                        for r in 0..3 {
+                            for c in 0..=r {
+                                self.values[off] = block[(3 * li + r, 3 * li + c)];
+                                off += 1;
+                            }
+                        }
+                    } else {
+                        for r in 0..3 {
+                            for c in 0..3 {
+                                self.values[off] = block[(3 * li + r, 3 * lj + c)];
+                                off += 1;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        for (k, &v) in self.free_vertices.iter().enumerate() {
+            rhs[3 * k] = -g[v].x;
+            rhs[3 * k + 1] = -g[v].y;
+            rhs[3 * k + 2] = -g[v].z;
+        }
+        Ok(())
+    }
+
+    /// Plane steps dq = −H⁻¹ (g_q + Σ_i M_iᵀ Δx_i), and the linearized constraint values
+    /// c_i + n·Δx_i + g_i·dq for the multiplier update.
+    pub(super) fn back_substitute(&mut self, step: &[Vec3]) {
+        let rho = self.penalty;
+        for &f in &self.active_faces {
+            let s = self.faces.first_corner(f);
+            let face = self.faces.face(f);
+            let n = self.planes[f].n;
+            let loc = &mut self.face_local[f];
+            let mut acc = loc.gq;
+            for (i, &v) in face.iter().enumerate() {
+                if self.free_index[v] != NOT_FREE {
+                    acc += self.corner_m[s + i].transpose() * step[v];
+                }
+            }
+            let dq = -(loc.hinv * acc);
+            loc.dq = dq;
+            for (i, &v) in face.iter().enumerate() {
+                let c = (self.corner_y[s + i] - self.lambda[s + i]) / rho;
+                self.lin_residual[s + i] = c + n.dot(&step[v]) + self.corner_g[s + i].dot(&dq);
+            }
+        }
+    }
+
+    /// Planes after a step of length `alpha` along the last back-substituted plane steps.
+    pub(super) fn trial_planes(&self, alpha: f64, out: &mut [Plane]) {
+        for &f in &self.active_faces {
+            let loc = &self.face_local[f];
+            let n = self.planes[f].n;
+            let nn = (n + (loc.t1 * loc.dq[0] + loc.t2 * loc.dq[1]) * alpha).normalize();
+            out[f] = Plane {
+                n: nn,
+                d: nn.dot(&loc.m) + loc.e + alpha * loc.dq[2],
+            };
+        }
+    }
+
+    /// Gradient of E (closeness + fairness of the displacement x − x0) at `x`, on every
+    /// vertex (fixed ones included; callers read the free ones).
+    pub(super) fn objective_gradient(&self, x: &[Vec3], x0: &[Vec3], g: &mut [Vec3]) {
+        let o = &self.options;
+        g.iter_mut().for_each(|v| *v = Vec3::zeros());
+        for &v in &self.free_vertices {
+            g[v] = (x[v] - x0[v]) * o.closeness;
+        }
+        if o.fairness > 0.0 {
+            for (v, nb) in &self.laplacian {
+                let w = 1.0 / nb.len() as f64;
+                let lv = (x[*v] - x0[*v]) - nb.iter().map(|&u| x[u] - x0[u]).sum::<Vec3>() * w;
+                let lv = lv * o.fairness;
+                g[*v] += lv;
+                for &u in nb {
+                    g[u] -= lv * w;
+                }
+            }
+        }
+    }
+
+    /// Augmented-Lagrangian merit E(x) + Σ λ c + ½ ρ Σ c², c_i = n_f·x_i − d_f.
+    pub(super) fn merit(&self, x: &[Vec3], x0: &[Vec3], planes: &[Plane]) -> f64 {
+        let mut e = self.objective(x, x0);
+        for &f in &self.active_faces {
+            let s = self.faces.first_corner(f);
+            let Plane { n, d } = planes[f];
+            for (i, &v) in self.faces.face(f).iter().enumerate() {
+                let c = n.dot(&x[v]) - d;
+                e += self.lambda[s + i] * c + 0.5 * self.penalty * c * c;
+            }
+        }
+        e
+    }
+}
+
+/// An orthonormal basis of the plane orthogonal to the unit vector `n`.
+pub(super) fn tangent_basis(n: Vec3) -> (Vec3, Vec3) {
+    let a = if n.x.abs() < 0.9 {
+        Vec3::x()
+    } else {
+        Vec3::y()
+    };
+    let t1 = (a - n * n.dot(&a)).normalize();
+    (t1, n.cross(&t1))
+}
+
+/// ‖K x − b‖ for K stored as its lower triangle (column-compressed).
+pub(super) fn residual_norm(
+    k: &faer::sparse::SparseColMat<usize, f64>,
+    x: &[f64],
+    b: &[f64],
+) -> f64 {
+    let k = k.as_ref();
+    let sym = k.symbolic();
+    let (ptr, rows, vals) = (sym.col_ptr(), sym.row_idx(), k.val());
+    let nnz = sym.col_nnz();
+    let mut y: Vec<f64> = b.iter().map(|v| -v).collect();
+    for j in 0..x.len() {
+        let end = nnz.map_or(ptr[j + 1], |c| ptr[j] + c[j]);
+        for p in ptr[j]..end {
+            let (i, v) = (rows[p], vals[p]);
+            y[i] += v * x[j];
+            if i != j {
+                y[j] += v * x[i];
+            }
+        }
+    }
+    y.iter().map(|v| v * v).sum::<f64>().sqrt()
+}
