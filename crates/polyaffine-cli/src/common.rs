@@ -31,7 +31,7 @@ pub fn ensure_not_input(output: &Path, inputs: &[&Path]) -> Result<()> {
     let out = file_key(output);
     for input in inputs {
         if file_key(input) == out {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "refusing to overwrite the input {} with the output {} (choose another output path)",
                 input.display(),
                 output.display()
@@ -44,7 +44,7 @@ pub fn ensure_not_input(output: &Path, inputs: &[&Path]) -> Result<()> {
 /// A file output must go into an existing directory and must not be a directory itself.
 fn ensure_writable_file(path: &Path) -> Result<()> {
     if path.is_dir() {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "the output {} is a directory, not a file",
             path.display()
         )));
@@ -54,7 +54,7 @@ fn ensure_writable_file(path: &Path) -> Result<()> {
         _ => Path::new("."),
     };
     if !parent.is_dir() {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "cannot write {}: the directory {} does not exist",
             path.display(),
             parent.display()
@@ -72,7 +72,7 @@ pub fn check_files(outputs: &[&Path], inputs: &[&Path]) -> Result<()> {
         ensure_not_input(out, inputs)?;
         let key = file_key(out);
         if let Some((_, other)) = keys.iter().find(|(k, _)| *k == key) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "two outputs are the same file: {} and {}",
                 other.display(),
                 out.display()
@@ -97,7 +97,7 @@ pub fn check_outputs(output: &Path, report: Option<&Path>, inputs: &[&Path]) -> 
 /// existing file, and none of the files it will hold is an input or an existing directory.
 pub fn check_dir_outputs(dir: &Path, names: &[String], inputs: &[&Path]) -> Result<()> {
     if dir.exists() && !dir.is_dir() {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "{} exists and is not a directory",
             dir.display()
         )));
@@ -106,7 +106,7 @@ pub fn check_dir_outputs(dir: &Path, names: &[String], inputs: &[&Path]) -> Resu
     for name in names {
         let path = dir.join(name);
         if path.is_dir() {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "the output {} is a directory, not a file",
                 path.display()
             )));
@@ -124,7 +124,7 @@ pub fn report_json<R: serde::Serialize + ?Sized>(report: &R) -> Result<String> {
         ))
     })?;
     let mut text = serde_json::to_string_pretty(report)
-        .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))?;
+        .map_err(|e| Error::invalid_setup(format!("cannot encode the report: {e}")))?;
     text.push('\n');
     Ok(text)
 }

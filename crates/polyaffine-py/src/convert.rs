@@ -27,7 +27,7 @@ pub fn to_py(e: Error) -> PyErr {
             PyFileNotFoundError::new_err(message)
         }
         Error::Io { .. } => PyOSError::new_err(message),
-        Error::Parse { .. } | Error::InvalidMesh(_) | Error::InvalidSetup(_) => {
+        Error::Parse { .. } | Error::InvalidMesh { .. } | Error::InvalidSetup { .. } => {
             PyValueError::new_err(message)
         }
     }

@@ -34,7 +34,10 @@ fn resolve_setup(
 
 fn in_file(path: &Path, e: Error) -> Error {
     match e {
-        Error::InvalidSetup(msg) => Error::InvalidSetup(format!("{}: {msg}", path.display())),
+        Error::InvalidSetup { key, message } => Error::InvalidSetup {
+            key,
+            message: format!("{}: {message}", path.display()),
+        },
         other => other,
     }
 }

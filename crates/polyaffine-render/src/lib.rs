@@ -22,7 +22,7 @@ pub mod raster;
 pub mod text;
 
 use colormap::{PLANARITY_SCALE_MAX_PERCENT, VIRIDIS_STOPS, planarity_color};
-use polyaffine::{Error, PolyMesh, Result, Vec3};
+use polyaffine::{Element, Error, PolyMesh, Result, Vec3};
 use raster::{NO_FACE, SUPERSAMPLING, SampleBuffer};
 use rayon::prelude::*;
 use std::path::Path;
@@ -224,9 +224,7 @@ impl Camera {
 /// Renders `panels` side by side on one canvas.
 pub fn render(panels: &[Panel], options: &RenderOptions) -> Result<Picture> {
     if panels.is_empty() {
-        return Err(Error::InvalidSetup(
-            "nothing to render: no mesh given".into(),
-        ));
+        return Err(Error::invalid_setup("nothing to render: no mesh given"));
     }
     if options.width < 16
         || options.height < 16
@@ -234,7 +232,7 @@ pub fn render(panels: &[Panel], options: &RenderOptions) -> Result<Picture> {
         || options.height > 16384
         || options.width as u64 * options.height as u64 > MAX_PIXELS
     {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "picture size {}x{}: each side must be 16 to 16384 pixels and the whole at most {} \
              megapixels",
             options.width,
@@ -246,7 +244,7 @@ pub fn render(panels: &[Panel], options: &RenderOptions) -> Result<Picture> {
         if let Some(v) = &p.face_values
             && v.len() != p.mesh.num_faces()
         {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "panel {i}: {} face values for {} faces",
                 v.len(),
                 p.mesh.num_faces()
@@ -257,10 +255,10 @@ pub fn render(panels: &[Panel], options: &RenderOptions) -> Result<Picture> {
             .iter()
             .any(|q| !q.iter().all(|c| c.is_finite()))
         {
-            return Err(Error::InvalidMesh(format!(
-                "panel {i} ({}): a vertex position is not finite",
-                p.caption
-            )));
+            return Err(Error::invalid_mesh(
+                Element::Mesh,
+                format!("panel {i} ({}): a vertex position is not finite", p.caption),
+            ));
         }
     }
     let camera = Camera::new(options.view);
@@ -321,7 +319,7 @@ pub fn render(panels: &[Panel], options: &RenderOptions) -> Result<Picture> {
     };
     let (pw, ph, scale) = layout(cols);
     if scale.is_nan() || scale <= 0.0 || pw <= 2 * MARGIN || ph <= caption_h + 2 * MARGIN {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "picture size {}x{} is too small for {n} panels",
             options.width, options.height
         )));

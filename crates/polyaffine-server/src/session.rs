@@ -14,7 +14,7 @@ use polyaffine::planarize::{PlanarizeOptions, Planarizer};
 use polyaffine::quality::{self, PlanarityStats};
 use polyaffine::setup::{CurveSpec, HandleSpec, RoiSpec, Selection, Setup};
 use polyaffine::shape_space::{ShapeSpace, ShapeSpaceOptions};
-use polyaffine::{Error, PolyMesh, Result, Topology, Vec3};
+use polyaffine::{Element, Error, PolyMesh, Result, Topology, Vec3};
 use std::time::{Duration, Instant};
 
 /// Local/global iterations per `Deformer::solve` call. The frame budget is spent in calls
@@ -83,7 +83,10 @@ pub struct Session {
 impl Session {
     pub fn new(name: &str, mesh: PolyMesh) -> Result<Session> {
         if mesh.num_faces() == 0 {
-            return Err(Error::InvalidMesh(format!("{name}: the mesh has no faces")));
+            return Err(Error::invalid_mesh(
+                Element::Mesh,
+                format!("{name}: the mesh has no faces"),
+            ));
         }
         let topo = Topology::new(mesh.faces(), mesh.num_vertices());
         Ok(Session {
@@ -253,7 +256,7 @@ impl Session {
     fn check_vertices(&self, what: &str, vs: &[usize]) -> Result<()> {
         let nv = self.rest.num_vertices();
         if let Some(&v) = vs.iter().find(|&&v| v >= nv) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "{what}: vertex {v} does not exist (the mesh has {nv} vertices)"
             )));
         }
@@ -323,7 +326,7 @@ impl Session {
                 if let Some(v) = &vertices {
                     self.check_vertices("ROI", v)?;
                     if v.is_empty() {
-                        return Err(Error::InvalidSetup("ROI: no vertices selected".into()));
+                        return Err(Error::invalid_setup("ROI: no vertices selected"));
                     }
                 }
                 self.push_undo();
@@ -335,7 +338,7 @@ impl Session {
                 for (k, g) in groups.iter().enumerate() {
                     self.check_vertices(&format!("handle {k}"), g)?;
                     if g.is_empty() {
-                        return Err(Error::InvalidSetup(format!("handle {k} has no vertices")));
+                        return Err(Error::invalid_setup(format!("handle {k} has no vertices")));
                     }
                 }
                 self.push_undo();
@@ -351,7 +354,7 @@ impl Session {
             ClientMsg::SetPlanarLoop { boundary_loop } => {
                 if boundary_loop.is_some_and(|k| k >= self.topo.boundary_loops.len()) {
                     let k = boundary_loop.unwrap_or_default();
-                    return Err(Error::InvalidSetup(format!(
+                    return Err(Error::invalid_setup(format!(
                         "boundary loop {k} does not exist (the mesh has {})",
                         self.topo.boundary_loops.len()
                     )));
@@ -366,7 +369,7 @@ impl Session {
                     "arap" => Energy::Arap,
                     "asap" => Energy::Asap,
                     other => {
-                        return Err(Error::InvalidSetup(format!(
+                        return Err(Error::invalid_setup(format!(
                             "energy must be \"arap\" or \"asap\", got \"{other}\""
                         )));
                     }
@@ -377,7 +380,7 @@ impl Session {
             }
             ClientMsg::SetLambda { lambda } => {
                 if !(lambda.is_finite() && lambda >= 0.0) {
-                    return Err(Error::InvalidSetup(format!(
+                    return Err(Error::invalid_setup(format!(
                         "lambda must be a non-negative number, got {lambda}"
                     )));
                 }
@@ -388,14 +391,14 @@ impl Session {
             }
             ClientMsg::Drag { handle, matrix } => {
                 if handle >= self.handles.len() {
-                    return Err(Error::InvalidSetup(format!(
+                    return Err(Error::invalid_setup(format!(
                         "drag: handle {handle} does not exist ({} handle groups)",
                         self.handles.len()
                     )));
                 }
                 if !matrix.iter().all(|x| x.is_finite()) {
-                    return Err(Error::InvalidSetup(
-                        "drag: the transform has a non-finite entry".into(),
+                    return Err(Error::invalid_setup(
+                        "drag: the transform has a non-finite entry",
                     ));
                 }
                 if !self.dragging {
@@ -421,7 +424,7 @@ impl Session {
                 let s = self
                     .undo
                     .pop()
-                    .ok_or_else(|| Error::InvalidSetup("nothing to undo".into()))?;
+                    .ok_or_else(|| Error::invalid_setup("nothing to undo"))?;
                 self.redo.push(self.snapshot());
                 self.restore(s)?;
                 self.after_jump("undo")
@@ -430,7 +433,7 @@ impl Session {
                 let s = self
                     .redo
                     .pop()
-                    .ok_or_else(|| Error::InvalidSetup("nothing to redo".into()))?;
+                    .ok_or_else(|| Error::invalid_setup("nothing to redo"))?;
                 self.undo.push(self.snapshot());
                 self.restore(s)?;
                 self.after_jump("redo")
@@ -480,7 +483,7 @@ impl Session {
             }
             ClientMsg::Interpolate { t } => {
                 if !(t.is_finite() && (-1.0..=2.0).contains(&t)) {
-                    return Err(Error::InvalidSetup(format!(
+                    return Err(Error::invalid_setup(format!(
                         "interpolation t must be in [-1, 2], got {t}"
                     )));
                 }
@@ -528,7 +531,7 @@ impl Session {
                 let space = self
                     .shape_space
                     .as_mut()
-                    .ok_or_else(|| Error::InvalidSetup("compute the shape space first".into()))?;
+                    .ok_or_else(|| Error::invalid_setup("compute the shape space first"))?;
                 space.recenter(&[(pair[0], u), (pair[1], v)])?;
                 let positions = space.origin();
                 let reply = modes_msg(space);
@@ -537,8 +540,8 @@ impl Session {
                 out.extend(self.frame(&positions, 0, ms, true, 0.0, "shape_space"));
                 Ok(out)
             }
-            ClientMsg::Reload => Err(Error::InvalidSetup(
-                "reload is handled by the server, not the session".into(),
+            ClientMsg::Reload => Err(Error::invalid_setup(
+                "reload is handled by the server, not the session",
             )),
         }
     }
@@ -546,7 +549,7 @@ impl Session {
     fn space(&self) -> Result<&ShapeSpace> {
         self.shape_space
             .as_ref()
-            .ok_or_else(|| Error::InvalidSetup("compute the shape space first".into()))
+            .ok_or_else(|| Error::invalid_setup("compute the shape space first"))
     }
 
     fn after_jump(&mut self, source: &str) -> Result<Vec<Reply>> {

@@ -25,35 +25,70 @@ impl fmt::Display for Location {
     }
 }
 
+/// The mesh element an [`Error::InvalidMesh`] is about, so a caller can select or highlight it
+/// without parsing the message. Indices are 0-based, as in [`crate::PolyMesh`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Element {
+    /// Vertex `i` (its position, or its use by the faces).
+    Vertex(usize),
+    /// Face `i` (its degree, its vertex indices, its shape).
+    Face(usize),
+    /// The edge between vertices `a` and `b` (e.g. shared by more than two faces).
+    Edge(usize, usize),
+    /// The mesh as a whole (no faces, zero extent, counts that do not match another mesh).
+    Mesh,
+}
+
+/// Everything that can go wrong in the library. Match on the variant to react to a class of
+/// failure; the fields say where; `Display` gives the whole message for a person.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     /// The operating system refused a read or write.
     #[error("{}: {source}", path.display())]
     Io {
+        /// The file or directory the operation was about.
         path: PathBuf,
+        /// What the operating system said.
         #[source]
         source: std::io::Error,
     },
     /// A mesh or setup file is malformed.
     #[error("{}{}{}: {message}", path.display(), if matches!(location, Location::File) { "" } else { ":" }, location)]
     Parse {
+        /// The file being read.
         path: PathBuf,
+        /// Where in the file.
         location: Location,
+        /// What is wrong there (control characters escaped).
         message: String,
     },
     /// A mesh violates an invariant the operation needs (index out of range, NaN, degree < 3,
-    /// degenerate face, mismatched connectivity, ...). The message names the element.
-    #[error("invalid mesh: {0}")]
-    InvalidMesh(String),
-    /// An impossible or inconsistent setup (empty ROI, missing vertex, handle outside ROI, ...).
-    #[error("invalid setup: {0}")]
-    InvalidSetup(String),
+    /// degenerate face, mismatched connectivity, ...). Build it with [`Error::invalid_mesh`].
+    #[error("invalid mesh: {message}")]
+    InvalidMesh {
+        /// The offending element ([`Element::Mesh`] when it is the mesh as a whole).
+        element: Element,
+        /// The reason, naming the element as the user counts it (e.g. "face 3 has 2 vertices").
+        message: String,
+    },
+    /// An impossible or inconsistent setup or option (empty ROI, missing vertex, handle
+    /// outside ROI, a parameter out of range, ...). Build it with [`Error::invalid_setup`] or
+    /// [`Error::invalid_setup_key`].
+    #[error("invalid setup: {message}")]
+    InvalidSetup {
+        /// The setup key or option at fault (e.g. `"roi"`, `"handles[1].rotate"`,
+        /// `"--max-iters"`), when one is to blame.
+        key: Option<String>,
+        /// The reason, for a person.
+        message: String,
+    },
     /// A numerical method could not proceed (e.g. a factorization broke down).
     #[error("numerical failure: {0}")]
     Numerical(String),
 }
 
 impl Error {
+    /// An operating-system failure on `path`.
     pub fn io(path: &Path, source: std::io::Error) -> Self {
         Error::Io {
             path: path.to_path_buf(),
@@ -67,6 +102,37 @@ impl Error {
             path: path.to_path_buf(),
             location,
             message: escape_control(&message.into()),
+        }
+    }
+    /// An [`Error::InvalidMesh`] about `element`.
+    pub fn invalid_mesh(element: Element, message: impl Into<String>) -> Self {
+        Error::InvalidMesh {
+            element,
+            message: message.into(),
+        }
+    }
+    /// An [`Error::InvalidSetup`] that blames no single key.
+    pub fn invalid_setup(message: impl Into<String>) -> Self {
+        Error::InvalidSetup {
+            key: None,
+            message: message.into(),
+        }
+    }
+    /// An [`Error::InvalidSetup`] about the setup key or option `key`.
+    pub fn invalid_setup_key(key: impl Into<String>, message: impl Into<String>) -> Self {
+        Error::InvalidSetup {
+            key: Some(key.into()),
+            message: message.into(),
+        }
+    }
+    /// The message of an [`Error::InvalidMesh`] or [`Error::InvalidSetup`], or the whole
+    /// `Display` text of any other error.
+    pub fn message(&self) -> String {
+        match self {
+            Error::InvalidMesh { message, .. } | Error::InvalidSetup { message, .. } => {
+                message.clone()
+            }
+            other => other.to_string(),
         }
     }
 }
@@ -88,4 +154,5 @@ pub fn escape_control(text: &str) -> String {
         .collect()
 }
 
+/// `Result` with the library's [`Error`].
 pub type Result<T, E = Error> = std::result::Result<T, E>;

@@ -93,7 +93,7 @@ use crate::affine::CompatibilitySystem;
 use crate::deform::global::{Accuracy, GlobalSystem, Problem};
 use crate::deform::local::closest_rotation;
 use crate::deform::{FaceWeighting, FairnessWeights};
-use crate::error::{Error, Result};
+use crate::error::{Element, Error, Result};
 use crate::mesh::{PolyMesh, Topology, Vec3};
 use crate::quality::{self, PlanarityStats};
 use nalgebra::Matrix3;
@@ -199,14 +199,14 @@ impl Interpolator {
     pub fn new(source: &PolyMesh, targets: &[PolyMesh], options: &InterpOptions) -> Result<Self> {
         let t0 = Instant::now();
         if !(options.lambda.is_finite() && options.lambda >= 0.0) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "lambda must be a non-negative number, got {}",
                 options.lambda
             )));
         }
         if targets.is_empty() {
-            return Err(Error::InvalidSetup(
-                "interpolation needs at least one target mesh".into(),
+            return Err(Error::invalid_setup(
+                "interpolation needs at least one target mesh",
             ));
         }
         for (k, q) in targets.iter().enumerate() {
@@ -215,20 +215,27 @@ impl Interpolator {
         let nv = source.num_vertices();
         let nf = source.num_faces();
         if nf == 0 {
-            return Err(Error::InvalidMesh("the source mesh has no faces".into()));
+            return Err(Error::invalid_mesh(
+                Element::Mesh,
+                "the source mesh has no faces",
+            ));
         }
         let topo = Topology::new(source.faces(), nv);
         if let Some(&e) = topo.non_manifold_edges.first() {
             let [a, b] = topo.edges[e].vertices;
-            return Err(Error::InvalidMesh(format!(
-                "edge {a}-{b} is shared by more than two faces (non-manifold)"
-            )));
+            return Err(Error::invalid_mesh(
+                Element::Edge(a, b),
+                format!("edge {a}-{b} is shared by more than two faces (non-manifold)"),
+            ));
         }
         let (lo, hi) = quality::bounding_box(&source.positions);
         let centre = (lo + hi) * 0.5;
         let scale = (hi - lo).norm();
         if !(scale > 0.0) {
-            return Err(Error::InvalidMesh("the source mesh has zero extent".into()));
+            return Err(Error::invalid_mesh(
+                Element::Mesh,
+                "the source mesh has zero extent",
+            ));
         }
         let to_internal = |p: &Vec3| (p - centre) / scale;
         let rest_n: Vec<Vec3> = source.positions.iter().map(to_internal).collect();
@@ -403,14 +410,14 @@ impl Interpolator {
     /// t, outside [0, 1] it extrapolates.
     pub fn frame(&mut self, t: f64) -> Result<Frame> {
         if self.targets.len() != 1 {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "a frame at t needs exactly one target, this interpolator has {}; \
                  use blend with one weight per target",
                 self.targets.len()
             )));
         }
         if !t.is_finite() {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "t must be a finite number, got {t}"
             )));
         }
@@ -421,14 +428,14 @@ impl Interpolator {
     /// (1, 0, …) give target 1, all zeros the source.
     pub fn blend(&mut self, weights: &[f64]) -> Result<Frame> {
         if weights.len() != self.targets.len() {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "expected {} weights (one per target), got {}",
                 self.targets.len(),
                 weights.len()
             )));
         }
         if let Some((k, w)) = weights.iter().enumerate().find(|(_, w)| !w.is_finite()) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "weight {} must be a finite number, got {w}",
                 k + 1
             )));
@@ -622,28 +629,37 @@ fn exact_normal_image(
 fn check_same_connectivity(source: &PolyMesh, target: &PolyMesh, k: usize) -> Result<()> {
     let which = format!("target {}", k + 1);
     if target.num_vertices() != source.num_vertices() {
-        return Err(Error::InvalidMesh(format!(
-            "{which} has {} vertices, the source has {}; interpolation needs the same \
+        return Err(Error::invalid_mesh(
+            Element::Mesh,
+            format!(
+                "{which} has {} vertices, the source has {}; interpolation needs the same \
              connectivity",
-            target.num_vertices(),
-            source.num_vertices()
-        )));
+                target.num_vertices(),
+                source.num_vertices()
+            ),
+        ));
     }
     if target.num_faces() != source.num_faces() {
-        return Err(Error::InvalidMesh(format!(
-            "{which} has {} faces, the source has {}; interpolation needs the same \
+        return Err(Error::invalid_mesh(
+            Element::Mesh,
+            format!(
+                "{which} has {} faces, the source has {}; interpolation needs the same \
              connectivity",
-            target.num_faces(),
-            source.num_faces()
-        )));
+                target.num_faces(),
+                source.num_faces()
+            ),
+        ));
     }
     if let Some(f) = (0..source.num_faces()).find(|&f| source.face(f) != target.face(f)) {
-        return Err(Error::InvalidMesh(format!(
-            "{which}: face {f} is {:?} in the source but {:?} in the target; interpolation \
+        return Err(Error::invalid_mesh(
+            Element::Face(f),
+            format!(
+                "{which}: face {f} is {:?} in the source but {:?} in the target; interpolation \
              needs the same connectivity",
-            source.face(f),
-            target.face(f)
-        )));
+                source.face(f),
+                target.face(f)
+            ),
+        ));
     }
     Ok(())
 }

@@ -24,5 +24,5 @@ pub mod quality;
 pub mod setup;
 pub mod shape_space;
 
-pub use error::{Error, Location, Result};
+pub use error::{Element, Error, Location, Result};
 pub use mesh::{FaceList, PolyMesh, Topology, Vec3};

@@ -94,7 +94,7 @@
 //! on the least-squares compromise. It then stops for lack of progress and reports
 //! `converged: false` with an explanation, never NaN.
 
-use crate::error::{Error, Result};
+use crate::error::{Element, Error, Result};
 use crate::linalg::{SparseLdlt, SymmetricPattern};
 use crate::mesh::{FaceList, PolyMesh, Topology, Vec3};
 use crate::quality::{bounding_box, polygon_planarity};
@@ -278,19 +278,19 @@ impl Planarizer {
     pub fn new(mesh: &PolyMesh, options: &PlanarizeOptions) -> Result<Planarizer> {
         let o = options;
         if !(o.tolerance.is_finite() && o.tolerance > 0.0) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "planarize: tolerance must be a positive number of percent, got {}",
                 o.tolerance
             )));
         }
         if !(o.closeness.is_finite() && o.closeness > 0.0) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "planarize: closeness weight must be positive and finite, got {}",
                 o.closeness
             )));
         }
         if !(o.fairness.is_finite() && o.fairness >= 0.0) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "planarize: fairness weight must be non-negative and finite, got {}",
                 o.fairness
             )));
@@ -300,11 +300,14 @@ impl Planarizer {
         let topo = Topology::new(&faces, nv);
         if let Some(&e) = topo.non_manifold_edges.first() {
             let [a, b] = topo.edges[e].vertices;
-            return Err(Error::InvalidMesh(format!(
-                "planarize needs a manifold mesh: edge ({a}, {b}) and {} more edges have more \
+            return Err(Error::invalid_mesh(
+                Element::Edge(a, b),
+                format!(
+                    "planarize needs a manifold mesh: edge ({a}, {b}) and {} more edges have more \
                  than two faces",
-                topo.non_manifold_edges.len() - 1
-            )));
+                    topo.non_manifold_edges.len() - 1
+                ),
+            ));
         }
         for (f, face) in faces.iter().enumerate() {
             if face
@@ -312,16 +315,19 @@ impl Planarizer {
                 .enumerate()
                 .any(|(i, v)| face[i + 1..].contains(v))
             {
-                return Err(Error::InvalidMesh(format!(
-                    "face {f} repeats a vertex ({face:?}); planarize needs simple polygons"
-                )));
+                return Err(Error::invalid_mesh(
+                    Element::Face(f),
+                    format!(
+                        "face {f} repeats a vertex ({face:?}); planarize needs simple polygons"
+                    ),
+                ));
             }
         }
         let used = mesh.used_vertices();
         let mut is_fixed = vec![false; nv];
         for &v in &o.fixed {
             if v >= nv {
-                return Err(Error::InvalidSetup(format!(
+                return Err(Error::invalid_setup(format!(
                     "planarize: fixed vertex {v} does not exist (the mesh has {nv} vertices)"
                 )));
             }
@@ -495,31 +501,35 @@ impl Planarizer {
         let start = Instant::now();
         let nv = self.num_vertices;
         if positions.len() != nv {
-            return Err(Error::InvalidMesh(format!(
-                "planarize: expected {nv} positions, got {}",
-                positions.len()
-            )));
+            return Err(Error::invalid_mesh(
+                Element::Mesh,
+                format!(
+                    "planarize: expected {nv} positions, got {}",
+                    positions.len()
+                ),
+            ));
         }
         if let Some(v) = positions
             .iter()
             .position(|p| !p.iter().all(|c| c.is_finite()))
         {
-            return Err(Error::InvalidMesh(format!(
-                "planarize: vertex {v} has a non-finite coordinate"
-            )));
+            return Err(Error::invalid_mesh(
+                Element::Vertex(v),
+                format!("planarize: vertex {v} has a non-finite coordinate"),
+            ));
         }
         let mut x0 = positions.to_vec();
         if let Some(t) = fixed_targets {
             if t.len() != self.options.fixed.len() {
-                return Err(Error::InvalidSetup(format!(
+                return Err(Error::invalid_setup(format!(
                     "planarize: {} fixed targets for {} fixed vertices",
                     t.len(),
                     self.options.fixed.len()
                 )));
             }
             if t.iter().any(|p| !p.iter().all(|c| c.is_finite())) {
-                return Err(Error::InvalidSetup(
-                    "planarize: a fixed target has a non-finite coordinate".into(),
+                return Err(Error::invalid_setup(
+                    "planarize: a fixed target has a non-finite coordinate",
                 ));
             }
             for (&v, &p) in self.options.fixed.iter().zip(t) {
@@ -1146,9 +1156,12 @@ impl Planarizer {
             order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
             let (l1, l2) = (eig.eigenvalues[order[1]], eig.eigenvalues[order[2]]);
             if !(l1 > 1e-28 && l1 > 1e-14 * l2) {
-                return Err(Error::InvalidMesh(format!(
-                    "face {f} is degenerate (zero area or collinear vertices); it has no plane"
-                )));
+                return Err(Error::invalid_mesh(
+                    Element::Face(f),
+                    format!(
+                        "face {f} is degenerate (zero area or collinear vertices); it has no plane"
+                    ),
+                ));
             }
             let n: Vec3 = eig.eigenvectors.column(order[0]).into();
             self.planes[f] = Plane { n, d: n.dot(&c) };

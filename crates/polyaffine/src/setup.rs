@@ -252,8 +252,9 @@ impl Setup {
             }
         };
         if !in_roi.iter().any(|&b| b) {
-            return Err(Error::InvalidSetup(
-                "the region of interest is empty".into(),
+            return Err(Error::invalid_setup_key(
+                "roi",
+                "the region of interest is empty",
             ));
         }
         let mut owner = vec![usize::MAX; nv];
@@ -262,34 +263,42 @@ impl Setup {
             let what = format!("handle {k}");
             let vertices = self.select(&h.select, mesh, topo, bbox, &what)?;
             if vertices.is_empty() {
-                return Err(Error::InvalidSetup(format!("{what} selects no vertices")));
+                return Err(Error::invalid_setup_key(
+                    key(&what),
+                    format!("{what} selects no vertices"),
+                ));
             }
             for &v in &vertices {
                 if !in_roi[v] {
-                    return Err(Error::InvalidSetup(format!(
-                        "{what}: vertex {v} is outside the region of interest"
-                    )));
+                    return Err(Error::invalid_setup_key(
+                        key(&what),
+                        format!("{what}: vertex {v} is outside the region of interest"),
+                    ));
                 }
                 if owner[v] != usize::MAX {
-                    return Err(Error::InvalidSetup(format!(
-                        "{what}: vertex {v} already belongs to handle {}",
-                        owner[v]
-                    )));
+                    return Err(Error::invalid_setup_key(
+                        key(&what),
+                        format!("{what}: vertex {v} already belongs to handle {}", owner[v]),
+                    ));
                 }
                 owner[v] = k;
             }
             let motion = if let Some(pos) = &h.positions {
                 if h.translate.is_some() || h.rotate.is_some() || h.scale.is_some() {
-                    return Err(Error::InvalidSetup(format!(
-                        "{what}: give either \"positions\" or a transform, not both"
-                    )));
+                    return Err(Error::invalid_setup_key(
+                        key(&what),
+                        format!("{what}: give either \"positions\" or a transform, not both"),
+                    ));
                 }
                 if pos.len() != vertices.len() {
-                    return Err(Error::InvalidSetup(format!(
-                        "{what}: {} positions for {} vertices",
-                        pos.len(),
-                        vertices.len()
-                    )));
+                    return Err(Error::invalid_setup_key(
+                        format!("{}.positions", key(&what)),
+                        format!(
+                            "{what}: {} positions for {} vertices",
+                            pos.len(),
+                            vertices.len()
+                        ),
+                    ));
                 }
                 let pos: Vec<Vec3> = pos.iter().map(|p| Vec3::from(*p)).collect();
                 check_finite(
@@ -304,9 +313,10 @@ impl Setup {
                 let mut t = HandleTransform::identity(centroid);
                 if let Some(s) = h.scale {
                     if !(s.is_finite() && s > 0.0) {
-                        return Err(Error::InvalidSetup(format!(
-                            "{what}: scale must be a positive finite number, got {s}"
-                        )));
+                        return Err(Error::invalid_setup_key(
+                            format!("{}.scale", key(&what)),
+                            format!("{what}: scale must be a positive finite number, got {s}"),
+                        ));
                     }
                     t.scale = s;
                 }
@@ -314,9 +324,10 @@ impl Setup {
                     check_finite(&what, "rotate", r.axis.iter().copied().chain([r.degrees]))?;
                     let axis = Vec3::from(r.axis);
                     if axis.norm() == 0.0 {
-                        return Err(Error::InvalidSetup(format!(
-                            "{what}: rotation axis is zero"
-                        )));
+                        return Err(Error::invalid_setup_key(
+                            format!("{}.rotate.axis", key(&what)),
+                            format!("{what}: rotation axis is zero"),
+                        ));
                     }
                     t.rotation = Rotation3::from_axis_angle(
                         &Unit::new_normalize(axis),
@@ -350,16 +361,20 @@ impl Setup {
                     c.closed.unwrap_or(true),
                 ),
                 _ => {
-                    return Err(Error::InvalidSetup(format!(
-                        "{what}: give exactly one of \"vertices\" or \"boundary_loop\""
-                    )));
+                    return Err(Error::invalid_setup_key(
+                        key(&what),
+                        format!("{what}: give exactly one of \"vertices\" or \"boundary_loop\""),
+                    ));
                 }
             };
             if vertices.len() < 3 {
-                return Err(Error::InvalidSetup(format!(
-                    "{what}: a planar curve needs at least 3 vertices, got {}",
-                    vertices.len()
-                )));
+                return Err(Error::invalid_setup_key(
+                    key(&what),
+                    format!(
+                        "{what}: a planar curve needs at least 3 vertices, got {}",
+                        vertices.len()
+                    ),
+                ));
             }
             let plane = match &c.plane {
                 None => None,
@@ -367,7 +382,10 @@ impl Setup {
                     check_finite(&what, "plane", p.normal.iter().chain(&p.point).copied())?;
                     let n = Vec3::from(p.normal);
                     if n.norm() == 0.0 {
-                        return Err(Error::InvalidSetup(format!("{what}: plane normal is zero")));
+                        return Err(Error::invalid_setup_key(
+                            format!("{}.plane.normal", key(&what)),
+                            format!("{what}: plane normal is zero"),
+                        ));
                     }
                     Some((n.normalize(), Vec3::from(p.point)))
                 }
@@ -387,9 +405,10 @@ impl Setup {
                     .find_map(|&c| crate::mesh::coordinate_problem(c))
                     .map(|m| (v, m))
             }) {
-                return Err(Error::InvalidSetup(format!(
-                    "handle {k}: the target of vertex {v} has {problem}"
-                )));
+                return Err(Error::invalid_setup_key(
+                    format!("handles[{k}]"),
+                    format!("handle {k}: the target of vertex {v} has {problem}"),
+                ));
             }
         }
         Ok(ResolvedSetup {
@@ -414,9 +433,12 @@ impl Setup {
             + sel.nearest.is_some() as u8
             + sel.plane.is_some() as u8;
         if given != 1 {
-            return Err(Error::InvalidSetup(format!(
-                "{what}: give exactly one of \"vertices\", \"box\", \"boundary_loop\", \"nearest\" or \"plane\""
-            )));
+            return Err(Error::invalid_setup_key(
+                key(what),
+                format!(
+                    "{what}: give exactly one of \"vertices\", \"box\", \"boundary_loop\", \"nearest\" or \"plane\""
+                ),
+            ));
         }
         if let Some(vs) = &sel.vertices {
             let mut out = vs.clone();
@@ -445,9 +467,10 @@ impl Setup {
         let used = mesh.used_vertices();
         if let Some(points) = &sel.nearest {
             if points.is_empty() {
-                return Err(Error::InvalidSetup(format!(
-                    "{what}: \"nearest\" needs at least one point"
-                )));
+                return Err(Error::invalid_setup_key(
+                    format!("{}.nearest", key(what)),
+                    format!("{what}: \"nearest\" needs at least one point"),
+                ));
             }
             check_finite(what, "nearest", points.iter().flatten().copied())?;
             let mut out = Vec::with_capacity(points.len());
@@ -463,7 +486,10 @@ impl Setup {
                         da.total_cmp(&db).then(a.cmp(&b))
                     })
                     .ok_or_else(|| {
-                        Error::InvalidSetup(format!("{what}: the mesh has no used vertices"))
+                        Error::invalid_setup_key(
+                            format!("{}.nearest", key(what)),
+                            format!("{what}: the mesh has no used vertices"),
+                        )
                     })?;
                 out.push(closest);
             }
@@ -476,9 +502,10 @@ impl Setup {
             check_finite(what, "plane", pl.normal.iter().chain(&pl.point).copied())?;
             let n = Vec3::from(pl.normal);
             if n.norm() == 0.0 {
-                return Err(Error::InvalidSetup(format!(
-                    "{what}: \"plane\" normal is zero"
-                )));
+                return Err(Error::invalid_setup_key(
+                    format!("{}.plane.normal", key(what)),
+                    format!("{what}: \"plane\" normal is zero"),
+                ));
             }
             let (n, origin) = (n.normalize(), to_mesh(pl.point));
             let sign = match pl.side {
@@ -539,11 +566,25 @@ impl ResolvedSetup {
     }
 }
 
+/// The setup key an error message's subject ("roi", "handle 2", "planar curve 0") is about,
+/// as a path into the JSON ("roi", "handles[2]", "planar_curves[0]"), for
+/// [`Error::InvalidSetup`]'s `key`.
+fn key(what: &str) -> String {
+    if let Some(k) = what.strip_prefix("handle ") {
+        format!("handles[{k}]")
+    } else if let Some(k) = what.strip_prefix("planar curve ") {
+        format!("planar_curves[{k}]")
+    } else {
+        what.to_string()
+    }
+}
+
 fn check_vertex(what: &str, v: usize, nv: usize) -> Result<()> {
     if v >= nv {
-        return Err(Error::InvalidSetup(format!(
-            "{what}: vertex {v} does not exist (the mesh has {nv} vertices)"
-        )));
+        return Err(Error::invalid_setup_key(
+            format!("{}.vertices", key(what)),
+            format!("{what}: vertex {v} does not exist (the mesh has {nv} vertices)"),
+        ));
     }
     Ok(())
 }
@@ -552,9 +593,10 @@ fn check_vertex(what: &str, v: usize, nv: usize) -> Result<()> {
 /// magnitude (beyond that, positions computed from it would overflow).
 fn check_finite(what: &str, field: &str, values: impl IntoIterator<Item = f64>) -> Result<()> {
     if let Some(problem) = values.into_iter().find_map(crate::mesh::coordinate_problem) {
-        return Err(Error::InvalidSetup(format!(
-            "{what}: \"{field}\" contains {problem}"
-        )));
+        return Err(Error::invalid_setup_key(
+            format!("{}.{field}", key(what)),
+            format!("{what}: \"{field}\" contains {problem}"),
+        ));
     }
     Ok(())
 }
@@ -564,10 +606,13 @@ fn boundary_loop<'a>(topo: &'a Topology, l: usize, what: &str) -> Result<&'a [us
         .get(l)
         .map(|v| v.as_slice())
         .ok_or_else(|| {
-            Error::InvalidSetup(format!(
-                "{what}: boundary loop {l} does not exist (the mesh has {})",
-                topo.boundary_loops.len()
-            ))
+            Error::invalid_setup_key(
+                format!("{}.boundary_loop", key(what)),
+                format!(
+                    "{what}: boundary loop {l} does not exist (the mesh has {})",
+                    topo.boundary_loops.len()
+                ),
+            )
         })
 }
 

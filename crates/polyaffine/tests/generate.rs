@@ -91,7 +91,9 @@ fn assert_normals(name: &str, mesh: &PolyMesh, dir: impl Fn(Vec3) -> Vec3) {
 
 fn assert_setup_error<T: std::fmt::Debug>(what: &str, r: polyaffine::Result<T>) {
     match r {
-        Err(Error::InvalidSetup(msg)) => assert!(!msg.is_empty(), "{what}: empty message"),
+        Err(Error::InvalidSetup { message, .. }) => {
+            assert!(!message.is_empty(), "{what}: empty message")
+        }
         other => panic!("{what}: expected InvalidSetup, got {other:?}"),
     }
 }

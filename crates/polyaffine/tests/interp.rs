@@ -372,9 +372,12 @@ fn bad_input_is_a_clear_error() {
     // Non-finite t and weights, wrong weight count, frame with two targets.
     let mut it = interp(&p, std::slice::from_ref(&q));
     for t in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-        assert!(matches!(it.frame(t), Err(Error::InvalidSetup(_))));
+        assert!(matches!(it.frame(t), Err(Error::InvalidSetup { .. })));
     }
-    assert!(matches!(it.blend(&[f64::NAN]), Err(Error::InvalidSetup(_))));
+    assert!(matches!(
+        it.blend(&[f64::NAN]),
+        Err(Error::InvalidSetup { .. })
+    ));
     let e = it.blend(&[0.5, 0.5]).err().unwrap();
     assert!(message(e).contains("expected 1 weights"));
     let mut two = interp(&p, &[q.clone(), q.clone()]);

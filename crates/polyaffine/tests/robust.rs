@@ -160,7 +160,9 @@ fn setups_whose_targets_would_overflow_are_refused() {
     ] {
         let r = Setup::from_json(setup).and_then(|s| s.resolve(&mesh, &topo));
         match r {
-            Err(Error::InvalidSetup(m)) => assert!(m.contains("overflow"), "{setup}: {m}"),
+            Err(Error::InvalidSetup { message: m, .. }) => {
+                assert!(m.contains("overflow"), "{setup}: {m}")
+            }
             other => panic!("{setup}: expected a refusal, got {other:?}"),
         }
     }

@@ -187,7 +187,7 @@ pub fn run(args: Args) -> Result<()> {
         first_order: c,
     };
     let text = serde_json::to_string_pretty(&report)
-        .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))?;
+        .map_err(|e| Error::invalid_setup(format!("cannot encode the report: {e}")))?;
 
     let inputs = [args.mesh.as_path(), args.setup.as_path()];
     let outputs: Vec<(PathBuf, &PolyMesh)> =

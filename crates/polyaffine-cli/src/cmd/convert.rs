@@ -30,7 +30,7 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(tol) = args.weld
         && !(tol.is_finite() && tol >= 0.0)
     {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "--weld needs a finite, non-negative fraction of the diagonal, got {tol}"
         )));
     }

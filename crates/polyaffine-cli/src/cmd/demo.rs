@@ -29,7 +29,7 @@ pub fn run(args: Args) -> Result<()> {
         let mut entries = std::fs::read_dir(dir).map_err(|e| Error::io(dir, e))?;
         let empty = entries.next().is_none();
         if !empty && !dir.join("summary.json").is_file() {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "{} exists, is not empty and is not an earlier demo output; choose another --out",
                 dir.display()
             )));
@@ -293,7 +293,7 @@ pub fn run(args: Args) -> Result<()> {
     page.write(dir)?;
 
     let text = serde_json::to_string_pretty(&serde_json::Value::Object(summary))
-        .map_err(|e| Error::InvalidSetup(format!("cannot encode the summary: {e}")))?;
+        .map_err(|e| Error::invalid_setup(format!("cannot encode the summary: {e}")))?;
     write_json(&dir.join("summary.json"), &text)?;
     println!(
         "wrote the meshes, pictures, index.html and summary.json to {}",
@@ -310,12 +310,12 @@ fn save(dir: &Path, name: &str, mesh: &PolyMesh) -> Result<()> {
 /// with `polyaffine deform MESH --setup NAME`.
 fn save_setup(dir: &Path, name: &str, setup: &Setup) -> Result<()> {
     let text = serde_json::to_string_pretty(setup)
-        .map_err(|e| Error::InvalidSetup(format!("cannot encode the setup: {e}")))?;
+        .map_err(|e| Error::invalid_setup(format!("cannot encode the setup: {e}")))?;
     write_json(&dir.join(name), &text)
 }
 
 fn json<T: serde::Serialize>(v: &T) -> Result<serde_json::Value> {
-    serde_json::to_value(v).map_err(|e| Error::InvalidSetup(format!("cannot encode: {e}")))
+    serde_json::to_value(v).map_err(|e| Error::invalid_setup(format!("cannot encode: {e}")))
 }
 
 fn stats(p: &polyaffine::quality::PlanarityStats) -> String {

@@ -168,13 +168,13 @@ fn parse_energy(s: &str) -> Result<EnergyMix> {
     for part in s.split(',').map(str::trim).filter(|p| !p.is_empty()) {
         let (name, value) = part.split_once('=').unwrap_or((part, "1"));
         let w: f64 = value.trim().parse().map_err(|_| {
-            Error::InvalidSetup(format!("--energy: '{value}' is not a number (in '{part}')"))
+            Error::invalid_setup(format!("--energy: '{value}' is not a number (in '{part}')"))
         })?;
         match name.trim() {
             "similarity" | "asap" => mix.similarity = w,
             "dirichlet" => mix.dirichlet = w,
             other => {
-                return Err(Error::InvalidSetup(format!(
+                return Err(Error::invalid_setup(format!(
                     "--energy: unknown energy '{other}' (use similarity and/or dirichlet)"
                 )));
             }
@@ -198,7 +198,7 @@ fn parse_trivial(s: &str) -> Result<TrivialFilter> {
             "rotations" => f.rotations = true,
             "scale" => f.scale = true,
             other => {
-                return Err(Error::InvalidSetup(format!(
+                return Err(Error::invalid_setup(format!(
                     "--trivial: unknown '{other}' (affine, similarity, none, translations, \
                      rotations, scale)"
                 )));
@@ -213,7 +213,7 @@ fn parse_solver(s: &str) -> Result<EigenSolver> {
         "auto" => Ok(EigenSolver::Auto),
         "dense" => Ok(EigenSolver::Dense),
         "sparse" => Ok(EigenSolver::Sparse),
-        other => Err(Error::InvalidSetup(format!(
+        other => Err(Error::invalid_setup(format!(
             "--solver: unknown '{other}' (auto, dense, sparse)"
         ))),
     }
@@ -221,7 +221,7 @@ fn parse_solver(s: &str) -> Result<EigenSolver> {
 
 fn parse_pair<T: std::str::FromStr>(s: &str, what: &str) -> Result<(T, T)> {
     let bad = || {
-        Error::InvalidSetup(format!(
+        Error::invalid_setup(format!(
             "{what}: expected two comma-separated numbers, got '{s}'"
         ))
     };
@@ -235,7 +235,7 @@ fn parse_pair<T: std::str::FromStr>(s: &str, what: &str) -> Result<(T, T)> {
 fn check_format(f: &str) -> Result<&str> {
     match f {
         "obj" | "off" | "ply" => Ok(f),
-        other => Err(Error::InvalidSetup(format!(
+        other => Err(Error::invalid_setup(format!(
             "--format: unknown '{other}' (obj, off, ply)"
         ))),
     }
@@ -265,8 +265,8 @@ fn grid_names(n: usize, format: &str) -> Vec<String> {
 pub fn run(args: Args) -> Result<()> {
     if let Some(path) = &args.render {
         if args.grid.is_none() {
-            return Err(Error::InvalidSetup(
-                "--render draws a grid: it needs --grid N".into(),
+            return Err(Error::invalid_setup(
+                "--render draws a grid: it needs --grid N",
             ));
         }
         crate::cmd::render::check_png_output(path, &[args.mesh.as_path()])?;
@@ -275,7 +275,7 @@ pub fn run(args: Args) -> Result<()> {
     let opts = args.space.options()?;
     let format = check_format(&args.format)?.to_string();
     if !(args.amplitude.is_finite() && args.amplitude > 0.0) {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "--amplitude must be a positive number, got {}",
             args.amplitude
         )));
@@ -293,26 +293,20 @@ pub fn run(args: Args) -> Result<()> {
     if let Some((u, v)) = at
         && !(u.is_finite() && v.is_finite())
     {
-        return Err(Error::InvalidSetup("--at: u and v must be finite".into()));
+        return Err(Error::invalid_setup("--at: u and v must be finite"));
     }
     match (pair, at, args.grid) {
         (None, Some(_), _) | (None, _, Some(_)) => {
-            return Err(Error::InvalidSetup(
-                "--at and --grid need --pair i,j".into(),
-            ));
+            return Err(Error::invalid_setup("--at and --grid need --pair i,j"));
         }
         (Some(_), Some(_), Some(_)) => {
-            return Err(Error::InvalidSetup(
-                "give either --at or --grid, not both".into(),
-            ));
+            return Err(Error::invalid_setup("give either --at or --grid, not both"));
         }
         (Some(_), None, None) => {
-            return Err(Error::InvalidSetup(
-                "--pair needs --at u,v or --grid N".into(),
-            ));
+            return Err(Error::invalid_setup("--pair needs --at u,v or --grid N"));
         }
         (_, _, Some(n)) if !(2..=50).contains(&n) => {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "--grid must be between 2 and 50, got {n}"
             )));
         }
@@ -321,7 +315,7 @@ pub fn run(args: Args) -> Result<()> {
     if let Some((i, j)) = pair {
         let need = i.max(j) + 1;
         if need > opts.modes {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "--pair {i},{j} needs at least {need} modes (--modes {})",
                 opts.modes
             )));
@@ -341,7 +335,7 @@ pub fn run(args: Args) -> Result<()> {
         Some(path) => {
             let o = polyaffine::io::read_mesh(path)?.mesh;
             if o.num_vertices() != mesh.num_vertices() || o.faces() != mesh.faces() {
-                return Err(Error::InvalidSetup(format!(
+                return Err(Error::invalid_setup(format!(
                     "--origin {}: not the connectivity of {} ({} vertices, {} faces against \
                      {} and {}, or different faces)",
                     path.display(),
@@ -384,7 +378,7 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(pair) = pair
         && space.modes().len() <= pair.0.max(pair.1)
     {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "the shape space has only {} non-trivial modes (dimension {} per coordinate, \
              {} trivial fields filtered). {}",
             space.modes().len(),

@@ -241,8 +241,8 @@ fn build(kind: Kind) -> Result<(&'static str, PolyMesh, PathBuf)> {
                     };
                     let segments = match (a.out.faces, a.segments) {
                         (Some(_), Some(_)) => {
-                            return Err(Error::InvalidSetup(
-                                "give either --faces or --segments, not both".into(),
+                            return Err(Error::invalid_setup(
+                                "give either --faces or --segments, not both",
                             ));
                         }
                         (Some(n), None) => positive_target(n)?.div_ceil(spans.max(1)).max(3),
@@ -268,8 +268,8 @@ fn build(kind: Kind) -> Result<(&'static str, PolyMesh, PathBuf)> {
                     };
                     if let Some(n) = a.out.faces {
                         if a.segments.is_some() {
-                            return Err(Error::InvalidSetup(
-                                "give either --faces or --segments, not both".into(),
+                            return Err(Error::invalid_setup(
+                                "give either --faces or --segments, not both",
                             ));
                         }
                         p = p.with_target_faces(positive_target(n)?);
@@ -301,9 +301,7 @@ fn build(kind: Kind) -> Result<(&'static str, PolyMesh, PathBuf)> {
                         ConvexSurface::Sphere { .. } => (1.0, 1.0),
                     };
                     if a.radius.is_some() {
-                        return Err(Error::InvalidSetup(
-                            "--radius needs --surface sphere".into(),
-                        ));
+                        return Err(Error::invalid_setup("--radius needs --surface sphere"));
                     }
                     ConvexSurface::Paraboloid {
                         a: a.a.unwrap_or(da),
@@ -312,8 +310,8 @@ fn build(kind: Kind) -> Result<(&'static str, PolyMesh, PathBuf)> {
                 }
                 SurfaceKind::Sphere => {
                     if a.a.is_some() || a.b.is_some() {
-                        return Err(Error::InvalidSetup(
-                            "--a and --b need --surface paraboloid".into(),
+                        return Err(Error::invalid_setup(
+                            "--a and --b need --surface paraboloid",
                         ));
                     }
                     ConvexSurface::Sphere {
@@ -371,10 +369,10 @@ fn build(kind: Kind) -> Result<(&'static str, PolyMesh, PathBuf)> {
 
 fn positive_target(n: usize) -> Result<usize> {
     if n == 0 {
-        return Err(Error::InvalidSetup("--faces must be at least 1".into()));
+        return Err(Error::invalid_setup("--faces must be at least 1"));
     }
     if n > polyaffine::generate::MAX_FACES {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "--faces {n} is more than the limit of {} faces",
             polyaffine::generate::MAX_FACES
         )));
@@ -389,7 +387,7 @@ fn parse_profile(text: &str) -> Result<Vec<(f64, f64)>> {
         .enumerate()
         .map(|(k, pt)| {
             let bad = || {
-                Error::InvalidSetup(format!(
+                Error::invalid_setup(format!(
                     "--profile: point {k} '{pt}' is not of the form r,z (two numbers)"
                 ))
             };

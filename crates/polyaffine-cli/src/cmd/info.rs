@@ -23,7 +23,7 @@ pub fn run(args: Args) -> Result<()> {
     let info = analyse(&args)?;
     if args.json {
         let text = serde_json::to_string_pretty(&info)
-            .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))?;
+            .map_err(|e| Error::invalid_setup(format!("cannot encode the report: {e}")))?;
         println!("{text}");
     } else {
         print!("{}", human(&args.mesh.display().to_string(), &info));
@@ -35,7 +35,7 @@ fn analyse(args: &Args) -> Result<MeshInfo> {
     if let Some(tol) = args.weld
         && !(tol.is_finite() && tol >= 0.0)
     {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "--weld needs a finite, non-negative fraction of the diagonal, got {tol}"
         )));
     }

@@ -113,10 +113,10 @@ fn parse_list(text: &str, what: &str) -> Result<Vec<f64>> {
         .map(|s| {
             let s = s.trim();
             let v: f64 = s.parse().map_err(|_| {
-                Error::InvalidSetup(format!("{what}: '{s}' is not a number (in '{text}')"))
+                Error::invalid_setup(format!("{what}: '{s}' is not a number (in '{text}')"))
             })?;
             if !v.is_finite() {
-                return Err(Error::InvalidSetup(format!(
+                return Err(Error::invalid_setup(format!(
                     "{what}: '{s}' is not a finite number"
                 )));
             }
@@ -128,15 +128,15 @@ fn parse_list(text: &str, what: &str) -> Result<Vec<f64>> {
 fn plan(args: &Args) -> Result<Plan> {
     let k = args.targets.len();
     match (&args.t, args.weights.is_empty()) {
-        (Some(_), false) => Err(Error::InvalidSetup(
-            "give either --t or --weights, not both".into(),
+        (Some(_), false) => Err(Error::invalid_setup(
+            "give either --t or --weights, not both",
         )),
-        (None, true) => Err(Error::InvalidSetup(
-            "give the frames to compute: --t LIST (one target) or --weights SETS".into(),
+        (None, true) => Err(Error::invalid_setup(
+            "give the frames to compute: --t LIST (one target) or --weights SETS",
         )),
         (Some(t), true) => {
             if k != 1 {
-                return Err(Error::InvalidSetup(format!(
+                return Err(Error::invalid_setup(format!(
                     "--t interpolates between the source and one target, but {k} targets \
                      were given; use --weights with one weight per target"
                 )));
@@ -149,7 +149,7 @@ fn plan(args: &Args) -> Result<Plan> {
                 for set in arg.split(';').filter(|s| !s.trim().is_empty()) {
                     let w = parse_list(set, "--weights")?;
                     if w.len() != k {
-                        return Err(Error::InvalidSetup(format!(
+                        return Err(Error::invalid_setup(format!(
                             "--weights: the set '{}' has {} weights, but there {} {k} \
                              target{}",
                             set.trim(),
@@ -162,7 +162,7 @@ fn plan(args: &Args) -> Result<Plan> {
                 }
             }
             if sets.is_empty() {
-                return Err(Error::InvalidSetup("--weights: no weight set given".into()));
+                return Err(Error::invalid_setup("--weights: no weight set given"));
             }
             Ok(Plan::Weights(sets))
         }

@@ -39,7 +39,7 @@ fn render(cmd: &clap::Command) -> Result<Vec<u8>> {
     let mut page = Vec::new();
     clap_mangen::Man::new(cmd.clone())
         .render(&mut page)
-        .map_err(|e| Error::InvalidSetup(format!("cannot render the manual page: {e}")))?;
+        .map_err(|e| Error::invalid_setup(format!("cannot render the manual page: {e}")))?;
     Ok(page)
 }
 

@@ -99,7 +99,10 @@ pub fn run(args: Args) -> Result<()> {
 /// Setup problems are reported against the setup file.
 fn in_file(path: &std::path::Path, e: Error) -> Error {
     match e {
-        Error::InvalidSetup(msg) => Error::InvalidSetup(format!("{}: {msg}", path.display())),
+        Error::InvalidSetup { key, message } => Error::InvalidSetup {
+            key,
+            message: format!("{}: {message}", path.display()),
+        },
         other => other,
     }
 }

@@ -81,7 +81,7 @@ pub fn run(args: Args) -> Result<()> {
         Some(c) => {
             let list: Vec<String> = c.split(';').map(|s| s.trim().to_string()).collect();
             if list.len() != args.meshes.len() {
-                return Err(Error::InvalidSetup(format!(
+                return Err(Error::invalid_setup(format!(
                     "--captions: {} captions for {} meshes (separate them with ';')",
                     list.len(),
                     args.meshes.len()
@@ -119,7 +119,7 @@ pub fn check_png_output(output: &Path, inputs: &[&Path]) -> Result<()> {
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("png"));
     if !is_png {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "{}: a picture is written as PNG, give a .png file name",
             output.display()
         )));
@@ -129,7 +129,7 @@ pub fn check_png_output(output: &Path, inputs: &[&Path]) -> Result<()> {
 
 fn parse_size(s: &str) -> Result<(u32, u32)> {
     let bad = || {
-        Error::InvalidSetup(format!(
+        Error::invalid_setup(format!(
             "--size {s:?}: expected WIDTHxHEIGHT in pixels, e.g. 1024x768"
         ))
     };
@@ -140,7 +140,7 @@ fn parse_size(s: &str) -> Result<(u32, u32)> {
         || !(16..=16384).contains(&h)
         || w as u64 * h as u64 > polyaffine_render::MAX_PIXELS
     {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "--size {s}: each side must be 16 to 16384 pixels, and the picture at most {} \
              megapixels",
             polyaffine_render::MAX_PIXELS / 1_000_000
@@ -151,7 +151,7 @@ fn parse_size(s: &str) -> Result<(u32, u32)> {
 
 fn parse_view(s: &str) -> Result<View> {
     let bad = || {
-        Error::InvalidSetup(format!(
+        Error::invalid_setup(format!(
             "--view {s:?}: expected AZ,EL in degrees, e.g. -35,25 (elevation within ±90)"
         ))
     };

@@ -30,7 +30,7 @@ pub struct Args {
 
 pub fn run(args: Args) -> Result<()> {
     if !(args.frame_budget_ms.is_finite() && args.frame_budget_ms > 0.0) {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "--frame-budget-ms must be a positive number, got {}",
             args.frame_budget_ms
         )));

@@ -31,7 +31,7 @@
 //!
 //! The coordinates separate: the same operators act on the x, y and z columns.
 
-use crate::error::{Error, Result};
+use crate::error::{Element, Error, Result};
 use crate::mesh::{PolyMesh, Vec3};
 use crate::quality::{face_centroid, face_vector_area};
 use nalgebra::{DMatrix, Matrix3};
@@ -60,7 +60,8 @@ impl CompatibilitySystem {
     /// Builds the operators for the rest positions of `mesh`. Fails on a face whose rest
     /// geometry has no well-defined affine frame (repeated vertex, zero area, collinear).
     pub fn new(mesh: &PolyMesh) -> Result<Self> {
-        Self::build(mesh, None).map_err(|(f, why)| Error::InvalidMesh(format!("face {f}: {why}")))
+        Self::build(mesh, None)
+            .map_err(|(f, why)| Error::invalid_mesh(Element::Face(f), format!("face {f}: {why}")))
     }
 
     /// Like `new`, but a failure gives the offending face and the reason separately, and

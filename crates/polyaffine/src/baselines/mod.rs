@@ -24,7 +24,7 @@ pub(crate) fn prescribed_positions(
 ) -> Result<Vec<Option<Vec3>>> {
     let nv = mesh.num_vertices();
     if setup.in_roi.len() != nv {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "the setup was resolved for {} vertices, the mesh has {nv}",
             setup.in_roi.len()
         )));
@@ -38,8 +38,8 @@ pub(crate) fn prescribed_positions(
         }
     }
     if fixed.iter().all(Option::is_none) {
-        return Err(Error::InvalidSetup(
-            "the baselines need at least one handle or a vertex outside the ROI".into(),
+        return Err(Error::invalid_setup(
+            "the baselines need at least one handle or a vertex outside the ROI",
         ));
     }
     Ok(fixed)

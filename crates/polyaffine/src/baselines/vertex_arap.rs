@@ -15,7 +15,7 @@
 //! increases: each step minimises it over one block of unknowns.
 
 use super::{free_index, prescribed_positions, triangulate};
-use crate::error::{Error, Result};
+use crate::error::{Element, Error, Result};
 use crate::linalg::{SparseLdlt, SymmetricPattern};
 use crate::mesh::{PolyMesh, Vec3};
 use crate::setup::ResolvedSetup;
@@ -165,8 +165,9 @@ pub fn deform(
         });
     }
     if diag.iter().any(|&d| !(d > 0.0)) {
-        return Err(Error::InvalidMesh(
-            "vertex ARAP: a free vertex has no edge (isolated vertex)".into(),
+        return Err(Error::invalid_mesh(
+            Element::Mesh,
+            "vertex ARAP: a free vertex has no edge (isolated vertex)",
         ));
     }
     let pattern = SymmetricPattern::new(n, &entries)?;

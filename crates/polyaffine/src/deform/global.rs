@@ -338,7 +338,7 @@ impl GlobalSystem {
             let mut norm = 0.0;
             for &(v, c) in row {
                 if free[v] == NONE {
-                    return Err(crate::error::Error::InvalidSetup(format!(
+                    return Err(crate::error::Error::invalid_setup(format!(
                         "linear condition {k} involves vertex {v}, which is held"
                     )));
                 }
@@ -347,7 +347,7 @@ impl GlobalSystem {
                 norm += (c * scale[free[v]]).powi(2);
             }
             if !(norm > 0.0) {
-                return Err(crate::error::Error::InvalidSetup(format!(
+                return Err(crate::error::Error::invalid_setup(format!(
                     "linear condition {k} has no non-zero coefficient"
                 )));
             }

@@ -31,7 +31,7 @@ pub use weights::{FaceWeighting, FairnessWeights};
 pub use local::Energy;
 
 use crate::affine::CompatibilitySystem;
-use crate::error::{Error, Result};
+use crate::error::{Element, Error, Result};
 use crate::mesh::{PolyMesh, Topology, Vec3};
 use crate::quality::{self, PlanarityStats};
 use crate::setup::ResolvedSetup;
@@ -165,7 +165,7 @@ impl Deformer {
         check_options(options)?;
         let nv = mesh.num_vertices();
         if setup.in_roi.len() != nv {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "setup was resolved for {} vertices, the mesh has {nv}",
                 setup.in_roi.len()
             )));
@@ -173,9 +173,10 @@ impl Deformer {
         let topo = Topology::new(mesh.faces(), nv);
         if let Some(&e) = topo.non_manifold_edges.first() {
             let [a, b] = topo.edges[e].vertices;
-            return Err(Error::InvalidMesh(format!(
-                "edge {a}-{b} is shared by more than two faces (non-manifold)"
-            )));
+            return Err(Error::invalid_mesh(
+                Element::Edge(a, b),
+                format!("edge {a}-{b} is shared by more than two faces (non-manifold)"),
+            ));
         }
 
         // Prescribed curve planes must share one normal: we rotate the problem so that it
@@ -188,7 +189,7 @@ impl Deformer {
                         None => n = Some(pn),
                         Some(n0) if n0.cross(&pn).norm() < 1e-9 => {}
                         Some(_) => {
-                            return Err(Error::InvalidSetup(format!(
+                            return Err(Error::invalid_setup(format!(
                                 "planar curve {k}: all prescribed planes must be parallel \
                                  (omit \"plane\" to keep a curve planar in a free plane)"
                             )));
@@ -208,7 +209,10 @@ impl Deformer {
         let centre = (lo + hi) * 0.5;
         let diag = (hi - lo).norm();
         if !(diag > 0.0) {
-            return Err(Error::InvalidMesh("the mesh has zero extent".into()));
+            return Err(Error::invalid_mesh(
+                Element::Mesh,
+                "the mesh has zero extent",
+            ));
         }
         let scale = diag;
         let to_internal = |p: Vec3| frame * ((p - centre) / scale);
@@ -221,14 +225,14 @@ impl Deformer {
             .map(|f| mesh.face(f).iter().any(|&v| setup.in_roi[v]))
             .collect();
         if !active.iter().any(|&a| a) {
-            return Err(Error::InvalidSetup(
-                "the region of interest touches no face".into(),
+            return Err(Error::invalid_setup(
+                "the region of interest touches no face",
             ));
         }
         let mut compat =
             CompatibilitySystem::build(&rest_internal, Some(&active)).map_err(|(f, why)| {
                 // Faces outside the ROI keep the identity map and may be degenerate.
-                Error::InvalidSetup(format!(
+                Error::invalid_setup(format!(
                     "face {f} inside the region of interest is degenerate: {why}"
                 ))
             })?;
@@ -256,7 +260,7 @@ impl Deformer {
                     }
                     compat
                         .push_polygon(&pts, va, c.closed)
-                        .map_err(|why| Error::InvalidSetup(format!("planar curve {k}: {why}")))?;
+                        .map_err(|why| Error::invalid_setup(format!("planar curve {k}: {why}")))?;
                     polygon_vertices.push(c.vertices.clone());
                     active.push(c.vertices.iter().any(|&v| setup.in_roi[v]));
                 }
@@ -299,7 +303,7 @@ impl Deformer {
             comp_held[c] |= mesh.face(f).iter().any(|&v| held[v]);
         }
         if let Some(c) = (0..topo.num_components).find(|&c| comp_active[c] && !comp_held[c]) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "connected component {c} has no handle and no vertex outside the region of \
                  interest, so its position is undetermined"
             )));
@@ -419,7 +423,7 @@ impl Deformer {
     /// Starts the next solve from these positions (e.g. a known solution), mesh units.
     pub fn set_initial_positions(&mut self, positions: &[Vec3]) -> Result<()> {
         if positions.len() != self.rest.num_vertices() {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "initial positions: expected {}, got {}",
                 self.rest.num_vertices(),
                 positions.len()
@@ -458,7 +462,7 @@ impl Deformer {
     ) -> Result<Solution> {
         let t0 = Instant::now();
         if targets.len() != self.handle_vertices.len() {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "expected {} handle targets, got {}",
                 self.handle_vertices.len(),
                 targets.len()
@@ -468,7 +472,7 @@ impl Deformer {
             .iter()
             .position(|t| !t.iter().all(|c| c.is_finite()))
         {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "handle target {k} (vertex {}) is not finite",
                 self.handle_vertices[k]
             )));
@@ -766,19 +770,19 @@ impl Deformer {
 
 fn check_options(o: &DeformOptions) -> Result<()> {
     if !(o.lambda.is_finite() && o.lambda >= 0.0) {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "lambda must be a non-negative number, got {}",
             o.lambda
         )));
     }
     if !(o.tol.is_finite() && o.tol > 0.0) {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "tol must be positive, got {}",
             o.tol
         )));
     }
     if o.max_iters == 0 {
-        return Err(Error::InvalidSetup("max-iters must be at least 1".into()));
+        return Err(Error::invalid_setup("max-iters must be at least 1"));
     }
     Ok(())
 }

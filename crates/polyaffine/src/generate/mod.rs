@@ -54,7 +54,7 @@ pub(crate) fn check_positive(name: &str, value: f64) -> Result<()> {
     if value.is_finite() && value > 0.0 {
         Ok(())
     } else {
-        Err(Error::InvalidSetup(format!(
+        Err(Error::invalid_setup(format!(
             "{name} must be a finite number > 0, got {value}"
         )))
     }
@@ -65,7 +65,7 @@ pub(crate) fn check_finite(name: &str, value: f64) -> Result<()> {
     if value.is_finite() {
         Ok(())
     } else {
-        Err(Error::InvalidSetup(format!(
+        Err(Error::invalid_setup(format!(
             "{name} must be a finite number, got {value}"
         )))
     }
@@ -76,7 +76,7 @@ pub(crate) fn check_count(name: &str, value: usize, min: usize) -> Result<()> {
     if value >= min {
         Ok(())
     } else {
-        Err(Error::InvalidSetup(format!(
+        Err(Error::invalid_setup(format!(
             "{name} must be at least {min}, got {value}"
         )))
     }
@@ -96,7 +96,7 @@ pub(crate) fn checked_faces(counts: &[usize]) -> Result<usize> {
 }
 
 pub(crate) fn too_many() -> Error {
-    Error::InvalidSetup(format!(
+    Error::invalid_setup(format!(
         "the requested mesh would have more than {MAX_FACES} faces"
     ))
 }

@@ -124,7 +124,7 @@ impl PlanarHexParams {
                 check_positive("the sphere radius", radius)?;
                 let half_diag = (cx * cx + cy * cy).sqrt();
                 if half_diag >= 2.0 * radius {
-                    return Err(Error::InvalidSetup(format!(
+                    return Err(Error::invalid_setup(format!(
                         "the lattice (half-diagonal {half_diag}) does not fit in the lower \
                          hemisphere of the sphere of radius {radius}: use size < {}",
                         self.size * 2.0 * radius / half_diag

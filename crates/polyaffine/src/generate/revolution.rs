@@ -79,7 +79,7 @@ fn revolve(profile: &[(f64, f64)], n: usize, meridian: Meridian) -> Result<PolyM
 
     for (k, &(r, z)) in profile.iter().enumerate() {
         if !(r.is_finite() && z.is_finite()) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "profile point {k} ({r}, {z}) is not finite"
             )));
         }
@@ -95,7 +95,7 @@ fn revolve(profile: &[(f64, f64)], n: usize, meridian: Meridian) -> Result<PolyM
             } else {
                 ""
             };
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "profile point {k} has radius {r}; radii must be > 0{why}"
             )));
         }
@@ -103,7 +103,7 @@ fn revolve(profile: &[(f64, f64)], n: usize, meridian: Meridian) -> Result<PolyM
     for k in 0..spans {
         let (a, b) = (profile[k], profile[(k + 1) % len]);
         if a == b {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "profile points {k} and {} coincide; the faces between them would be \
                  degenerate",
                 (k + 1) % len
@@ -111,8 +111,8 @@ fn revolve(profile: &[(f64, f64)], n: usize, meridian: Meridian) -> Result<PolyM
         }
     }
     if profile.iter().all(|&(r, _)| r == 0.0) {
-        return Err(Error::InvalidSetup(
-            "the profile lies on the axis; nothing to revolve".into(),
+        return Err(Error::invalid_setup(
+            "the profile lies on the axis; nothing to revolve",
         ));
     }
 
@@ -284,7 +284,7 @@ impl TorusParams {
         check_positive("major_radius", self.major_radius)?;
         check_positive("minor_radius", self.minor_radius)?;
         if self.minor_radius >= self.major_radius {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "minor_radius ({}) must be smaller than major_radius ({})",
                 self.minor_radius, self.major_radius
             )));

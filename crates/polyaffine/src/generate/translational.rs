@@ -28,7 +28,7 @@ pub fn translational_net(c: &[Vec3], d: &[Vec3]) -> Result<PolyMesh> {
     checked_faces(&[m, n])?;
     for (name, curve) in [("first", c), ("second", d)] {
         if let Some(k) = curve.iter().position(|p| !p.iter().all(|x| x.is_finite())) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "point {k} of the {name} curve has a non-finite coordinate"
             )));
         }
@@ -37,7 +37,7 @@ pub fn translational_net(c: &[Vec3], d: &[Vec3]) -> Result<PolyMesh> {
     let dd: Vec<Vec3> = d.windows(2).map(|w| w[1] - w[0]).collect();
     for (name, segs) in [("first", &dc), ("second", &dd)] {
         if let Some(k) = segs.iter().position(|s| s.norm() == 0.0) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "segment {k} of the {name} curve has zero length"
             )));
         }
@@ -47,7 +47,7 @@ pub fn translational_net(c: &[Vec3], d: &[Vec3]) -> Result<PolyMesh> {
     for (i, a) in dc.iter().enumerate() {
         for (j, b) in dd.iter().enumerate() {
             if a.cross(b).norm() <= 1e-12 * a.norm() * b.norm() {
-                return Err(Error::InvalidSetup(format!(
+                return Err(Error::invalid_setup(format!(
                     "segment {i} of the first curve is parallel to segment {j} of the \
                      second, so quad ({i}, {j}) would have zero area"
                 )));
@@ -144,7 +144,7 @@ impl TranslationalParams {
         check_finite("b", self.b)?;
         check_finite("grading", self.grading)?;
         if self.grading.abs() > 20.0 {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "grading must be in [-20, 20], got {}",
                 self.grading
             )));

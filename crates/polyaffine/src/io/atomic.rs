@@ -150,7 +150,7 @@ pub fn write_dir_atomic(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<()> {
             .file_name()
             .is_some_and(|f| f == std::ffi::OsStr::new(name));
         if !plain {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "output name '{name}' is not a plain file name"
             )));
         }

@@ -611,13 +611,13 @@ pub fn to_bytes(
                 .bytes()
                 .any(|c| c.is_ascii_whitespace() || !c.is_ascii())
         {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "PLY property name '{}' must be non-empty ASCII without spaces",
                 s.name
             )));
         }
         if s.values.len() != mesh.num_faces() {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "face property '{}' has {} values for {} faces",
                 s.name,
                 s.values.len(),
@@ -637,9 +637,7 @@ pub fn to_bytes(
         Scalar::U32
     };
     if mesh.num_vertices() > u32::MAX as usize {
-        return Err(Error::InvalidSetup(
-            "PLY indices are at most 32 bits".into(),
-        ));
+        return Err(Error::invalid_setup("PLY indices are at most 32 bits"));
     }
     let mut out = Vec::with_capacity(64 * mesh.num_vertices() + 32 * mesh.num_faces() + 512);
     let format = match encoding {

@@ -10,7 +10,7 @@ mod topology;
 pub use repair::{OrientReport, WeldReport};
 pub use topology::{Edge, Topology};
 
-use crate::error::{Error, Result};
+use crate::error::{Element, Error, Result};
 use nalgebra::Vector3;
 
 pub type Vec3 = Vector3<f64>;
@@ -136,24 +136,28 @@ impl PolyMesh {
     pub fn new(positions: Vec<Vec3>, faces: FaceList) -> Result<Self> {
         for (v, p) in positions.iter().enumerate() {
             if let Some(problem) = p.iter().find_map(|&c| coordinate_problem(c)) {
-                return Err(Error::InvalidMesh(format!(
-                    "vertex {v} has {problem}: ({}, {}, {})",
-                    p.x, p.y, p.z
-                )));
+                return Err(Error::invalid_mesh(
+                    Element::Vertex(v),
+                    format!("vertex {v} has {problem}: ({}, {}, {})", p.x, p.y, p.z),
+                ));
             }
         }
         let n = positions.len();
         for (f, face) in faces.iter().enumerate() {
             if face.len() < 3 {
-                return Err(Error::InvalidMesh(format!(
-                    "face {f} has {} vertices; a face needs at least 3",
-                    face.len()
-                )));
+                return Err(Error::invalid_mesh(
+                    Element::Face(f),
+                    format!(
+                        "face {f} has {} vertices; a face needs at least 3",
+                        face.len()
+                    ),
+                ));
             }
             if let Some(&v) = face.iter().find(|&&v| v >= n) {
-                return Err(Error::InvalidMesh(format!(
-                    "face {f} refers to vertex {v}, but the mesh has {n} vertices"
-                )));
+                return Err(Error::invalid_mesh(
+                    Element::Face(f),
+                    format!("face {f} refers to vertex {v}, but the mesh has {n} vertices"),
+                ));
             }
         }
         Ok(PolyMesh { positions, faces })
@@ -184,11 +188,14 @@ impl PolyMesh {
     /// Same connectivity, new positions (e.g. a deformation result).
     pub fn with_positions(&self, positions: Vec<Vec3>) -> Result<Self> {
         if positions.len() != self.positions.len() {
-            return Err(Error::InvalidMesh(format!(
-                "expected {} positions, got {}",
-                self.positions.len(),
-                positions.len()
-            )));
+            return Err(Error::invalid_mesh(
+                Element::Mesh,
+                format!(
+                    "expected {} positions, got {}",
+                    self.positions.len(),
+                    positions.len()
+                ),
+            ));
         }
         PolyMesh::new(positions, self.faces.clone())
     }

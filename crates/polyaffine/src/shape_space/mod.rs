@@ -51,7 +51,7 @@ pub use energy::{EnergyMix, Fairness};
 pub use null_space::{ConstraintMatrix, NullBasis};
 
 use crate::affine::{CompatibilitySystem, fairness_weights};
-use crate::error::{Error, Result};
+use crate::error::{Element, Error, Result};
 use crate::linalg::{SparseLdlt, SymmetricPattern};
 use crate::mesh::{PolyMesh, Topology, Vec3};
 use crate::quality;
@@ -240,7 +240,7 @@ impl ShapeSpace {
         check_options(options)?;
         let nv = mesh.num_vertices();
         if mesh.num_faces() == 0 {
-            return Err(Error::InvalidMesh("the mesh has no faces".into()));
+            return Err(Error::invalid_mesh(Element::Mesh, "the mesh has no faces"));
         }
         null_space::check_problem_size(mesh.faces())?;
         let topo = Topology::new(mesh.faces(), nv);
@@ -248,7 +248,10 @@ impl ShapeSpace {
         let centre = (lo + hi) * 0.5;
         let scale = (hi - lo).norm();
         if !(scale > 0.0) {
-            return Err(Error::InvalidMesh("the mesh has zero extent".into()));
+            return Err(Error::invalid_mesh(
+                Element::Mesh,
+                "the mesh has zero extent",
+            ));
         }
         let rest_n = mesh.with_positions(
             mesh.positions
@@ -478,12 +481,12 @@ impl ShapeSpace {
         let nv = self.rest.num_vertices();
         let k = self.basis_dim();
         if matches!(self.basis, Basis::Implicit) {
-            return Err(Error::InvalidSetup(
-                "the sparse solver does not materialize a basis; navigate along modes".into(),
+            return Err(Error::invalid_setup(
+                "the sparse solver does not materialize a basis; navigate along modes",
             ));
         }
         if u.len() != 3 * k {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "expected {} basis coordinates (3 × {k}), got {}",
                 3 * k,
                 u.len()
@@ -527,13 +530,13 @@ impl ShapeSpace {
         let mut x = self.origin_q.clone();
         for &(i, a) in amplitudes {
             let mode = self.modes.get(i).ok_or_else(|| {
-                Error::InvalidSetup(format!(
+                Error::invalid_setup(format!(
                     "mode {i} does not exist ({} modes were computed)",
                     self.modes.len()
                 ))
             })?;
             if !a.is_finite() {
-                return Err(Error::InvalidSetup(format!(
+                return Err(Error::invalid_setup(format!(
                     "amplitude {a} of mode {i} is not finite"
                 )));
             }
@@ -566,7 +569,7 @@ impl ShapeSpace {
         let t0 = Instant::now();
         let nv = self.rest.num_vertices();
         if positions.len() != nv {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "the new origin has {} vertices, the mesh {nv}",
                 positions.len()
             )));
@@ -575,7 +578,7 @@ impl ShapeSpace {
             .iter()
             .position(|p| !p.iter().all(|c| c.is_finite()))
         {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "the new origin has a non-finite position at vertex {v}"
             )));
         }
@@ -612,8 +615,8 @@ impl ShapeSpace {
                 (0..3 * nv).map(|i| px[(i % nv, i / nv)]).collect()
             }
             Basis::Implicit => {
-                return Err(Error::InvalidSetup(
-                    "recentring at a given mesh needs the null basis: use the dense solver".into(),
+                return Err(Error::invalid_setup(
+                    "recentring at a given mesh needs the null basis: use the dense solver",
                 ));
             }
         };
@@ -862,7 +865,7 @@ fn in_range(p: Vec<Vec3>) -> Result<Vec<Vec3>> {
             .find_map(|&c| crate::mesh::coordinate_problem(c))
             .map(|m| (v, m))
     }) {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "the amplitudes move vertex {v} too far: it would have {problem}"
         )));
     }
@@ -899,23 +902,23 @@ fn check_options(o: &ShapeSpaceOptions) -> Result<()> {
     let e = o.energy;
     let ok = |w: f64| w.is_finite() && w >= 0.0;
     if !ok(e.similarity) || !ok(e.dirichlet) {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "energy weights must be finite and non-negative, got similarity={} dirichlet={}",
             e.similarity, e.dirichlet
         )));
     }
     if e.similarity + e.dirichlet == 0.0 {
-        return Err(Error::InvalidSetup(
-            "the energy mix is zero: give similarity and/or dirichlet a positive weight".into(),
+        return Err(Error::invalid_setup(
+            "the energy mix is zero: give similarity and/or dirichlet a positive weight",
         ));
     }
     if o.modes == 0 {
-        return Err(Error::InvalidSetup("modes must be at least 1".into()));
+        return Err(Error::invalid_setup("modes must be at least 1"));
     }
     if let Some(t) = o.tol
         && !(t.is_finite() && t > 0.0)
     {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "the null-space tolerance must be a positive number, got {t}"
         )));
     }
@@ -924,7 +927,7 @@ fn check_options(o: &ShapeSpaceOptions) -> Result<()> {
 
 fn check_finite(u: &[f64]) -> Result<()> {
     if let Some(i) = u.iter().position(|x| !x.is_finite()) {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "coordinate {i} ({}) is not finite",
             u[i]
         )));

@@ -41,7 +41,7 @@
 //!
 //! The dimension is called exact only when that ratio is at least [`EXACT_GAP`] = 1e3.
 
-use crate::error::{Error, Result};
+use crate::error::{Element, Error, Result};
 use crate::linalg::{SparseLdlt, SymmetricPattern};
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatRef, Par};
@@ -168,11 +168,14 @@ pub(crate) fn random_block(n: usize, k: usize, seed: u64) -> Mat<f64> {
 pub const MAX_PRODUCT_WORK: f64 = 1.1e9;
 
 fn too_large(work: f64, widest: usize) -> Error {
-    Error::InvalidMesh(format!(
-        "the shape space's constraint system is too large to form: CᵀC needs {work:.2e} \
+    Error::invalid_mesh(
+        Element::Mesh,
+        format!(
+            "the shape space's constraint system is too large to form: CᵀC needs {work:.2e} \
          products (limit {MAX_PRODUCT_WORK:.1e}); its widest row couples {widest} vertices \
          (one face with that many corners); split very large faces first"
-    ))
+        ),
+    )
 }
 
 /// The same bound, checked on the faces before any work (face f gives n_f − 3 rows over
@@ -197,7 +200,10 @@ pub(crate) fn check_problem_size(faces: &crate::mesh::FaceList) -> Result<()> {
 pub fn null_basis(c: &ConstraintMatrix, rule: RankRule, expected: usize) -> Result<NullBasis> {
     let n = c.num_cols;
     if n == 0 {
-        return Err(Error::InvalidMesh("the mesh has no vertices".into()));
+        return Err(Error::invalid_mesh(
+            Element::Mesh,
+            "the mesh has no vertices",
+        ));
     }
     // K = CᵀC + μI, lower triangle, each entry summed once: the n − 3 rows of an n-gon are
     // dense over its n corners, so storing every row's outer product separately would keep

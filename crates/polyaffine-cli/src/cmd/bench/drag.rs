@@ -28,7 +28,7 @@ pub struct Args {
 fn check_errors(replies: &[Reply]) -> Result<()> {
     for r in replies {
         if let Reply::Json(ServerMsg::Error { message }) = r {
-            return Err(Error::InvalidSetup(message.clone()));
+            return Err(Error::invalid_setup(message.clone()));
         }
     }
     Ok(())

@@ -38,8 +38,8 @@ pub fn run(args: Args) -> Result<()> {
         ));
     }
     if inputs.is_empty() {
-        return Err(Error::InvalidSetup(
-            "give at least one mesh or --generated N".into(),
+        return Err(Error::invalid_setup(
+            "give at least one mesh or --generated N",
         ));
     }
     for (name, mesh) in &inputs {

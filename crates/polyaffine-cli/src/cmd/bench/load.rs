@@ -40,7 +40,7 @@ pub fn run(args: Args) -> Result<()> {
         "edges": topo.num_edges(),
     });
     let text = serde_json::to_string(&report)
-        .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))?;
+        .map_err(|e| Error::invalid_setup(format!("cannot encode the report: {e}")))?;
     println!("{text}");
     Ok(())
 }
