@@ -1,12 +1,13 @@
-//! An interactive drag loop: the deformer is factored once, then every "mouse move" calls
-//! `solve` with new handle targets (warm-started from the previous pose, no refactoring).
+//! An interactive drag loop: the deformer is factored once, then every "mouse move" sets one
+//! handle's transform (`Deformer::set_handle_transform`) and solves (`solve_current`,
+//! warm-started from the previous pose, no refactoring).
 //!
 //!     cargo run --example drag_loop
 
 use polyaffine::Vec3;
 use polyaffine::deform::{DeformOptions, Deformer, Energy};
 use polyaffine::generate::RevolutionParams;
-use polyaffine::setup::Setup;
+use polyaffine::setup::{HandleTransform, Setup};
 use polyaffine::{PolyMesh, Topology};
 
 /// One move's result: the positions, planarity max (%) and the largest handle error.
@@ -25,23 +26,15 @@ fn drag(steps: usize, step: f64) -> polyaffine::Result<(PolyMesh, Vec<Move>)> {
         ..Default::default()
     };
     let mut deformer = Deformer::new(&vase, &setup, &options)?;
-    let top: Vec<bool> = {
-        let mut is_top = vec![false; vase.num_vertices()];
-        for &v in &setup.handles[1].vertices {
-            is_top[v] = true;
-        }
-        is_top
-    };
     let mut frames = Vec::new();
     for k in 1..=steps {
-        // The targets follow `handle_vertices()` order; the held ones stay at rest.
-        let lift = Vec3::new(0.0, 0.0, step * k as f64);
-        let targets: Vec<Vec3> = deformer
-            .handle_vertices()
-            .iter()
-            .map(|&v| vase.positions[v] + if top[v] { lift } else { Vec3::zeros() })
-            .collect();
-        let s = deformer.solve(&targets)?;
+        // Each move sets handle 1's transform (applied to its rest positions); handle 0
+        // keeps its target (held at rest). `solve_current` is warm-started from the
+        // previous pose and does not refactor.
+        let mut lift = HandleTransform::identity(Vec3::zeros());
+        lift.translation = Vec3::new(0.0, 0.0, step * k as f64);
+        deformer.set_handle_transform(1, &lift)?;
+        let s = deformer.solve_current()?;
         println!(
             "move {k}: {} iterations, planarity max {:.1e} %",
             s.report.iterations, s.report.output_planarity.max

@@ -23,6 +23,7 @@
 
 mod anderson;
 pub(crate) mod global;
+mod handles;
 pub mod local;
 pub mod weights;
 
@@ -146,6 +147,10 @@ pub struct Deformer {
     dirichlet: Vec<(usize, usize, f64)>,
     systems: Vec<GlobalSystem>,
     handle_vertices: Vec<usize>,
+    /// Per handle: its range in `handle_vertices`, and the current targets of all handle
+    /// vertices (mesh units) for [`Deformer::set_handle_transform`] (see `handles.rs`).
+    handle_ranges: Vec<std::ops::Range<usize>>,
+    handle_targets: Vec<Vec3>,
     /// Held coordinates from prescribed curve planes: (vertex, internal z).
     plane_held: Vec<(usize, f64)>,
     input_planarity: PlanarityStats,
@@ -282,12 +287,16 @@ impl Deformer {
         // plane values.
         let mut held = vec![false; nv];
         let mut handle_vertices = Vec::new();
+        let mut handle_ranges = Vec::with_capacity(setup.handles.len());
         for h in &setup.handles {
+            let start = handle_vertices.len();
             for &v in &h.vertices {
                 held[v] = true;
                 handle_vertices.push(v);
             }
+            handle_ranges.push(start..handle_vertices.len());
         }
+        let handle_targets = handles::setup_targets(setup, &mesh.positions)?;
         for v in 0..nv {
             if !setup.in_roi[v] {
                 held[v] = true;
@@ -372,6 +381,8 @@ impl Deformer {
             dirichlet,
             systems,
             handle_vertices,
+            handle_ranges,
+            handle_targets,
             plane_held,
             warm: None,
             setup_ms,
