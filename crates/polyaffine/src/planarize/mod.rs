@@ -94,7 +94,7 @@
 //! on the least-squares compromise. It then stops for lack of progress and reports
 //! `converged: false` with an explanation, never NaN.
 
-use crate::error::{Error, Result};
+use crate::error::{Element, Error, Result};
 use crate::linalg::{SparseLdlt, SymmetricPattern};
 use crate::mesh::{FaceList, PolyMesh, Topology, Vec3};
 use crate::quality::{bounding_box, polygon_planarity};
@@ -304,31 +304,35 @@ impl Planarizer {
         let start = Instant::now();
         let nv = self.num_vertices;
         if positions.len() != nv {
-            return Err(Error::InvalidMesh(format!(
-                "planarize: expected {nv} positions, got {}",
-                positions.len()
-            )));
+            return Err(Error::invalid_mesh(
+                Element::Mesh,
+                format!(
+                    "planarize: expected {nv} positions, got {}",
+                    positions.len()
+                ),
+            ));
         }
         if let Some(v) = positions
             .iter()
             .position(|p| !p.iter().all(|c| c.is_finite()))
         {
-            return Err(Error::InvalidMesh(format!(
-                "planarize: vertex {v} has a non-finite coordinate"
-            )));
+            return Err(Error::invalid_mesh(
+                Element::Vertex(v),
+                format!("planarize: vertex {v} has a non-finite coordinate"),
+            ));
         }
         let mut x0 = positions.to_vec();
         if let Some(t) = fixed_targets {
             if t.len() != self.options.fixed.len() {
-                return Err(Error::InvalidSetup(format!(
+                return Err(Error::invalid_setup(format!(
                     "planarize: {} fixed targets for {} fixed vertices",
                     t.len(),
                     self.options.fixed.len()
                 )));
             }
             if t.iter().any(|p| !p.iter().all(|c| c.is_finite())) {
-                return Err(Error::InvalidSetup(
-                    "planarize: a fixed target has a non-finite coordinate".into(),
+                return Err(Error::invalid_setup(
+                    "planarize: a fixed target has a non-finite coordinate",
                 ));
             }
             for (&v, &p) in self.options.fixed.iter().zip(t) {

@@ -122,9 +122,12 @@ impl Planarizer {
             order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
             let (l1, l2) = (eig.eigenvalues[order[1]], eig.eigenvalues[order[2]]);
             if !(l1 > 1e-28 && l1 > 1e-14 * l2) {
-                return Err(Error::InvalidMesh(format!(
-                    "face {f} is degenerate (zero area or collinear vertices); it has no plane"
-                )));
+                return Err(Error::invalid_mesh(
+                    Element::Face(f),
+                    format!(
+                        "face {f} is degenerate (zero area or collinear vertices); it has no plane"
+                    ),
+                ));
             }
             let n: Vec3 = eig.eigenvectors.column(order[0]).into();
             self.planes[f] = Plane { n, d: n.dot(&c) };
