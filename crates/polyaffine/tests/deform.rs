@@ -255,6 +255,8 @@ fn triangle_meshes_work_as_face_based_arap() {
         "{rigidity:?}"
     );
     assert!(rigidity[0] < 0.1, "{rigidity:?}");
+    // The README quotes these (0.06 at λ = 0.1, 0.15 at λ = 1).
+    eprintln!("free triangle plate, 60° bend: rigidity error at λ = 0.1, 1, 10: {rigidity:?}");
 }
 
 #[test]
@@ -609,6 +611,8 @@ fn asap_and_arap_descend_monotonically_to_a_local_minimum_of_the_stated_energy()
         let s = d.solve(&d.targets_from_setup(&setup)).unwrap();
         let h = &s.report.energy_history;
         assert!(s.report.converged, "{energy:?}: {h:?}");
+        // Enough iterations for the monotonicity check below to mean something.
+        assert!(h.len() >= 5, "{energy:?}: {h:?}");
         assert!(
             s.report.energy > 1e-3,
             "{energy:?}: optimum {}",
@@ -679,6 +683,7 @@ fn near_planar_meshes_have_feasible_iterates_and_a_monotone_history() {
             let s = solve(&mesh, &setup, &opts);
             let h = &s.report.energy_history;
             assert_eq!(h.len(), s.report.iterations, "{name} {energy:?}");
+            assert!(h.len() >= 3, "{name} {energy:?}: {h:?}");
             assert_eq!(*h.last().unwrap(), s.report.energy);
             for w in h.windows(2) {
                 assert!(

@@ -109,7 +109,7 @@ fn t0_returns_the_source_and_t1_a_deform_output() {
             "{:e}",
             f.max_constraint_error
         );
-        assert!(f.solve_ms >= 0.0);
+        assert!(f.solve_ms.is_finite() && f.solve_ms >= 0.0);
         assert_eq!(f.maps.len(), p.num_faces());
     }
 }

@@ -152,19 +152,51 @@ fn planar_input_comes_back_unchanged() {
 fn noisy_planar_mesh_is_restored_with_small_displacement() {
     let mut mesh = translational(12, 10);
     let diag = bounding_box_diagonal(&mesh.positions);
+    let planar = mesh.positions.clone();
     let mut rng = Lcg(7);
     for p in &mut mesh.positions {
         *p += rng.vec() * (1e-3 * diag / 3f64.sqrt());
     }
     assert!(max_planarity(&mesh, &mesh.positions) > 1e-2);
-    let res = planarize(&mesh, &PlanarizeOptions::default());
-    let r = &res.report;
-    assert!(r.converged, "{r:?}");
-    assert!(max_planarity(&mesh, &res.positions) <= TOL);
-    // Projecting onto the nearest planar mesh moves vertices by about the noise, not more.
-    assert!(r.max_displacement <= 2e-3, "{r:?}");
-    assert!(r.max_displacement > 0.0 && r.mean_displacement < 1e-3);
-    assert!(r.iterations <= 20, "{r:?}");
+    let sum_sq = |a: &[Vec3], b: &[Vec3]| -> f64 {
+        a.iter().zip(b).map(|(p, q)| (p - q).norm_squared()).sum()
+    };
+    // The noise-free mesh is planar: a feasible point Σ|noise|² away from the input, so the
+    // least movement is at most that (a solver that overshoots, or lands on a far planar
+    // mesh, moves more).
+    let noise = sum_sq(&mesh.positions, &planar);
+    for least_movement in [false, true] {
+        let options = PlanarizeOptions {
+            least_movement,
+            ..Default::default()
+        };
+        let res = planarize(&mesh, &options);
+        let r = &res.report;
+        assert!(r.converged, "{r:?}");
+        assert!(max_planarity(&mesh, &res.positions) <= TOL);
+        let moved = sum_sq(&res.positions, &mesh.positions);
+        eprintln!(
+            "least_movement {least_movement}: Σ|d|² {:.3} × Σ|noise|²",
+            moved / noise
+        );
+        assert!(
+            moved > 0.0 && moved <= noise,
+            "{moved:e} vs noise {noise:e}"
+        );
+        // The reported displacement is the measured one (relative to the diagonal).
+        let max_d = res
+            .positions
+            .iter()
+            .zip(&mesh.positions)
+            .map(|(p, q)| (p - q).norm())
+            .fold(0.0, f64::max);
+        let input_diag = bounding_box_diagonal(&mesh.positions);
+        assert!(
+            (r.max_displacement - max_d / input_diag).abs() <= 1e-12,
+            "{r:?}"
+        );
+        assert!(r.iterations <= 20, "{r:?}");
+    }
 }
 
 #[test]
@@ -174,13 +206,19 @@ fn quads_hexagons_and_mixed_meshes_reach_tolerance() {
     for p in &mut quads.positions {
         p.z += 0.05 * rng.next();
     }
-    for (name, mesh) in [
-        ("quads", quads),
-        ("hexagons", hex_paraboloid(6, 7)),
-        ("mixed 4/6/8", mixed_468(9, 6)),
+    for (name, mesh, want_degrees) in [
+        ("quads", quads, vec![4]),
+        ("hexagons", hex_paraboloid(6, 7), vec![6]),
+        ("mixed 4/6/8", mixed_468(9, 6), vec![4, 6, 8]),
     ] {
-        let degrees: std::collections::BTreeSet<usize> =
-            mesh.faces().iter().map(|f| f.len()).collect();
+        let degrees: Vec<usize> = mesh
+            .faces()
+            .iter()
+            .map(|f| f.len())
+            .collect::<std::collections::BTreeSet<_>>()
+            .into_iter()
+            .collect();
+        assert_eq!(degrees, want_degrees, "{name}");
         assert!(
             max_planarity(&mesh, &mesh.positions) > 0.5,
             "{name} starts non-planar"
@@ -193,6 +231,30 @@ fn quads_hexagons_and_mixed_meshes_reach_tolerance() {
         assert!(s.is_finite() && s >= 0.0, "{name}: {s}");
         eprintln!("{name} {degrees:?}: {:?}", res.report);
     }
+}
+
+/// README: planarize fixes what the affine space can only meet in least squares, closed
+/// meshes included. A closed torus of planar quads with its vertices moved off their planes.
+#[test]
+fn a_noisy_closed_torus_is_planarized() {
+    let mut mesh = polyaffine::generate::TorusParams {
+        segments: 16,
+        minor_segments: 10,
+        ..Default::default()
+    }
+    .build()
+    .unwrap();
+    let topo = polyaffine::Topology::new(mesh.faces(), mesh.num_vertices());
+    assert!(topo.boundary_loops.is_empty());
+    let diag = bounding_box_diagonal(&mesh.positions);
+    let mut rng = Lcg(5);
+    for p in &mut mesh.positions {
+        *p += rng.vec() * (0.01 * diag);
+    }
+    assert!(max_planarity(&mesh, &mesh.positions) > 1.0);
+    let res = planarize(&mesh, &PlanarizeOptions::default());
+    assert!(res.report.converged, "{:?}", res.report);
+    assert!(max_planarity(&mesh, &res.positions) <= TOL);
 }
 
 #[test]
@@ -270,7 +332,7 @@ fn impossible_fixed_set_is_reported_without_nan() {
 }
 
 #[test]
-fn second_solve_reuses_the_symbolic_analysis() {
+fn second_solve_refactors_and_matches_a_fresh_planarizer() {
     let mesh = hex_paraboloid(5, 6);
     let mut p = Planarizer::new(&mesh, &PlanarizeOptions::default()).unwrap();
     let first = p.solve(&mesh.positions, None).unwrap();
@@ -307,6 +369,9 @@ fn fairness_term_works_and_reaches_tolerance() {
     };
     let res = planarize(&mesh, &options);
     assert!(res.report.converged, "{:?}", res.report);
+    // Measured here, not taken from the report.
+    assert!(max_planarity(&mesh, &res.positions) <= TOL);
+    assert!(max_planarity(&mesh, &mesh.positions) > 0.5);
 }
 
 #[test]

@@ -196,6 +196,44 @@ fn closed_torus_reports_dimension_and_dependence() {
     }
 }
 
+/// Issue 12 §4, "a hexagon mesh → 32": a generated strip of planar hexagons (1 × 30 and
+/// 30 × 1) has the App. B count 3|F| + |V| − |H| = V − 3F = 122 − 90 = 32, counted here
+/// from the mesh, and its 90 rows are independent (the dense SVD of C has 90 non-zero
+/// singular values), so its exact dimension is 32. Default options must find 32 at a gap
+/// and call it exact.
+#[test]
+fn hexagon_strip_has_its_appendix_b_dimension_32_at_a_gap() {
+    for (nx, ny) in [(1, 30), (30, 1)] {
+        let mesh = PlanarHexParams {
+            nx,
+            ny,
+            ..Default::default()
+        }
+        .build()
+        .unwrap();
+        let (v, f) = (mesh.num_vertices(), mesh.num_faces());
+        let halfedges: usize = mesh.faces().iter().map(|face| face.len()).sum();
+        assert_eq!((v, f, halfedges), (122, 30, 180));
+        let count = 3 * f as i64 + v as i64 - halfedges as i64;
+        assert_eq!(count, 32);
+        let space = ShapeSpace::new(&mesh, &ShapeSpaceOptions::default()).unwrap();
+        let r = space.report();
+        assert_eq!(r.appendix_b_bound, count);
+        assert_eq!(r.rank_rule, "gap");
+        assert_eq!(r.dimension, 32, "{nx}x{ny}: {r:?}");
+        assert!(r.dimension_exact && r.gap.unwrap() >= 1e3, "{r:?}");
+        assert_eq!(r.dependent_constraints, 0, "{r:?}");
+        // Independently: the dense spectrum has 32 zeros and 90 non-zero singular values.
+        let s = dense_spectrum(&space);
+        let zeros = s.iter().filter(|&&x| x < 1e-10).count();
+        assert_eq!(zeros, 32, "{nx}x{ny}");
+        assert_eq!(s.len() - zeros, r.constraint_rows);
+        let (k, dense_gap) = check_against_dense(&space);
+        assert_eq!(k, 32);
+        assert!(dense_gap >= 1e3);
+    }
+}
+
 fn test_mesh(name: &str) -> PolyMesh {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("tests/data")
