@@ -82,6 +82,7 @@ fn vertex_arap_energy_never_increases_and_ends_stationary() {
         tol: 1e-13,
     };
     let out = vertex_arap::deform(&mesh, &setup, &opts).unwrap();
+    assert!(out.energy_history.len() >= 3, "{:?}", out.energy_history);
     for w in out.energy_history.windows(2) {
         assert!(
             w[1] <= w[0] * (1.0 + 1e-12),

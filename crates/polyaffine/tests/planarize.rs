@@ -137,15 +137,24 @@ fn planarize(
 fn planar_input_comes_back_unchanged() {
     let mesh = translational(10, 8);
     assert!(max_planarity(&mesh, &mesh.positions) < TOL);
-    let res = planarize(&mesh, &PlanarizeOptions::default());
     let diag = bounding_box_diagonal(&mesh.positions);
-    for (a, b) in res.positions.iter().zip(&mesh.positions) {
-        assert!((a - b).norm() <= 1e-12 * diag);
+    // With fairness too (docs: it acts on the correction, so planar input is untouched),
+    // and with the optimality phase.
+    for (fairness, least_movement) in [(0.0, false), (1.0, false), (1.0, true)] {
+        let options = PlanarizeOptions {
+            fairness,
+            least_movement,
+            ..Default::default()
+        };
+        let res = planarize(&mesh, &options);
+        for (a, b) in res.positions.iter().zip(&mesh.positions) {
+            assert!((a - b).norm() <= 1e-12 * diag, "fairness {fairness}");
+        }
+        assert!(res.report.converged);
+        assert_eq!(res.report.iterations, 0);
+        // Nothing moved, so the gradient of the movement vanishes: exactly stationary.
+        assert_eq!(res.report.stationarity_residual, Some(0.0));
     }
-    assert!(res.report.converged);
-    assert_eq!(res.report.iterations, 0);
-    // Nothing moved, so the gradient of the movement vanishes: exactly stationary.
-    assert_eq!(res.report.stationarity_residual, Some(0.0));
 }
 
 #[test]

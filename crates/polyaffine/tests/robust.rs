@@ -252,7 +252,8 @@ fn tiny_and_degenerate_shape_spaces_are_normal_cases() {
         },
     )
     .unwrap();
-    assert!(space.modes().len() <= space.report().dimension * 3);
+    assert_eq!(space.report().dimension, 0, "{:?}", space.report());
+    assert!(space.modes().is_empty());
     // One triangle, nothing filtered, sparse solver: a 9-dimensional problem.
     let space = ShapeSpace::new(
         &triangle(),
@@ -263,7 +264,19 @@ fn tiny_and_degenerate_shape_spaces_are_normal_cases() {
         },
     )
     .unwrap();
+    let r = space.report();
+    assert_eq!(r.dimension, 3);
+    assert_eq!(space.modes().len(), 8, "{r:?}");
     assert!(space.modes().iter().all(|m| m.eigenvalue.is_finite()));
+    // The 7 similarities of a triangle cost no energy (up to the 1e-10 relative fibre
+    // ridge); the other two directions of the 9 do.
+    let top = r.eigenvalues.iter().fold(0.0f64, |a, &b| a.max(b));
+    let zeros = r
+        .eigenvalues
+        .iter()
+        .filter(|&&l| l.abs() <= 1e-9 * top)
+        .count();
+    assert_eq!(zeros, 7, "{r:?}");
 }
 
 #[test]
