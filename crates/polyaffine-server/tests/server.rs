@@ -135,7 +135,7 @@ async fn session_lives_with_its_connection_and_streams_planar_drags() {
         assert_eq!(positions[CORNER][c], rest[CORNER][c]);
     }
     // Inside the affine space of a translational net: exactly planar.
-    assert!(stats["planarity_max"].as_f64().unwrap() < 1e-6, "{stats}");
+    assert!(stats["planarity_max"].as_f64().unwrap() < 1e-8, "{stats}");
     assert!(stats["iterations"].as_u64().unwrap() >= 1);
 
     ws.close(None).await.unwrap();
@@ -443,7 +443,7 @@ fn undo_redo_reset_and_interpolation_endpoints() {
         (p2[CENTRE][2] as f64 - rest[CENTRE].z) > 0.4,
         "t = 2 extrapolates"
     );
-    assert!(stats_of(&r2)[0].planarity_max < 1e-6);
+    assert!(stats_of(&r2)[0].planarity_max < 1e-8);
     assert_eq!(
         s.positions(),
         &edited[..],
@@ -495,9 +495,9 @@ fn planarize_makes_faces_planar_and_keeps_handles_fixed() {
     let r = process_batch(&mut s, vec![ClientMsg::Planarize]);
     assert!(errors_of(&r).is_empty(), "{:?}", errors_of(&r));
     let st = &stats_of(&r)[0];
-    assert!(st.planarity_max < 1e-6, "{}", st.planarity_max);
+    assert!(st.planarity_max <= 1e-8, "{}", st.planarity_max);
     let out = s.current_mesh();
-    assert!(PlanarityStats::of_mesh(&out).max < 1e-6);
+    assert!(PlanarityStats::of_mesh(&out).max <= 1e-8);
     assert_eq!(out.positions[CORNER], mesh.positions[CORNER]);
     assert_eq!(out.positions[CENTRE], mesh.positions[CENTRE]);
     process_batch(&mut s, vec![ClientMsg::Undo]);
@@ -524,7 +524,7 @@ fn shape_space_pad_and_recentre() {
     };
     let (origin, _) = at(&mut s, 0.0, 0.0);
     let (p, st) = at(&mut s, 0.05, -0.03);
-    assert!(st.planarity_max < 1e-6, "a shape-space point is planar");
+    assert!(st.planarity_max < 1e-8, "a shape-space point is planar");
     assert!(
         origin
             .iter()
@@ -716,7 +716,7 @@ async fn export_has_the_latest_edit_and_reload_picks_up_an_upload() {
         .mesh;
     let rest = default_mesh().positions;
     assert!((out.positions[CENTRE].z - rest[CENTRE].z - 0.25).abs() < 1e-9);
-    assert!(PlanarityStats::of_mesh(&out).max < 1e-6);
+    assert!(PlanarityStats::of_mesh(&out).max <= 1e-8);
 
     let small = polyaffine::generate::TranslationalParams {
         nx: 3,
