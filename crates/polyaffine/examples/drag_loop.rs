@@ -69,6 +69,7 @@ mod tests {
     fn every_move_meets_its_targets() {
         let (vase, frames) = drag(5, 0.2).unwrap();
         let top = vase.positions.iter().map(|p| p.z).fold(f64::MIN, f64::max);
+        assert_eq!(frames.len(), 5);
         for (k, (positions, planarity, handle_error)) in frames.iter().enumerate() {
             assert!(*planarity <= 1e-8 && *handle_error <= 1e-9, "move {k}");
             let v = vase.positions.iter().position(|p| p.z == top).unwrap();

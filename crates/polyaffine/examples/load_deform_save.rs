@@ -71,11 +71,15 @@ mod tests {
         let saved = polyaffine::io::read_mesh(&out).unwrap().mesh;
         std::fs::remove_file(&out).unwrap();
         let top = vase.positions.iter().map(|p| p.z).fold(f64::MIN, f64::max);
+        let mut lifted = 0;
         for (p, q) in vase.positions.iter().zip(&saved.positions) {
             if p.z == top {
                 assert!((q - p - polyaffine::Vec3::new(0.0, 0.0, 0.8)).norm() < 1e-9);
+                lifted += 1;
             }
         }
+        // The whole top ring (the default vase has 32 segments).
+        assert_eq!(lifted, RevolutionParams::default().segments);
         assert!(polyaffine::quality::PlanaritySummary::of_mesh(&saved).max <= 1e-8);
     }
 }

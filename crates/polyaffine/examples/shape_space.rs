@@ -53,6 +53,7 @@ mod tests {
     #[test]
     fn shapes_on_the_mode_plane_are_planar() {
         let r = walk(&[(0.1, 0.0), (0.0, 0.1), (0.1, -0.1)]).unwrap();
+        assert_eq!(r.len(), 3);
         for (planarity, moved) in r {
             assert!(planarity <= 1e-8, "{planarity}");
             assert!(moved > 1e-3, "{moved}");
