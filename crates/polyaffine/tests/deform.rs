@@ -479,19 +479,16 @@ fn fit(energy: Energy, a: &Matrix3<f64>) -> Matrix3<f64> {
     }
 }
 
-/// The stated energy (eq. 6 with the README's normalization), its gradient with respect to
-/// the maps, and the constraint Jacobian of eq. 2, all assembled here in the paper's own
-/// (q, A) parametrization (nine map entries per face) from the solution's maps and
-/// positions. Returns (energy, relative norm of the stationarity residual
-/// min_μ ‖∇E − Jᵀμ‖ / ‖∇E‖ over the free unknowns, max violation of eq. 2 / diagonal).
-fn first_order_check(
+/// The stated energy (eq. 6 with the README's normalization) of the solution's maps and its
+/// gradient with respect to the maps (nine entries per face), assembled here from the rest
+/// mesh: inverse-area face weights divided by their sum, Dirichlet weights
+/// λ · 0.01 · |e| / |e*| / total area, all on the unit-diagonal mesh.
+fn stated_energy(
     mesh: &PolyMesh,
-    s: &Solution,
+    maps: &[Matrix3<f64>],
     energy: Energy,
     lambda: f64,
-    held: &[usize],
-) -> (f64, f64, f64) {
-    use nalgebra::{DMatrix, DVector};
+) -> (f64, Vec<Matrix3<f64>>) {
     use polyaffine::quality::{face_centroid, face_vector_area};
     use std::collections::HashMap;
     let diag = bounding_box_diagonal(&mesh.positions);
@@ -511,7 +508,7 @@ fn first_order_check(
             edge_faces.entry((a.min(b), a.max(b))).or_default().push(f);
         }
     }
-    let a = &s.maps;
+    let a = maps;
     let t: Vec<Matrix3<f64>> = a.iter().map(|m| fit(energy, m)).collect();
     // Gradient with respect to A_f (by the envelope theorem, T fixed at its minimizer).
     let mut grad: Vec<Matrix3<f64>> = (0..nf).map(|f| (a[f] - t[f]) * (2.0 * w[f])).collect();
@@ -527,6 +524,50 @@ fn first_order_check(
             grad[g] -= d * (2.0 * wfg);
         }
     }
+    (e, grad)
+}
+
+/// Every halfedge (f, i → j) of the mesh.
+fn halfedges(mesh: &PolyMesh) -> Vec<(usize, usize, usize)> {
+    (0..mesh.num_faces())
+        .flat_map(|f| {
+            let fv = mesh.face(f).to_vec();
+            (0..fv.len()).map(move |k| (f, fv[k], fv[(k + 1) % fv.len()]))
+        })
+        .collect()
+}
+
+/// Largest violation of eq. 2, |(p_j − p_i) A_f − (q_j − q_i)| over every halfedge and
+/// coordinate, divided by the diagonal.
+fn eq2_violation(mesh: &PolyMesh, s: &Solution) -> f64 {
+    let diag = bounding_box_diagonal(&mesh.positions);
+    let mut viol = 0.0f64;
+    for (f, i, j) in halfedges(mesh) {
+        for c in 0..3 {
+            let lhs =
+                (mesh.positions[j] - mesh.positions[i]).dot(&s.maps[f].column(c).into_owned());
+            let rhs = s.positions[j][c] - s.positions[i][c];
+            viol = viol.max((lhs - rhs).abs() / diag);
+        }
+    }
+    viol
+}
+
+/// The stated energy, its first-order conditions and eq. 2, all assembled here in the
+/// paper's own (q, A) parametrization (nine map entries per face) from the solution's maps
+/// and positions. Returns (energy, relative norm of the stationarity residual
+/// min_μ ‖∇E − Jᵀμ‖ / ‖∇E‖ over the free unknowns, max violation of eq. 2 / diagonal).
+fn first_order_check(
+    mesh: &PolyMesh,
+    s: &Solution,
+    energy: Energy,
+    lambda: f64,
+    held: &[usize],
+) -> (f64, f64, f64) {
+    use nalgebra::{DMatrix, DVector};
+    let diag = bounding_box_diagonal(&mesh.positions);
+    let nf = mesh.num_faces();
+    let (e, grad) = stated_energy(mesh, &s.maps, energy, lambda);
     // Unknowns per coordinate c: column c of every A_f (3 nf), then free q_v[c].
     let nv = mesh.num_vertices();
     let mut qi = vec![usize::MAX; nv];
@@ -537,13 +578,8 @@ fn first_order_check(
             n += 1;
         }
     }
-    let halfedges: Vec<(usize, usize, usize)> = (0..nf)
-        .flat_map(|f| {
-            let fv = mesh.face(f).to_vec();
-            (0..fv.len()).map(move |k| (f, fv[k], fv[(k + 1) % fv.len()]))
-        })
-        .collect();
-    let (mut num, mut den, mut viol) = (0.0, 0.0, 0.0f64);
+    let halfedges = halfedges(mesh);
+    let (mut num, mut den) = (0.0, 0.0);
     for c in 0..3 {
         // Row (f, i → j): (p_j − p_i) · A_f[:, c] − (q_j[c] − q_i[c]) = 0.
         let mut jt = DMatrix::<f64>::zeros(n, halfedges.len());
@@ -558,9 +594,6 @@ fn first_order_check(
             if qi[i] != usize::MAX {
                 jt[(qi[i], r)] += 1.0;
             }
-            let lhs = (mesh.positions[j] - mesh.positions[i]).dot(&a[f].column(c).into_owned());
-            let rhs = s.positions[j][c] - s.positions[i][c];
-            viol = viol.max((lhs - rhs).abs() / diag);
         }
         let mut g = DVector::<f64>::zeros(n);
         for f in 0..nf {
@@ -572,7 +605,7 @@ fn first_order_check(
         num += (&jt * mu - &g).norm_squared();
         den += g.norm_squared();
     }
-    (e, (num / den).sqrt(), viol)
+    (e, (num / den).sqrt(), eq2_violation(mesh, s))
 }
 
 #[test]
@@ -689,6 +722,37 @@ fn near_planar_meshes_have_feasible_iterates_and_a_monotone_history() {
                 assert!(
                     w[1] <= w[0] + 1e-12 * w[0].abs(),
                     "{name} {energy:?}: {h:?}"
+                );
+            }
+            // Each entry is the stated energy of a feasible point: the solve stopped after k
+            // iterations returns iterate k, whose energy (assembled here from its maps) is
+            // history[k − 1] and which meets eq. 2 to round-off (measured here too).
+            for k in 1..h.len() {
+                let mut d = Deformer::new(
+                    &mesh,
+                    &setup,
+                    &DeformOptions {
+                        max_iters: k,
+                        ..opts.clone()
+                    },
+                )
+                .unwrap();
+                let sk = d.solve(&d.targets_from_setup(&setup)).unwrap();
+                assert_eq!(
+                    sk.report.energy_history[..],
+                    h[..k],
+                    "{name} {energy:?} {k}"
+                );
+                let (e, _) = stated_energy(&mesh, &sk.maps, energy, opts.lambda);
+                assert!(
+                    (e - h[k - 1]).abs() <= 1e-10 * e,
+                    "{name} {energy:?} iterate {k}: energy {e} here, {} reported",
+                    h[k - 1]
+                );
+                let viol = eq2_violation(&mesh, &sk);
+                assert!(
+                    viol <= 1e-12,
+                    "{name} {energy:?} iterate {k}: eq. 2 off by {viol:e}"
                 );
             }
             eprintln!(
