@@ -277,6 +277,13 @@ fn inconsistent_handles_on_a_closed_quad_mesh_give_finite_least_squares() {
         s.report.max_constraint_error
     );
     assert!(s.report.max_constraint_error.is_finite());
+    // The reported violation is the measured one (eq. 2, assembled here).
+    let measured = eq2_violation(&torus, &s);
+    assert!(
+        (measured - s.report.max_constraint_error).abs() <= 1e-9 * measured,
+        "measured {measured:e}, reported {:e}",
+        s.report.max_constraint_error
+    );
 }
 
 #[test]
@@ -537,18 +544,16 @@ fn halfedges(mesh: &PolyMesh) -> Vec<(usize, usize, usize)> {
         .collect()
 }
 
-/// Largest violation of eq. 2, |(p_j − p_i) A_f − (q_j − q_i)| over every halfedge and
-/// coordinate, divided by the diagonal.
+/// Largest violation of eq. 2, the length |(p_j − p_i) A_f − (q_j − q_i)| over every
+/// halfedge, divided by the diagonal.
 fn eq2_violation(mesh: &PolyMesh, s: &Solution) -> f64 {
     let diag = bounding_box_diagonal(&mesh.positions);
     let mut viol = 0.0f64;
     for (f, i, j) in halfedges(mesh) {
-        for c in 0..3 {
-            let lhs =
-                (mesh.positions[j] - mesh.positions[i]).dot(&s.maps[f].column(c).into_owned());
-            let rhs = s.positions[j][c] - s.positions[i][c];
-            viol = viol.max((lhs - rhs).abs() / diag);
-        }
+        let mapped = Vec3::from_fn(|c, _| {
+            (mesh.positions[j] - mesh.positions[i]).dot(&s.maps[f].column(c).into_owned())
+        });
+        viol = viol.max((mapped - (s.positions[j] - s.positions[i])).norm() / diag);
     }
     viol
 }
