@@ -254,29 +254,37 @@ fn tiny_and_degenerate_shape_spaces_are_normal_cases() {
     .unwrap();
     assert_eq!(space.report().dimension, 0, "{:?}", space.report());
     assert!(space.modes().is_empty());
-    // One triangle, nothing filtered, sparse solver: a 9-dimensional problem.
-    let space = ShapeSpace::new(
-        &triangle(),
-        &ShapeSpaceOptions {
-            trivial: TrivialFilter::NONE,
-            solver: EigenSolver::Sparse,
-            ..Default::default()
-        },
-    )
-    .unwrap();
-    let r = space.report();
-    assert_eq!(r.dimension, 3);
-    assert_eq!(space.modes().len(), 8, "{r:?}");
-    assert!(space.modes().iter().all(|m| m.eigenvalue.is_finite()));
-    // The 7 similarities of a triangle cost no energy (up to the 1e-10 relative fibre
-    // ridge); the other two directions of the 9 do.
-    let top = r.eigenvalues.iter().fold(0.0f64, |a, &b| a.max(b));
-    let zeros = r
-        .eigenvalues
-        .iter()
-        .filter(|&&l| l.abs() <= 1e-9 * top)
-        .count();
-    assert_eq!(zeros, 7, "{r:?}");
+    // One triangle, nothing filtered, either solver: a 9-dimensional problem.
+    for solver in [EigenSolver::Sparse, EigenSolver::Dense] {
+        let space = ShapeSpace::new(
+            &triangle(),
+            &ShapeSpaceOptions {
+                trivial: TrivialFilter::NONE,
+                solver,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let r = space.report();
+        let name = if solver == EigenSolver::Sparse {
+            "sparse"
+        } else {
+            "dense"
+        };
+        assert_eq!(r.solver, name);
+        assert_eq!(r.dimension, 3);
+        assert_eq!(space.modes().len(), 8, "{r:?}");
+        assert!(space.modes().iter().all(|m| m.eigenvalue.is_finite()));
+        // The 7 similarities of a triangle cost no energy (up to the 1e-10 relative fibre
+        // ridge, as the module docs say); the other two directions of the 9 do.
+        let top = r.eigenvalues.iter().fold(0.0f64, |a, &b| a.max(b));
+        let zeros = r
+            .eigenvalues
+            .iter()
+            .filter(|&&l| l.abs() <= 1e-10 * top)
+            .count();
+        assert_eq!(zeros, 7, "{solver:?}: {r:?}");
+    }
 }
 
 #[test]

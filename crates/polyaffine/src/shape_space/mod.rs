@@ -22,7 +22,9 @@
 //! with Y = H_mq Ẽ (k sparse solves), or, in the sparse solver, a solve with the whole
 //! sparse (q, m) matrix. A relative 1e-10 ridge on H_mm keeps the elimination defined where
 //! the energy does not see a fibre direction (a flat region under the Dirichlet energy
-//! alone); it changes eigenvalues by that relative amount at most.
+//! alone); it changes eigenvalues by about that relative amount (the seven zero-energy
+//! similarities of one triangle come out below 1e-10 × the largest eigenvalue: test
+//! `tiny_and_degenerate_shape_spaces_are_normal_cases`).
 //!
 //! # Trivial modes
 //! Global affine maps of each connected component, x ↦ xA + t, are always in the space (they

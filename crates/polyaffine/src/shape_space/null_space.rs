@@ -163,8 +163,9 @@ pub(crate) fn random_block(n: usize, k: usize, seed: u64) -> Mat<f64> {
 
 /// The most multiply-adds forming CᵀC may take (Σ over rows of the row length squared):
 /// one 1000-gon passes, a 1050-gon does not. The energies' Hessian of such a face costs
-/// more (one 1000-gon: 8 s and 0.7 GB for the whole `explore`, release build), growing with
-/// the cube of its size, so this is where a single face stops being a reasonable problem.
+/// more (one 1000-gon: 8–10 s and 0.7 GB for the whole `explore`, release build: `/usr/bin/time
+/// -v polyaffine explore ngon1000.obj -o DIR` on a single planar 1000-gon), growing with the
+/// cube of its size, so this is where a single face stops being a reasonable problem.
 pub const MAX_PRODUCT_WORK: f64 = 1.1e9;
 
 fn too_large(work: f64, widest: usize) -> Error {
