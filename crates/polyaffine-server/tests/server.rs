@@ -363,6 +363,29 @@ fn a_burst_of_drags_is_solved_once_for_the_newest_pose_with_one_factorization() 
         }],
     );
     assert_eq!(s.factorizations(), 3);
+    // ... and so do λ, the ROI and the planar loop (README), each once; drags in between
+    // reuse the factorization.
+    let rest = default_mesh().positions;
+    // Everything but the x = −1 column, except the handle corner on it.
+    let roi: Vec<usize> = (0..rest.len())
+        .filter(|&v| rest[v].x > -0.9 || v == CORNER)
+        .collect();
+    let changes = [
+        ClientMsg::SetLambda { lambda: 3.0 },
+        ClientMsg::SetRoi {
+            vertices: Some(roi),
+        },
+        ClientMsg::SetPlanarLoop {
+            boundary_loop: Some(0),
+        },
+    ];
+    for (k, change) in changes.into_iter().enumerate() {
+        let r = process_batch(&mut s, vec![change.clone(), drag(1, [0.0, 0.0, 0.2])]);
+        assert!(errors_of(&r).is_empty(), "{change:?}: {:?}", errors_of(&r));
+        assert_eq!(s.factorizations(), 4 + k, "{change:?}");
+        process_batch(&mut s, vec![drag(1, [0.0, 0.05, 0.2])]);
+        assert_eq!(s.factorizations(), 4 + k, "a drag after {change:?}");
+    }
 }
 
 #[test]
