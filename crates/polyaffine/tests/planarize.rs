@@ -678,3 +678,48 @@ fn fairness_gives_a_smoother_correction() {
     eprintln!("second differences: without fairness {plain:.4e}, with {fair:.4e}");
     assert!(fair < 0.9 * plain, "{fair:.4e} vs {plain:.4e}");
 }
+
+/// Σ|d|² / diag² of a planarize result.
+fn movement(mesh: &PolyMesh, options: &PlanarizeOptions) -> f64 {
+    let res = planarize(mesh, options);
+    assert!(res.report.converged, "{:?}", res.report);
+    assert!(max_planarity(mesh, &res.positions) <= TOL);
+    let diag = bounding_box_diagonal(&mesh.positions);
+    res.positions
+        .iter()
+        .zip(&mesh.positions)
+        .map(|(a, b)| (a - b).norm_squared())
+        .sum::<f64>()
+        / (diag * diag)
+}
+
+/// Issue 12 §1 and docs/planarize.md: the optimality phase keeps a step only if the movement
+/// decreases, so it never ends farther from the input than the default (snap) result; on
+/// hex_mesh.obj the docs quote Σ|d|² 1.41e-2 → 8.66e-3 (units of the squared diagonal).
+#[test]
+fn least_movement_moves_less_than_the_default() {
+    let least = PlanarizeOptions {
+        least_movement: true,
+        ..Default::default()
+    };
+    let mut quads = translational(9, 9);
+    let mut rng = Lcg(3);
+    for p in &mut quads.positions {
+        p.z += 0.05 * rng.next();
+    }
+    for (name, mesh) in [
+        ("quads", quads),
+        ("hexagons", hex_paraboloid(6, 7)),
+        ("mixed 4/6/8", mixed_468(9, 6)),
+        ("hex_mesh.obj", data_mesh("hex_mesh.obj")),
+    ] {
+        let snap = movement(&mesh, &PlanarizeOptions::default());
+        let opt = movement(&mesh, &least);
+        eprintln!("{name}: Σ|d|² default {snap:.4e}, least movement {opt:.4e}");
+        assert!(opt <= snap * (1.0 + 1e-12), "{name}: {opt:e} vs {snap:e}");
+        if name == "hex_mesh.obj" {
+            assert!((snap - 1.41e-2).abs() <= 0.01e-2, "{snap:e}");
+            assert!((opt - 8.66e-3).abs() <= 0.01e-3, "{opt:e}");
+        }
+    }
+}
