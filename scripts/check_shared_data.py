@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Acceptance check (issue 2): `polyaffine info --json` on every mesh in ../shared/data must
+"""Acceptance check: `polyaffine info --json` on every mesh in ../shared/data must
 reproduce the table in ../shared/data/SOURCES.md: V, F, face degrees, boundary loops, chi and
 components exactly, planarity max/mean within 1 % relative. Files with a "(welded: ...)"
 entry are checked twice, as read and after `--weld TOL`.
@@ -79,7 +79,14 @@ def main():
     args = ap.parse_args()
     sources = args.data / "SOURCES.md"
     if not sources.is_file():
-        print(f"no {sources}: nothing to check", file=sys.stderr)
+        print(
+            f"no {sources}.\n"
+            "This check needs the project's shared mesh collection: a folder with SOURCES.md\n"
+            "(the table of expected figures) and the meshes it lists, by default ../shared/data\n"
+            "next to the repository. A clone does not include it (the meshes have their own\n"
+            "licences); give its location with --data DIR. The test suite does not need it.",
+            file=sys.stderr,
+        )
         return 2
     if not args.bin.is_file():
         print(f"no binary {args.bin}: run `cargo build --release` first", file=sys.stderr)

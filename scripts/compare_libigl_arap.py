@@ -2,7 +2,7 @@
 """Per-iteration cost of polyaffine's ARAP against libigl's igl.ARAP, in one run.
 
 Not part of the test suite. Needs `pip install libigl==2.6.3 numpy` and a release build
-(`cargo build --release`). The problem (issue 11): a 200 x 200-vertex height-field grid
+(`cargo build --release`). The problem: a 200 x 200-vertex height-field grid
 over the unit square, every quad split into two triangles (40k vertices, 79k triangles),
 the slab x < 0.1 held and the slab x > 0.9 rotated by 45 degrees about the y axis through
 its centroid. Both solvers get the same handle vertices and the same explicit target
