@@ -17,6 +17,8 @@
 //! The camera is orthographic, z up: azimuth turns about the z axis (0° looks along +y, at
 //! the xz plane), elevation lifts the eye above the xy plane.
 
+#![warn(missing_docs)]
+
 pub mod colormap;
 pub mod raster;
 pub mod text;
@@ -32,7 +34,9 @@ use tiny_skia::{Paint, PathBuilder, Pixmap, Rect, Stroke, Transform};
 /// Viewing direction in degrees (see the crate docs for the convention).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct View {
+    /// Turn about the z axis, degrees (0: looking along +y).
     pub azimuth_deg: f64,
+    /// Height of the eye above the xy plane, degrees.
     pub elevation_deg: f64,
 }
 
@@ -57,6 +61,7 @@ pub enum ColorMode {
 
 /// One mesh on the canvas.
 pub struct Panel<'a> {
+    /// The mesh to draw.
     pub mesh: &'a PolyMesh,
     /// Drawn above the mesh; may be empty.
     pub caption: String,
@@ -66,6 +71,7 @@ pub struct Panel<'a> {
 }
 
 impl<'a> Panel<'a> {
+    /// A panel of `mesh` with `caption`, coloured by its planarity.
     pub fn new(mesh: &'a PolyMesh, caption: impl Into<String>) -> Self {
         Panel {
             mesh,
@@ -75,11 +81,16 @@ impl<'a> Panel<'a> {
     }
 }
 
+/// Canvas size, camera and colouring of a picture.
 #[derive(Clone, Debug)]
 pub struct RenderOptions {
+    /// Canvas width, pixels.
     pub width: u32,
+    /// Canvas height, pixels.
     pub height: u32,
+    /// The camera direction, shared by every panel.
     pub view: View,
+    /// How faces are coloured.
     pub color: ColorMode,
     /// Draw the planarity legend bar (only with [`ColorMode::Planarity`]).
     pub legend: bool,
@@ -116,14 +127,17 @@ pub struct PanelFrame {
 /// A rendered canvas.
 pub struct Picture {
     pixmap: Pixmap,
+    /// Where each panel landed, in panel order.
     pub panels: Vec<PanelFrame>,
     camera: Camera,
 }
 
 impl Picture {
+    /// Width in pixels.
     pub fn width(&self) -> u32 {
         self.pixmap.width()
     }
+    /// Height in pixels.
     pub fn height(&self) -> u32 {
         self.pixmap.height()
     }

@@ -16,13 +16,17 @@ pub const NO_FACE: u32 = u32::MAX;
 
 /// Depth and nearest-face id of every sample of one panel.
 pub struct SampleBuffer {
+    /// Samples per row.
     pub width: usize,
+    /// Rows of samples.
     pub height: usize,
     depth: Vec<f32>,
+    /// The nearest face of each sample (row-major), or [`NO_FACE`].
     pub ids: Vec<u32>,
 }
 
 impl SampleBuffer {
+    /// An empty buffer: every sample infinitely far and [`NO_FACE`].
     pub fn new(width: usize, height: usize) -> Self {
         SampleBuffer {
             width,

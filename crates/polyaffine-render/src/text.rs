@@ -6,9 +6,12 @@
 use noto_sans_mono_bitmap::{FontWeight, RasterHeight, get_raster, get_raster_width};
 use tiny_skia::{Pixmap, PremultipliedColorU8};
 
+/// The two text sizes of a picture.
 #[derive(Clone, Copy)]
 pub enum TextSize {
+    /// Legend numbers (16 px glyphs).
     Small,
+    /// Captions (20 px glyphs).
     Caption,
 }
 
@@ -19,9 +22,11 @@ impl TextSize {
             TextSize::Caption => RasterHeight::Size20,
         }
     }
+    /// Line height in pixels.
     pub fn height(self) -> usize {
         self.raster().val()
     }
+    /// Width of one (monospaced) character in pixels.
     pub fn char_width(self) -> usize {
         get_raster_width(FontWeight::Regular, self.raster())
     }

@@ -15,16 +15,22 @@ use std::collections::BTreeMap;
 pub struct WeldInfo {
     /// Absolute distance tolerance.
     pub tolerance: f64,
+    /// Vertex count before welding.
     pub vertices_before: usize,
+    /// Vertex count after welding.
     pub vertices_after: usize,
 }
 
+/// What `polyaffine info` reports about a mesh (`info --json`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MeshInfo {
     /// Every vertex in the file, used or not.
     pub vertices: usize,
+    /// Faces.
     pub faces: usize,
+    /// Undirected edges.
     pub edges: usize,
+    /// Boundary loops (see `loops`).
     pub boundary_loops: usize,
     /// Connected components: faces linked through shared *vertices*, i.e. the connected
     /// pieces of the mesh as a graph. Two surfaces pinched together at one vertex are one
@@ -37,9 +43,11 @@ pub struct MeshInfo {
     pub genus: i64,
     /// Face degree -> number of faces (JSON keys are the degrees as strings, ascending).
     pub face_degrees: BTreeMap<usize, usize>,
+    /// Edges with more than two faces.
     pub non_manifold_edges: usize,
     /// Interior edges whose two faces are wound inconsistently.
     pub inconsistent_edges: usize,
+    /// Vertices no face uses.
     pub unused_vertices: usize,
     /// The file used 1-based indices where 0-based ones are the convention (OFF).
     pub one_based: bool,
@@ -54,13 +62,17 @@ pub struct MeshInfo {
     /// Components with faces linked only through shared edges (`Topology::num_components`):
     /// the surface patches that orientation and genus are computed on.
     pub edge_components: usize,
+    /// Edges with one face.
     pub boundary_edges: usize,
+    /// Vertices whose faces form more than one fan.
     pub non_manifold_vertices: usize,
     /// Faces with a repeated vertex or zero area.
     pub degenerate_faces: usize,
     /// Whether every component can be oriented consistently (checked by orienting a copy).
     pub orientable: bool,
+    /// Length of the bounding-box diagonal.
     pub bbox_diagonal: f64,
+    /// What welding did, when the caller welded first (`info --weld`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub weld: Option<WeldInfo>,
     /// How many faces are above the planarizer's default tolerance (1e-8 %) and whether
@@ -77,6 +89,7 @@ pub struct MeshInfo {
 pub struct BoundaryLoopInfo {
     /// The loop's number `k` (its position in `Topology::boundary_loops`).
     pub index: usize,
+    /// Vertices on the loop.
     pub vertex_count: usize,
     /// Sum of the loop's edge lengths, the closing edge (last vertex to first) included.
     pub length: f64,
@@ -91,7 +104,9 @@ pub struct BoundaryLoopInfo {
 /// An axis-aligned box, `{"min": [x,y,z], "max": [x,y,z]}` as in setups.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct LoopBox {
+    /// Smallest coordinates.
     pub min: [f64; 3],
+    /// Largest coordinates.
     pub max: [f64; 3],
 }
 
@@ -120,6 +135,8 @@ impl BoundaryLoopInfo {
 }
 
 impl MeshInfo {
+    /// Analyses `mesh`; `one_based` is what the reader found
+    /// ([`crate::io::LoadedMesh::one_based`]).
     pub fn compute(mesh: &PolyMesh, one_based: bool) -> MeshInfo {
         let topo = Topology::new(mesh.faces(), mesh.num_vertices());
         let mut face_degrees = BTreeMap::new();

@@ -27,7 +27,7 @@
 //!    T_f(1) is the exact map (see `exact_normal_image`).
 //! 4. **One solve.** The global step of §3.3 for the targets T_f(t), with the Dirichlet
 //!    term applied to the *deviation* from the targets, Σ w_fg ‖(A_f − T_f) − (A_g − T_g)‖²
-//!    ([`Problem::deviation_dirichlet`]). With the paper's plain ‖A_f − A_g‖² term, t = 1
+//!    (`Problem::deviation_dirichlet`). With the paper's plain ‖A_f − A_g‖² term, t = 1
 //!    would not return Q: the term pulls neighbouring maps together even when the T_f are
 //!    already compatible. With the deviation form, compatible targets are the exact
 //!    minimizer (both energy terms vanish there), so t = 0 returns P and t = 1 returns Q
@@ -50,7 +50,7 @@
 //!    is free. We pin the rest-area-weighted centroid of each component (Σ_f a_f c_f / Σ a_f,
 //!    with c_f the vertex mean of face f and a_f its rest area) to its linear interpolation
 //!    (1 − t) c(P) + t c(Q), a hard linear condition of the KKT system
-//!    ([`Problem::vertex_rows`]). It is linear in the positions, so the endpoints satisfy it
+//!    (`Problem::vertex_rows`). It is linear in the positions, so the endpoints satisfy it
 //!    exactly, and for a rigid motion it is the motion of the area centroid, which makes
 //!    a rigid interpolation a rigid motion about the component's centre.
 //!
@@ -62,7 +62,7 @@
 //! weights (1, 0, …) reproduce Q_1. Weights need not sum to one (extrapolation).
 //!
 //! # Large rotations
-//! The paper notes (§4, after [FB11]) that taking each face's shortest rotation fails for
+//! The paper notes (§4, after \[FB11\]) that taking each face's shortest rotation fails for
 //! large rotations: a face rotated by 200° is read as −160°, so its neighbours (at 170°)
 //! and it would interpolate in opposite directions and the frame tears. A rotation vector
 //! ω is only defined up to ω + 2πk ω̂ (k ∈ ℤ; k = −1 is the "other way round", with the
@@ -119,10 +119,12 @@ pub enum Endpoints {
     Compatible,
 }
 
+/// Options of an [`Interpolator`].
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct InterpOptions {
     /// Weight of the (deviation) Dirichlet term; the same normalization as in `deform`.
     pub lambda: f64,
+    /// Face weights of the rigidity term, as in `deform`.
     pub weighting: FaceWeighting,
     /// Exact endpoints (default) or the compatible projection.
     #[serde(default)]
@@ -369,6 +371,7 @@ impl Interpolator {
         Ok(interp)
     }
 
+    /// Number of target poses.
     pub fn num_targets(&self) -> usize {
         self.targets.len()
     }
@@ -702,7 +705,7 @@ pub fn log_rotation(r: &Matrix3<f64>) -> Vec3 {
     a * theta
 }
 
-/// The rotation matrix exp([ω]×) (Rodrigues), for any angle |ω|.
+/// The rotation matrix exp(\[ω\]×) (Rodrigues), for any angle |ω|.
 pub fn exp_rotation(w: Vec3) -> Matrix3<f64> {
     let th2 = w.norm_squared();
     let k = w.cross_matrix();

@@ -107,10 +107,6 @@ impl SparseLdlt {
         self.delta = delta;
     }
 
-    pub fn dim(&self) -> usize {
-        self.symbolic.nrows()
-    }
-
     /// Numeric factorization for a matrix with the analysed pattern.
     pub fn factorize(&mut self, matrix: &SparseColMat<usize, f64>) -> Result<()> {
         let par = Par::Seq;

@@ -171,17 +171,21 @@ pub use crate::quality::PlanarityStats;
 /// What one [`Planarizer::solve`] did. The JSON key names are a contract.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PlanarizeReport {
+    /// Outer iterations run.
     pub iterations: usize,
     /// True iff every face's planarity is ≤ `tolerance`.
     pub converged: bool,
     /// Tolerance used (percent).
     pub tolerance: f64,
+    /// Planarity of the input.
     pub input_planarity: PlanarityStats,
+    /// Planarity of the result.
     pub output_planarity: PlanarityStats,
     /// Largest vertex displacement divided by the bounding-box diagonal.
     pub max_displacement: f64,
     /// Mean displacement over used vertices, divided by the bounding-box diagonal.
     pub mean_displacement: f64,
+    /// Wall-clock time of the solve, milliseconds.
     pub time_ms: f64,
     /// Why the tolerance was not reached (None when converged).
     pub message: Option<String>,
@@ -198,7 +202,9 @@ pub struct PlanarizeReport {
 /// Planarized positions and the report.
 #[derive(Debug, Clone)]
 pub struct PlanarizeResult {
+    /// Planarized positions, one per mesh vertex.
     pub positions: Vec<Vec3>,
+    /// What the solve did.
     pub report: PlanarizeReport,
 }
 
@@ -475,6 +481,7 @@ impl Planarizer {
         Ok(probe)
     }
 
+    /// The options the planarizer was built with.
     pub fn options(&self) -> &PlanarizeOptions {
         &self.options
     }
@@ -1514,6 +1521,7 @@ fn normalization(positions: &[Vec3]) -> (Vec3, f64) {
 /// How far a mesh is from planar, and whether [`Planarizer`] can fix it (cheap: no solve).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Diagnosis {
+    /// Planarity of the mesh as it is.
     pub planarity: PlanarityStats,
     /// Faces of degree ≥ 4 above 1e-8 % (the default planarize tolerance).
     pub non_planar_faces: usize,

@@ -86,13 +86,18 @@ pub fn face_planarity(mesh: &PolyMesh) -> Vec<f64> {
 /// Summary of per-face planarity over the faces that can be non-planar (degree >= 4).
 #[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PlanaritySummary {
+    /// Largest face planarity, percent.
     pub max: f64,
+    /// Mean face planarity, percent.
     pub mean: f64,
+    /// 95th percentile (nearest rank), percent.
     pub p95: f64,
+    /// Faces above 1 %.
     pub over_1_percent: usize,
 }
 
 impl PlanaritySummary {
+    /// The summary over the faces of degree ≥ 4 of `mesh`.
     pub fn of_mesh(mesh: &PolyMesh) -> Self {
         let values: Vec<f64> = face_planarity(mesh)
             .into_iter()
@@ -102,6 +107,7 @@ impl PlanaritySummary {
             .collect();
         Self::of_values(&values)
     }
+    /// The summary of any list of planarity values (zeros when empty).
     pub fn of_values(values: &[f64]) -> Self {
         if values.is_empty() {
             return Self::default();
@@ -123,11 +129,14 @@ impl PlanaritySummary {
 /// (deform, planarize, interpolate, explore) carries.
 #[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PlanarityStats {
+    /// Largest face planarity, percent.
     pub max: f64,
+    /// Mean face planarity, percent.
     pub mean: f64,
 }
 
 impl PlanarityStats {
+    /// Planarity of `mesh` at its own positions.
     pub fn of_mesh(mesh: &PolyMesh) -> Self {
         Self::of_positions(mesh.faces(), &mesh.positions)
     }
@@ -178,14 +187,17 @@ pub fn face_normal(mesh: &PolyMesh, f: usize) -> Vec3 {
     if n > 0.0 { a / n } else { Vec3::zeros() }
 }
 
+/// Area of face `f` (the norm of its Newell vector area).
 pub fn face_area(mesh: &PolyMesh, f: usize) -> f64 {
     face_vector_area(mesh, f).norm()
 }
 
+/// Area of every face.
 pub fn face_areas(mesh: &PolyMesh) -> Vec<f64> {
     (0..mesh.num_faces()).map(|f| face_area(mesh, f)).collect()
 }
 
+/// Mean of the vertex positions of face `f`.
 pub fn face_centroid(mesh: &PolyMesh, f: usize) -> Vec3 {
     let face = mesh.face(f);
     face.iter().map(|&v| mesh.positions[v]).sum::<Vec3>() / face.len() as f64
@@ -205,6 +217,7 @@ pub fn bounding_box(points: &[Vec3]) -> (Vec3, Vec3) {
     (lo, hi)
 }
 
+/// Length of the diagonal of [`bounding_box`] (0 for an empty set).
 pub fn bounding_box_diagonal(points: &[Vec3]) -> f64 {
     let (lo, hi) = bounding_box(points);
     (hi - lo).norm()

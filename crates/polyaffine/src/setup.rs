@@ -26,25 +26,35 @@ use nalgebra::{Rotation3, Unit};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
+/// A deformation setup as written in JSON (`deform --setup`): region of interest, handles,
+/// planar curves. [`Setup::resolve`] turns it into vertex sets for one mesh.
 #[derive(Debug, Clone, Default, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Setup {
+    /// The vertices free to move (default: every used vertex).
     #[serde(default)]
     pub roi: RoiSpec,
+    /// Handle groups, each with a selector and a transform or explicit positions.
     #[serde(default)]
     pub handles: Vec<HandleSpec>,
+    /// Vertex polylines kept planar (paper §3.4).
     #[serde(default)]
     pub planar_curves: Vec<CurveSpec>,
+    /// Selector positions (box corners, `nearest` points, a selector plane's point) are
+    /// fractions of the mesh's bounding box per axis.
     #[serde(default)]
     pub relative: bool,
 }
 
+/// The region of interest: `"all"` or one selector.
 #[derive(Debug, Clone, Default, Serialize, Deserialize, PartialEq)]
 #[serde(untagged)]
 pub enum RoiSpec {
+    /// Every vertex a face uses.
     #[default]
     #[serde(with = "all_tag")]
     All,
+    /// The vertices one selector picks.
     Select(Selection),
 }
 
@@ -67,10 +77,13 @@ mod all_tag {
 #[derive(Debug, Clone, Default, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Selection {
+    /// `"vertices": [i, …]`: 0-based vertex indices.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub vertices: Option<Vec<usize>>,
+    /// `"box": {"min", "max"}`: the vertices inside (boundary included).
     #[serde(default, rename = "box", skip_serializing_if = "Option::is_none")]
     pub bbox: Option<BoxSpec>,
+    /// `"boundary_loop": k`: the vertices of boundary loop k, as `info` numbers them.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub boundary_loop: Option<usize>,
     /// The used vertex closest to each point (ties: the lowest index); a vertex picked by
@@ -87,65 +100,94 @@ pub struct Selection {
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct PlaneSelect {
+    /// Plane normal (any length but zero).
     pub normal: [f64; 3],
+    /// A point on the plane.
     pub point: [f64; 3],
+    /// Which side to select.
     pub side: PlaneSide,
 }
 
+/// A side of a selector plane.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "lowercase")]
 pub enum PlaneSide {
+    /// Where the normal points (the plane included).
     Above,
+    /// Against the normal (the plane included).
     Below,
 }
 
+/// An axis-aligned box.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct BoxSpec {
+    /// Smallest corner.
     pub min: [f64; 3],
+    /// Largest corner.
     pub max: [f64; 3],
 }
 
+/// `"rotate"`: a rotation of a handle.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct RotateSpec {
+    /// Rotation axis (any length but zero).
     pub axis: [f64; 3],
+    /// Angle in degrees (right-handed about `axis`).
     pub degrees: f64,
+    /// Centre of the rotation (default: the handle's centroid), mesh units.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub center: Option<[f64; 3]>,
 }
 
+/// One handle as written in JSON: exactly one selector, and a transform or `positions`
+/// (neither: the handle holds its vertices).
 #[derive(Debug, Clone, Default, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct HandleSpec {
+    /// The selector (its keys sit in the handle object itself).
     #[serde(flatten)]
     pub select: Selection,
+    /// `"translate": [x, y, z]`, mesh units.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub translate: Option<[f64; 3]>,
+    /// `"rotate"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rotate: Option<RotateSpec>,
+    /// `"scale": s`, uniform, s > 0.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub scale: Option<f64>,
+    /// `"positions"`: one target per handle vertex, in ascending vertex order.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub positions: Option<Vec<[f64; 3]>>,
 }
 
+/// A plane for a planar curve, mesh units.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct PlaneSpec {
+    /// Plane normal (any length but zero).
     pub normal: [f64; 3],
+    /// A point on the plane.
     pub point: [f64; 3],
 }
 
+/// One planar curve as written in JSON.
 #[derive(Debug, Clone, Default, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct CurveSpec {
+    /// `"vertices": [i, …]`: the polyline (give this or `boundary_loop`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub vertices: Option<Vec<usize>>,
+    /// `"boundary_loop": k`: the loop as the polyline.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub boundary_loop: Option<usize>,
+    /// Whether the last vertex joins the first (default: false for `vertices`, true for a
+    /// loop).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub closed: Option<bool>,
+    /// Put the curve in this plane (default: a free plane).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub plane: Option<PlaneSpec>,
 }
@@ -153,13 +195,18 @@ pub struct CurveSpec {
 /// A rigid-plus-scale transform of a handle group: q = c + R (s (p − c)) + t.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HandleTransform {
+    /// Centre of scaling and rotation.
     pub center: Vec3,
+    /// Uniform scale s.
     pub scale: f64,
+    /// Rotation R.
     pub rotation: Rotation3<f64>,
+    /// Translation t.
     pub translation: Vec3,
 }
 
 impl HandleTransform {
+    /// The transform that leaves every point where it is.
     pub fn identity(center: Vec3) -> Self {
         HandleTransform {
             center,
@@ -168,6 +215,7 @@ impl HandleTransform {
             translation: Vec3::zeros(),
         }
     }
+    /// The image of `p`.
     pub fn apply(&self, p: Vec3) -> Vec3 {
         self.center + self.rotation * ((p - self.center) * self.scale) + self.translation
     }
@@ -176,13 +224,18 @@ impl HandleTransform {
 /// Where a handle's vertices go.
 #[derive(Debug, Clone, PartialEq)]
 pub enum HandleMotion {
+    /// Every vertex moves by the transform of its rest position.
     Transform(HandleTransform),
+    /// One target per vertex, in the handle's vertex order.
     Positions(Vec<Vec3>),
 }
 
+/// A resolved handle: its vertices and where they go.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Handle {
+    /// Vertex indices, ascending.
     pub vertices: Vec<usize>,
+    /// Where they go.
     pub motion: HandleMotion,
 }
 
@@ -200,7 +253,9 @@ impl Handle {
 /// gets its own affine map.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlanarCurve {
+    /// The polyline's vertices, in order.
     pub vertices: Vec<usize>,
+    /// Whether the last vertex joins the first.
     pub closed: bool,
     /// (unit normal, point) of a prescribed plane.
     pub plane: Option<(Vec3, Vec3)>,
@@ -211,11 +266,14 @@ pub struct PlanarCurve {
 pub struct ResolvedSetup {
     /// Per vertex: inside the region of interest (free to move unless a handle holds it).
     pub in_roi: Vec<bool>,
+    /// Handles in setup order.
     pub handles: Vec<Handle>,
+    /// Planar curves in setup order.
     pub planar_curves: Vec<PlanarCurve>,
 }
 
 impl Setup {
+    /// Reads a setup file; parse errors name the file and line.
     pub fn load(path: &Path) -> Result<Setup> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
         Setup::from_json(&text).map_err(|e| match e {
@@ -226,6 +284,7 @@ impl Setup {
         })
     }
 
+    /// Parses setup JSON; parse errors name the line (the file as `<setup>`).
     pub fn from_json(text: &str) -> Result<Setup> {
         serde_json::from_str(text).map_err(|e| {
             Error::parse(

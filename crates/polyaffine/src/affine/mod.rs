@@ -22,7 +22,7 @@
 //! triangles. The rank deficiency is thus removed explicitly, face by face.
 //!
 //! Why this form: it is *equivalent* to eq. 2 for every non-degenerate rest face, planar or
-//! not ([M_f] has rank 3, so an exact A_f is unique and m_f = h_f n_f A_f recovers the
+//! not (\[M_f\] has rank 3, so an exact A_f is unique and m_f = h_f n_f A_f recovers the
 //! paper's variables), it has 3|F| fewer unknowns and constraint rows than the full (A, q)
 //! system, it makes the normal fibre of §5.1 an explicit, regularized unknown, and the
 //! remaining constraints are exactly App. B's count (n − 3 rows per face plus the
@@ -50,9 +50,13 @@ pub struct CompatibilitySystem {
     /// Rest unit normal (Newell), rest plane basis (t1, t2), normal scale h_f (mean edge
     /// length), rest area and centroid of each face.
     pub normals: Vec<Vec3>,
+    /// Per face: an orthonormal basis (t1, t2) of the rest plane.
     pub tangents: Vec<[Vec3; 2]>,
+    /// Per face: the normal scale h_f (mean edge length), so m_f = h_f n_f A_f has edge units.
     pub normal_scale: Vec<f64>,
+    /// Per face: the rest area.
     pub areas: Vec<f64>,
+    /// Per face: the rest centroid.
     pub centroids: Vec<Vec3>,
 }
 
@@ -244,9 +248,11 @@ impl CompatibilitySystem {
     pub fn len(&self) -> usize {
         self.degree.len()
     }
+    /// True when there are no polygons.
     pub fn is_empty(&self) -> bool {
         self.degree.is_empty()
     }
+    /// Number of vertices n of polygon f.
     pub fn degree(&self, f: usize) -> usize {
         self.degree[f]
     }
@@ -264,6 +270,7 @@ impl CompatibilitySystem {
         let s = self.row_offset[f] + r * w;
         &self.rows[s..s + w]
     }
+    /// Compatibility rows over all polygons (Σ n_f − 3 for the faces).
     pub fn total_rows(&self) -> usize {
         (0..self.len()).map(|f| self.num_rows(f)).sum()
     }

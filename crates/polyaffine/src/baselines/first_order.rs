@@ -21,6 +21,7 @@ use crate::linalg::{SparseLdlt, SymmetricPattern};
 use crate::mesh::{PolyMesh, Vec3};
 use crate::setup::ResolvedSetup;
 
+/// Options of [`deform`], the first-order planarity baseline of Fig. 1 (c).
 #[derive(Debug, Clone)]
 pub struct FirstOrderOptions {
     /// Penalty weight μ of the linearised planarity rows.

@@ -10,7 +10,7 @@
 //! S_i = Σ_j w_ij (p_i − p_j)(p'_i − p'_j)ᵀ, with the sign fix for reflections. Global step
 //! (their eq. 9): L p' = b, b_i = Σ_j ½ w_ij (R_i + R_j)(p_i − p_j), with the prescribed
 //! vertices moved to the right-hand side; L is the same at every iteration, so it is factored
-//! once (sparse LDLᵀ of faer through [`crate::linalg`]; L is symmetric positive definite, so
+//! once (sparse LDLᵀ of faer through `crate::linalg`; L is symmetric positive definite, so
 //! this is a Cholesky factorization with the diagonal kept apart). The energy never
 //! increases: each step minimises it over one block of unknowns.
 
@@ -21,6 +21,7 @@ use crate::mesh::{PolyMesh, Vec3};
 use crate::setup::ResolvedSetup;
 use nalgebra::Matrix3;
 
+/// Options of [`deform`] (vertex ARAP, Sorkine–Alexa 2007), the baseline of Fig. 1 (b).
 #[derive(Debug, Clone)]
 pub struct VertexArapOptions {
     /// Largest number of local-global iterations.
@@ -38,9 +39,12 @@ impl Default for VertexArapOptions {
     }
 }
 
+/// The result of [`deform`].
 #[derive(Debug, Clone)]
 pub struct VertexArapResult {
+    /// Deformed positions, one per mesh vertex.
     pub positions: Vec<Vec3>,
+    /// Local-global iterations run.
     pub iterations: usize,
     /// E after each iteration (the first entry: the initial guess, after its rotations).
     pub energy_history: Vec<f64>,

@@ -42,14 +42,19 @@ use nalgebra::{Matrix3, Rotation3, Unit};
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
 
+/// Options of a [`Deformer`]; the defaults are the CLI's (ARAP, λ = 1, inverse-area weights,
+/// tol 1e-4, 50 iterations, Anderson depth 5).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct DeformOptions {
+    /// The rigidity target T_f of each face: closest rotation (ARAP) or similarity (ASAP).
     pub energy: Energy,
     /// Weight of the Dirichlet (bending) regularization, eq. 6.
     pub lambda: f64,
+    /// Face weights w_f of the rigidity term (eq. 4).
     pub weighting: FaceWeighting,
     /// Stop when the largest vertex move in an iteration is below `tol` × bbox diagonal.
     pub tol: f64,
+    /// Largest number of local/global iterations.
     pub max_iters: usize,
     /// Anderson acceleration history depth (0 disables it).
     pub anderson_depth: usize,
@@ -68,11 +73,16 @@ impl Default for DeformOptions {
     }
 }
 
+/// Wall-clock times of a solve, milliseconds (`timings_ms` in the report).
 #[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
 pub struct Timings {
+    /// [`Deformer::new`] without the factorization.
     pub setup: f64,
+    /// Numeric factorization of the global matrix (in [`Deformer::new`]).
     pub factorize: f64,
+    /// Mean time per local/global iteration of this solve.
     pub per_iteration: f64,
+    /// The whole solve.
     pub total: f64,
 }
 
@@ -99,22 +109,32 @@ pub struct StepProfile {
 /// The report of one solve; its JSON keys are a contract (`deform --report`).
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
 pub struct DeformReport {
+    /// Local/global iterations run.
     pub iterations: usize,
+    /// Whether the largest vertex move fell below `tol` × diagonal before `max_iters`.
     pub converged: bool,
+    /// The objective (eq. 6) at the result, on the mesh scaled to unit diagonal.
     pub energy: f64,
     /// Area-weighted RMS of ‖A_f − T_f‖_F over the faces in the ROI, T_f from the energy.
     pub rigidity_error: f64,
+    /// Planarity of the rest mesh.
     pub input_planarity: PlanarityStats,
+    /// Planarity of the result.
     pub output_planarity: PlanarityStats,
     /// Largest |(p_i − p_j) A_f − (q_i − q_j)| over all halfedges / bbox diagonal.
     pub max_constraint_error: f64,
+    /// Largest distance of a handle vertex from its target / bbox diagonal.
     pub max_handle_error: f64,
+    /// Where the time went.
     pub timings_ms: Timings,
     /// Energy after each iteration (non-increasing); the last entry is the result's.
     pub energy_history: Vec<f64>,
     /// Iterations whose Anderson-accelerated step was accepted.
     pub accelerated_iterations: usize,
+    /// Unknowns of the global step (free vertex positions and face normal images), summed
+    /// over its systems.
     pub unknowns: usize,
+    /// Compatibility rows of the global step, summed over its systems.
     pub constraints: usize,
     /// Per-iteration cost breakdown (`bench deform` prints its medians).
     pub profile: StepProfile,
@@ -123,9 +143,11 @@ pub struct DeformReport {
 /// The result of [`Deformer::solve`].
 #[derive(Debug, Clone)]
 pub struct Solution {
+    /// Deformed positions, one per mesh vertex, in the mesh's own units.
     pub positions: Vec<Vec3>,
     /// Per-face affine maps (row convention, q = p A_f + t_f), in the mesh's own units.
     pub maps: Vec<Matrix3<f64>>,
+    /// Iterations, errors, planarity and timings of the solve.
     pub report: DeformReport,
 }
 
@@ -406,6 +428,7 @@ impl Deformer {
             .collect()
     }
 
+    /// The options the deformer was built with.
     pub fn options(&self) -> &DeformOptions {
         &self.options
     }

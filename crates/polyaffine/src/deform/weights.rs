@@ -14,7 +14,9 @@ pub enum FaceWeighting {
     /// 1 / area (the paper's choice).
     #[default]
     InverseArea,
+    /// Area: large faces count more.
     Area,
+    /// The same weight for every face.
     Uniform,
 }
 
@@ -31,7 +33,9 @@ pub const DIRICHLET_STIFFNESS: f64 = 0.01;
 /// inactive (its map is the identity).
 #[derive(Debug, Clone)]
 pub struct FairnessWeights {
+    /// w_f per mesh face (summing to 1; 0 for inactive faces).
     pub faces: Vec<f64>,
+    /// Dirichlet pairs (f, g, w_fg); g = NONE for an inactive neighbour.
     pub dirichlet: Vec<(usize, usize, f64)>,
 }
 

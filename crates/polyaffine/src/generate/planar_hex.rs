@@ -37,10 +37,18 @@ use nalgebra::Matrix3;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum ConvexSurface {
     /// z = ½ (a x² + b y²), curvatures a, b > 0 at the apex.
-    Paraboloid { a: f64, b: f64 },
+    Paraboloid {
+        /// Curvature along x at the apex (> 0).
+        a: f64,
+        /// Curvature along y at the apex (> 0).
+        b: f64,
+    },
     /// The sphere of `radius` centred at (0, 0, radius); the lattice covers part of its
     /// lower hemisphere.
-    Sphere { radius: f64 },
+    Sphere {
+        /// Sphere radius (> 0).
+        radius: f64,
+    },
 }
 
 /// A disk of `nx × ny` planar convex hexagons (rows offset by half a cell, like a
@@ -59,6 +67,7 @@ pub struct PlanarHexParams {
     /// Lattice width in x (> 0). For the sphere it must keep the lattice inside the
     /// lower hemisphere (its half-diagonal < 2·radius).
     pub size: f64,
+    /// The surface whose tangent planes make the faces.
     pub surface: ConvexSurface,
 }
 
@@ -74,9 +83,11 @@ impl Default for PlanarHexParams {
 }
 
 impl PlanarHexParams {
+    /// Faces the parameters give (nx · ny).
     pub fn num_faces(&self) -> usize {
         self.nx.saturating_mul(self.ny)
     }
+    /// Vertices the parameters give (2 (nx·ny + nx + ny)).
     pub fn num_vertices(&self) -> usize {
         self.nx
             .saturating_mul(self.ny)
@@ -95,6 +106,7 @@ impl PlanarHexParams {
         }
     }
 
+    /// The mesh; an error names the parameter that is out of range.
     pub fn build(&self) -> Result<PolyMesh> {
         check_count("nx", self.nx, 1)?;
         check_count("ny", self.ny, 1)?;

@@ -57,6 +57,7 @@ impl Default for PolygonMixParams {
 type Key = (i64, i8, i64, i8);
 
 impl PolygonMixParams {
+    /// Faces the parameters give.
     pub fn num_faces(&self) -> usize {
         let (nx, ny) = (self.nx, self.ny);
         nx.saturating_mul(ny)
@@ -65,6 +66,7 @@ impl PolygonMixParams {
             .saturating_add(ny)
             .saturating_sub(3)
     }
+    /// Vertices the parameters give.
     pub fn num_vertices(&self) -> usize {
         let (nx, ny) = (self.nx, self.ny);
         nx.saturating_mul(ny)
@@ -90,6 +92,7 @@ impl PolygonMixParams {
         }
     }
 
+    /// The mesh; an error names the parameter that is out of range.
     pub fn build(&self) -> Result<PolyMesh> {
         check_count("nx", self.nx, 2)?;
         check_count("ny", self.ny, 2)?;

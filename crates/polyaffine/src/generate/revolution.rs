@@ -172,7 +172,9 @@ pub struct RevolutionParams {
     pub rings: usize,
     /// Angular segments (>= 3).
     pub segments: usize,
+    /// Base radius of the profile (> 0).
     pub radius: f64,
+    /// Height along z (> 0).
     pub height: f64,
 }
 
@@ -188,9 +190,11 @@ impl Default for RevolutionParams {
 }
 
 impl RevolutionParams {
+    /// Faces the parameters give (rings · segments).
     pub fn num_faces(&self) -> usize {
         self.rings.saturating_mul(self.segments)
     }
+    /// Vertices the parameters give ((rings + 1) · segments).
     pub fn num_vertices(&self) -> usize {
         self.rings.saturating_add(1).saturating_mul(self.segments)
     }
@@ -213,6 +217,7 @@ impl RevolutionParams {
             })
             .collect()
     }
+    /// The mesh; an error names the parameter that is out of range.
     pub fn build(&self) -> Result<PolyMesh> {
         check_count("rings", self.rings, 1)?;
         check_count("segments", self.segments, 3)?;
@@ -233,6 +238,7 @@ pub struct TorusParams {
     pub segments: usize,
     /// Segments of the meridian circle (>= 3).
     pub minor_segments: usize,
+    /// Distance of the tube's centre circle from the z axis (> 0).
     pub major_radius: f64,
     /// Must be < major_radius, so the tube does not touch the axis.
     pub minor_radius: f64,
@@ -250,9 +256,11 @@ impl Default for TorusParams {
 }
 
 impl TorusParams {
+    /// Faces the parameters give (segments · minor_segments).
     pub fn num_faces(&self) -> usize {
         self.segments.saturating_mul(self.minor_segments)
     }
+    /// Vertices the parameters give (segments · minor_segments).
     pub fn num_vertices(&self) -> usize {
         self.num_faces()
     }
@@ -277,6 +285,7 @@ impl TorusParams {
             })
             .collect()
     }
+    /// The mesh; an error names the parameter that is out of range.
     pub fn build(&self) -> Result<PolyMesh> {
         check_count("segments", self.segments, 3)?;
         check_count("minor_segments", self.minor_segments, 3)?;
@@ -309,7 +318,9 @@ pub struct MixedParams {
     pub rings: usize,
     /// Angular segments (>= 3).
     pub segments: usize,
+    /// Sphere radius (> 0).
     pub radius: f64,
+    /// The whole sphere (true) or the lower hemisphere (false).
     pub closed: bool,
 }
 
@@ -325,9 +336,11 @@ impl Default for MixedParams {
 }
 
 impl MixedParams {
+    /// Faces the parameters give (rings · segments).
     pub fn num_faces(&self) -> usize {
         self.rings.saturating_mul(self.segments)
     }
+    /// Vertices the parameters give.
     pub fn num_vertices(&self) -> usize {
         if self.closed {
             self.rings
@@ -338,6 +351,7 @@ impl MixedParams {
             self.num_faces().saturating_add(1)
         }
     }
+    /// Triangles among the faces (the pole fans).
     pub fn num_triangles(&self) -> usize {
         self.segments * if self.closed { 2 } else { 1 }
     }
@@ -372,6 +386,7 @@ impl MixedParams {
             })
             .collect()
     }
+    /// The mesh; an error names the parameter that is out of range.
     pub fn build(&self) -> Result<PolyMesh> {
         check_count("rings", self.rings, if self.closed { 3 } else { 2 })?;
         check_count("segments", self.segments, 3)?;

@@ -91,7 +91,9 @@ pub struct TranslationalParams {
     pub nx: usize,
     /// Quads along y (>= 1).
     pub ny: usize,
+    /// Extent along x (> 0).
     pub size_x: f64,
+    /// Extent along y (> 0).
     pub size_y: f64,
     /// f(x) = a x².
     pub a: f64,
@@ -118,9 +120,11 @@ impl Default for TranslationalParams {
 }
 
 impl TranslationalParams {
+    /// Faces the parameters give (nx · ny).
     pub fn num_faces(&self) -> usize {
         self.nx.saturating_mul(self.ny)
     }
+    /// Vertices the parameters give ((nx + 1)(ny + 1)).
     pub fn num_vertices(&self) -> usize {
         (self.nx.saturating_add(1)).saturating_mul(self.ny.saturating_add(1))
     }
@@ -134,6 +138,7 @@ impl TranslationalParams {
         }
     }
 
+    /// The mesh; an error names the parameter that is out of range.
     pub fn build(&self) -> Result<PolyMesh> {
         check_count("nx", self.nx, 1)?;
         check_count("ny", self.ny, 1)?;

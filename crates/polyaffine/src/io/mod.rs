@@ -25,8 +25,11 @@ use std::path::Path;
 /// A mesh file format, chosen by file extension.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Format {
+    /// Wavefront OBJ (`.obj`).
     Obj,
+    /// Object File Format (`.off`).
     Off,
+    /// Stanford polygon format (`.ply`).
     Ply,
 }
 
@@ -58,6 +61,7 @@ impl Format {
 /// A mesh as read from a file.
 #[derive(Debug, Clone)]
 pub struct LoadedMesh {
+    /// The mesh.
     pub mesh: PolyMesh,
     /// True when a format whose indices are 0-based by convention (OFF) was found to use
     /// 1-based indices (no index 0 and the largest index equals the vertex count); the

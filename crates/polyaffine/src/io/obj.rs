@@ -45,6 +45,7 @@ fn logical_lines(bytes: &[u8]) -> impl Iterator<Item = (usize, std::borrow::Cow<
     })
 }
 
+/// Parses OBJ bytes; `path` only names the file in errors.
 pub fn parse(bytes: &[u8], path: &Path) -> Result<LoadedMesh> {
     if bytes.iter().all(|b| b.is_ascii_whitespace()) {
         return Err(Error::parse(path, Location::File, "empty file"));

@@ -118,6 +118,7 @@ impl<'a> Reader<'a, '_> {
     }
 }
 
+/// Parses OFF bytes; `path` only names the file in errors.
 pub fn parse(bytes: &[u8], path: &Path) -> Result<LoadedMesh> {
     let mut r = Reader {
         t: Tokens::new(bytes, 1, true),

@@ -20,13 +20,21 @@ use std::path::Path;
 /// A PLY scalar type.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Scalar {
+    /// `char`/`int8`.
     I8,
+    /// `uchar`/`uint8`.
     U8,
+    /// `short`/`int16`.
     I16,
+    /// `ushort`/`uint16`.
     U16,
+    /// `int`/`int32`.
     I32,
+    /// `uint`/`uint32`.
     U32,
+    /// `float`/`float32`.
     F32,
+    /// `double`/`float64`.
     F64,
 }
 
@@ -72,8 +80,11 @@ impl Scalar {
 /// How a PLY body is encoded.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Encoding {
+    /// `ascii`.
     Ascii,
+    /// `binary_little_endian`.
     BinaryLittleEndian,
+    /// `binary_big_endian`.
     BinaryBigEndian,
 }
 
@@ -367,6 +378,7 @@ fn header_end(bytes: &[u8]) -> usize {
     }
 }
 
+/// Parses PLY bytes (any encoding); `path` only names the file in errors.
 pub fn parse(bytes: &[u8], path: &Path) -> Result<LoadedMesh> {
     let repaired = super::lone_cr_to_lf(bytes, header_end(bytes));
     let header = parse_header(&repaired, path)?;
@@ -571,8 +583,11 @@ fn read_body(
 /// `float` with `single_precision`.
 #[derive(Debug, Clone, Copy)]
 pub struct FaceScalar<'a> {
+    /// Property name (ASCII, no spaces).
     pub name: &'a str,
+    /// One value per face.
     pub values: &'a [f64],
+    /// Store as `float` instead of `double`.
     pub single_precision: bool,
 }
 

@@ -13,6 +13,7 @@ pub use topology::{Edge, Topology};
 use crate::error::{Element, Error, Result};
 use nalgebra::Vector3;
 
+/// A 3-D point or vector (f64).
 pub type Vec3 = Vector3<f64>;
 
 /// Faces of any degree >= 3 in compressed-row (CSR) storage: the vertices of face `f` are
@@ -26,12 +27,14 @@ pub struct FaceList {
 }
 
 impl FaceList {
+    /// No faces.
     pub fn new() -> Self {
         FaceList {
             offsets: vec![0],
             indices: Vec::new(),
         }
     }
+    /// No faces, with room for `faces` faces of `corners` corners in total.
     pub fn with_capacity(faces: usize, corners: usize) -> Self {
         let mut offsets = Vec::with_capacity(faces + 1);
         offsets.push(0);
@@ -45,9 +48,11 @@ impl FaceList {
         self.indices.extend_from_slice(face);
         self.offsets.push(self.indices.len());
     }
+    /// Number of faces.
     pub fn len(&self) -> usize {
         self.offsets.len() - 1
     }
+    /// True when there are no faces.
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }
@@ -55,12 +60,15 @@ impl FaceList {
     pub fn num_corners(&self) -> usize {
         self.indices.len()
     }
+    /// The vertex indices of face `f`, in order.
     pub fn face(&self, f: usize) -> &[usize] {
         &self.indices[self.offsets[f]..self.offsets[f + 1]]
     }
+    /// The vertex indices of face `f`, writable (e.g. to reorient it).
     pub fn face_mut(&mut self, f: usize) -> &mut [usize] {
         &mut self.indices[self.offsets[f]..self.offsets[f + 1]]
     }
+    /// The number of vertices of face `f`.
     pub fn degree(&self, f: usize) -> usize {
         self.offsets[f + 1] - self.offsets[f]
     }
@@ -76,15 +84,19 @@ impl FaceList {
             h + 1
         }
     }
+    /// Every face's vertex indices, in face order.
     pub fn iter(&self) -> impl ExactSizeIterator<Item = &[usize]> + '_ {
         self.offsets.windows(2).map(|w| &self.indices[w[0]..w[1]])
     }
+    /// CSR offsets: face f is `indices()[offsets()[f]..offsets()[f + 1]]`.
     pub fn offsets(&self) -> &[usize] {
         &self.offsets
     }
+    /// All faces' vertex indices, concatenated.
     pub fn indices(&self) -> &[usize] {
         &self.indices
     }
+    /// All faces' vertex indices, writable (the face sizes stay).
     pub fn indices_mut(&mut self) -> &mut [usize] {
         &mut self.indices
     }
@@ -128,11 +140,13 @@ pub fn coordinate_problem(c: f64) -> Option<String> {
 /// [`PolyMesh::degenerate_faces`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct PolyMesh {
+    /// Vertex positions; a face refers to them by index.
     pub positions: Vec<Vec3>,
     faces: FaceList,
 }
 
 impl PolyMesh {
+    /// A mesh from positions and faces; checks the invariants above.
     pub fn new(positions: Vec<Vec3>, faces: FaceList) -> Result<Self> {
         for (v, p) in positions.iter().enumerate() {
             if let Some(problem) = p.iter().find_map(|&c| coordinate_problem(c)) {
@@ -168,15 +182,19 @@ impl PolyMesh {
         PolyMesh::new(positions, faces.iter().map(|f| f.as_slice()).collect())
     }
 
+    /// The faces.
     pub fn faces(&self) -> &FaceList {
         &self.faces
     }
+    /// Number of vertices (used or not).
     pub fn num_vertices(&self) -> usize {
         self.positions.len()
     }
+    /// Number of faces.
     pub fn num_faces(&self) -> usize {
         self.faces.len()
     }
+    /// The vertex indices of face `f`, in order.
     pub fn face(&self, f: usize) -> &[usize] {
         self.faces.face(f)
     }
@@ -214,6 +232,7 @@ impl PolyMesh {
         used
     }
 
+    /// Indices of the vertices no face uses, ascending.
     pub fn unused_vertices(&self) -> Vec<usize> {
         self.used_vertices()
             .iter()

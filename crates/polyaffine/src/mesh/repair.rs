@@ -3,6 +3,7 @@
 
 use super::{FaceList, PolyMesh, Topology, Vec3};
 
+/// What [`PolyMesh::orient_consistently`] changed.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
 pub struct OrientReport {
     /// Faces whose winding was reversed.
@@ -11,9 +12,12 @@ pub struct OrientReport {
     pub remaining_inconsistent_edges: usize,
 }
 
+/// What [`PolyMesh::weld`] changed.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
 pub struct WeldReport {
+    /// Vertex count before.
     pub vertices_before: usize,
+    /// Vertex count after.
     pub vertices_after: usize,
 }
 

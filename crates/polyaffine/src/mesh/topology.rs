@@ -12,16 +12,22 @@ pub const NONE: usize = usize::MAX;
 /// and are listed in [`Topology::non_manifold_edges`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Edge {
+    /// The two end vertices, in the direction of `halfedges[0]`.
     pub vertices: [usize; 2],
+    /// The (up to) two halfedges (corners) along the edge; `halfedges[1]` is `NONE` on the
+    /// boundary.
     pub halfedges: [usize; 2],
 }
 
 impl Edge {
+    /// True when only one face has this edge.
     pub fn is_boundary(&self) -> bool {
         self.halfedges[1] == NONE
     }
 }
 
+/// Connectivity of a face list: edges, halfedges (one per face corner), boundary loops,
+/// components and manifold/orientation problems.
 #[derive(Debug, Clone)]
 pub struct Topology {
     num_vertices: usize,
@@ -29,12 +35,14 @@ pub struct Topology {
     pub corner_face: Vec<usize>,
     /// Edge of each halfedge (corner h runs from its vertex to the next corner's vertex).
     pub corner_edge: Vec<usize>,
+    /// Undirected edges, in the order they are first met.
     pub edges: Vec<Edge>,
     /// Ordered vertex loops along the boundary, in the order they are first met when
     /// scanning halfedges in face order. Each loop follows the direction of its halfedges.
     pub boundary_loops: Vec<Vec<usize>>,
     /// Connected component of each face (components are linked through shared edges).
     pub face_component: Vec<usize>,
+    /// Number of edge-connected components.
     pub num_components: usize,
     /// Edges with more than two incident faces.
     pub non_manifold_edges: Vec<usize>,
@@ -49,6 +57,7 @@ pub struct Topology {
 }
 
 impl Topology {
+    /// Builds the connectivity of `faces` over `num_vertices` vertices.
     pub fn new(faces: &FaceList, num_vertices: usize) -> Topology {
         let nc = faces.num_corners();
         let idx = faces.indices();
@@ -137,6 +146,7 @@ impl Topology {
         topo
     }
 
+    /// Number of vertices (used or not).
     pub fn num_vertices(&self) -> usize {
         self.num_vertices
     }
@@ -144,15 +154,19 @@ impl Topology {
     pub fn num_used_vertices(&self) -> usize {
         self.num_used_vertices
     }
+    /// Number of undirected edges.
     pub fn num_edges(&self) -> usize {
         self.edges.len()
     }
+    /// Number of faces.
     pub fn num_faces(&self) -> usize {
         self.face_component.len()
     }
+    /// Number of halfedges (face corners).
     pub fn num_halfedges(&self) -> usize {
         self.corner_face.len()
     }
+    /// Number of edges with one face.
     pub fn num_boundary_edges(&self) -> usize {
         self.edges.iter().filter(|e| e.is_boundary()).count()
     }

@@ -24,7 +24,7 @@
 //! means the same as λ = 1 in `deform`.
 //!
 //! # The Hessian of φ away from the origin
-//! d∇φ = 2(dA − ds R − s dR) with ds = tr(Rᵀ dA)/3 and dR = R[ω]×, where
+//! d∇φ = 2(dA − ds R − s dR) with ds = tr(Rᵀ dA)/3 and dR = R\[ω\]×, where
 //! (tr S · I − S) ω = axial(Rᵀ dA − dAᵀ R), S = RᵀA (differentiating RᵀA = Sᵀ). At a
 //! similarity (in particular at the origin, A = I) this is 2 × the projector onto
 //! trace-free symmetric matrices, positive semi-definite. Far from the similarities φ is not
@@ -46,7 +46,9 @@ type Mat9 = SMatrix<f64, 9, 9>;
 /// Weights of the energy mix F = similarity · F_sim + dirichlet · F_dir.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct EnergyMix {
+    /// Weight of the similarity term F_sim.
     pub similarity: f64,
+    /// Weight of the Dirichlet term F_dir.
     pub dirichlet: f64,
 }
 
@@ -70,16 +72,20 @@ pub struct Fairness<'a> {
 
 /// A symmetric sparse Hessian as full (both triangles) triplets over the ambient variables.
 pub struct Hessian {
+    /// Number of ambient variables (rows and columns).
     pub dim: usize,
+    /// Entries (both triangles; duplicates are summed).
     pub triplets: Vec<Triplet<usize, usize, f64>>,
     /// Faces whose similarity block was not PSD and was projected.
     pub projected_faces: usize,
 }
 
 impl Fairness<'_> {
+    /// Number of position variables, 3 |V|.
     pub fn num_q(&self) -> usize {
         3 * self.mesh.num_vertices()
     }
+    /// Number of ambient variables, 3 (|V| + |F|): positions, then the normal images m_f.
     pub fn num_vars(&self) -> usize {
         3 * (self.mesh.num_vertices() + self.mesh.num_faces())
     }
@@ -115,6 +121,7 @@ impl Fairness<'_> {
         (0..self.mesh.num_faces()).map(|f| self.map(x, f)).collect()
     }
 
+    /// The energy at the ambient point x (length [`Fairness::num_vars`]).
     pub fn value(&self, x: &[f64]) -> f64 {
         let maps = self.maps(x);
         let mut e = 0.0;

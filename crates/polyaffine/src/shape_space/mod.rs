@@ -64,26 +64,32 @@ use std::time::Instant;
 /// Which global affine fields count as trivial modes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub struct TrivialFilter {
+    /// The three global translations.
     pub translations: bool,
+    /// The three infinitesimal global rotations.
     pub rotations: bool,
+    /// Uniform global scaling.
     pub scale: bool,
     /// All 12 global affine maps (implies the three above).
     pub affine: bool,
 }
 
 impl TrivialFilter {
+    /// Filter nothing.
     pub const NONE: TrivialFilter = TrivialFilter {
         translations: false,
         rotations: false,
         scale: false,
         affine: false,
     };
+    /// Translations, rotations and scale (7 fields).
     pub const SIMILARITY: TrivialFilter = TrivialFilter {
         translations: true,
         rotations: true,
         scale: true,
         affine: false,
     };
+    /// All 12 global affine fields (the default).
     pub const AFFINE: TrivialFilter = TrivialFilter {
         translations: true,
         rotations: true,
@@ -103,14 +109,19 @@ impl Default for TrivialFilter {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum EigenSolver {
+    /// Dense when it fits, else sparse.
     #[default]
     Auto,
+    /// Dense eigensolver on the compressed intrinsic Hessian.
     Dense,
+    /// Sparse shift-invert subspace iteration.
     Sparse,
 }
 
+/// Options of a [`ShapeSpace`].
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ShapeSpaceOptions {
+    /// The fairness energy whose Hessian gives the modes.
     pub energy: EnergyMix,
     /// Number of non-trivial modes to compute.
     pub modes: usize,
@@ -119,7 +130,9 @@ pub struct ShapeSpaceOptions {
     /// default): the numerical rank at the largest gap of the spectrum
     /// ([`null_space::RankRule::Gap`]), so the dimension does not depend on a threshold.
     pub tol: Option<f64>,
+    /// Which global affine fields are filtered as trivial modes.
     pub trivial: TrivialFilter,
+    /// Dense or sparse eigensolver.
     pub solver: EigenSolver,
 }
 
@@ -135,11 +148,16 @@ impl Default for ShapeSpaceOptions {
     }
 }
 
+/// Wall-clock times of [`ShapeSpace::new`], milliseconds.
 #[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
 pub struct ShapeSpaceTimings {
+    /// Null space of the compatibility rows.
     pub null_space: f64,
+    /// Intrinsic Hessian assembly.
     pub hessian: f64,
+    /// Eigen-decomposition.
     pub eigen: f64,
+    /// The whole precomputation.
     pub total: f64,
 }
 
@@ -164,11 +182,13 @@ pub struct ShapeSpaceReport {
     /// Up to three kept singular values just below the gap, and up to three dropped ones
     /// just above it, ascending.
     pub sigma_below_gap: Vec<f64>,
+    /// Up to three dropped singular values just above the gap, ascending.
     pub sigma_above_gap: Vec<f64>,
     /// Trivial fields filtered (ambient, all coordinates together).
     pub trivial_modes: usize,
     /// Lowest non-trivial eigenvalues of H^I, ascending.
     pub eigenvalues: Vec<f64>,
+    /// The eigensolver used: "dense" or "sparse".
     pub solver: String,
     /// Set when the requested solver could not be used (e.g. the sparse factorization broke
     /// down and the dense solver was used instead): what happened.
@@ -183,13 +203,17 @@ pub struct ShapeSpaceReport {
     /// Largest kept and smallest dropped singular value, and their ratio (the gap, with
     /// the kept side floored at the round-off level 1e-12 × C's largest column norm).
     pub sigma_kept_max: f64,
+    /// Smallest dropped singular value (None when nothing was dropped).
     pub sigma_dropped_min: Option<f64>,
+    /// `sigma_dropped_min` / max(`sigma_kept_max`, round-off floor).
     pub gap: Option<f64>,
     /// Compatibility rows per coordinate (incl. pins of unused vertices).
     pub constraint_rows: usize,
+    /// Subspace iterations of the null-space computation.
     pub null_space_iterations: usize,
     /// Faces whose similarity Hessian block was PSD-projected at the expansion point.
     pub projected_faces: usize,
+    /// Where the time went.
     pub timings_ms: ShapeSpaceTimings,
 }
 
@@ -197,6 +221,7 @@ pub struct ShapeSpaceReport {
 /// diagonal) and its coordinates in the basis.
 #[derive(Debug, Clone)]
 pub struct Mode {
+    /// Eigenvalue of the intrinsic Hessian H^I for this mode.
     pub eigenvalue: f64,
     /// Coordinate-major displacement, `3 |V|` (x block, y block, z block), internal units.
     pub displacement: Vec<f64>,
@@ -235,6 +260,7 @@ pub struct ShapeSpace {
 }
 
 impl ShapeSpace {
+    /// Computes the null space, the intrinsic Hessian and the lowest modes of `mesh`.
     pub fn new(mesh: &PolyMesh, options: &ShapeSpaceOptions) -> Result<ShapeSpace> {
         let t0 = Instant::now();
         check_options(options)?;
@@ -427,12 +453,15 @@ impl ShapeSpace {
         Ok(space)
     }
 
+    /// What the precomputation found.
     pub fn report(&self) -> &ShapeSpaceReport {
         &self.report
     }
+    /// The non-trivial modes, lowest eigenvalue first.
     pub fn modes(&self) -> &[Mode] {
         &self.modes
     }
+    /// The options the space was built with.
     pub fn options(&self) -> &ShapeSpaceOptions {
         &self.options
     }

@@ -17,7 +17,7 @@
 //! # The method
 //! We need the right singular vectors of C with σ ≤ τ: few of them, of a large sparse
 //! matrix. Block inverse (subspace) iteration on K = CᵀC + μI with one sparse LDLᵀ
-//! ([`crate::linalg::SparseLdlt`]) amplifies the directions with σ² ≪ μ... by
+//! (`crate::linalg::SparseLdlt`) amplifies the directions with σ² ≪ μ... by
 //! (σ_{b+1}² + μ)/(σ_i² + μ) per step, so with μ ≪ τ² the wanted block converges in two or
 //! three steps. Each step orthonormalizes the block and performs the Rayleigh–Ritz step with
 //! a thin SVD of C X (not XᵀKX, whose eigenvalues σ² would lose everything below
@@ -49,16 +49,22 @@ use faer::{Accum, Mat, MatRef, Par};
 /// The q part of the compatibility rows, in compressed rows over vertex columns.
 #[derive(Debug, Clone)]
 pub struct ConstraintMatrix {
+    /// Number of columns (vertices).
     pub num_cols: usize,
+    /// CSR row offsets into `cols`/`vals`.
     pub offsets: Vec<usize>,
+    /// Column (vertex) of each entry.
     pub cols: Vec<usize>,
+    /// Value of each entry.
     pub vals: Vec<f64>,
 }
 
 impl ConstraintMatrix {
+    /// Number of rows.
     pub fn num_rows(&self) -> usize {
         self.offsets.len() - 1
     }
+    /// The (column, value) entries of row i.
     pub fn row(&self, i: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
         let r = self.offsets[i]..self.offsets[i + 1];
         self.cols[r.clone()]
@@ -124,7 +130,9 @@ pub struct NullBasis {
     pub gap: Option<f64>,
     /// The round-off level σ_floor used for `gap`.
     pub sigma_floor: f64,
+    /// Subspace iterations run.
     pub iterations: usize,
+    /// Block size of the last iteration.
     pub block_size: usize,
 }
 
