@@ -60,7 +60,9 @@
 //! - [`shape_space`]: modes and navigation ([`shape_space::ShapeSpace`], §5).
 //! - [`generate`]: exactly planar meshes; [`baselines`]: the comparison methods of Fig. 1.
 //! - [`affine`]: the per-face map operators and compatibility rows (eq. 2, App. B) that
-//!   the solvers share; public for analysis and tests, not needed for editing.
+//!   the solvers share; public for analysis and tests, not needed for editing. So are the
+//!   building blocks [`deform::local`], [`deform::weights`], [`shape_space::energy`] and
+//!   [`shape_space::null_space`]. The sparse factorization wrapper is private.
 //!
 //! # Errors
 //!
