@@ -1,5 +1,5 @@
-//! `MeshInfo`: the summary `polyaffine info` prints. Its JSON key names are a contract
-//! (issue 2): `vertices, faces, edges, boundary_loops, components, euler_characteristic,
+//! `MeshInfo`: the summary `polyaffine info` prints. Its JSON key names are a contract:
+//! `vertices, faces, edges, boundary_loops, components, euler_characteristic,
 //! genus, face_degrees, non_manifold_edges, inconsistent_edges, unused_vertices, one_based,
 //! planarity {max, mean, p95, over_1_percent}, affine_dof_lower_bound, loops [{index,
 //! vertex_count, length, centroid, bbox {min, max}, vertices}]`. The other keys are extras
