@@ -5,6 +5,7 @@ use super::*;
 /// How far a mesh is from planar, and whether [`Planarizer`] can fix it (cheap: no solve).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Diagnosis {
+    /// Planarity of the mesh as it is.
     pub planarity: PlanarityStats,
     /// Faces of degree ≥ 4 above 1e-8 % (the default planarize tolerance).
     pub non_planar_faces: usize,

@@ -105,6 +105,7 @@ pub struct ShapeSpace {
 }
 
 impl ShapeSpace {
+    /// Computes the null space, the intrinsic Hessian and the lowest modes of `mesh`.
     pub fn new(mesh: &PolyMesh, options: &ShapeSpaceOptions) -> Result<ShapeSpace> {
         let t0 = Instant::now();
         check_options(options)?;
@@ -297,12 +298,15 @@ impl ShapeSpace {
         Ok(space)
     }
 
+    /// What the precomputation found.
     pub fn report(&self) -> &ShapeSpaceReport {
         &self.report
     }
+    /// The non-trivial modes, lowest eigenvalue first.
     pub fn modes(&self) -> &[Mode] {
         &self.modes
     }
+    /// The options the space was built with.
     pub fn options(&self) -> &ShapeSpaceOptions {
         &self.options
     }
