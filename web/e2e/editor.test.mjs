@@ -21,9 +21,10 @@ mkdirSync(out, { recursive: true });
 
 function startServer() {
   return new Promise((resolve, reject) => {
-    const proc = spawn(bin, ['serve', '--port', '0'], { stdio: ['ignore', 'pipe', 'inherit'] });
+    const proc = spawn(bin, ['serve', '--port', '0'], { stdio: ['ignore', 'inherit', 'pipe'] });
     let text = '';
-    proc.stdout.on('data', (d) => {
+    // The URL is a human line: on stderr, like every command's.
+    proc.stderr.on('data', (d) => {
       text += d;
       const m = text.match(/http:\/\/127\.0\.0\.1:\d+\//);
       if (m) resolve({ proc, url: m[0] });

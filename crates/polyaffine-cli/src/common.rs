@@ -116,19 +116,6 @@ pub fn check_dir_outputs(dir: &Path, names: &[String], inputs: &[&Path]) -> Resu
     Ok(())
 }
 
-/// A report as pretty JSON, refusing non-finite numbers (serde_json would write `null`).
-pub fn report_json<R: serde::Serialize + ?Sized>(report: &R) -> Result<String> {
-    crate::finite::check(report).map_err(|e| {
-        Error::Numerical(format!(
-            "the result is not finite ({e}); nothing was written"
-        ))
-    })?;
-    let mut text = serde_json::to_string_pretty(report)
-        .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))?;
-    text.push('\n');
-    Ok(text)
-}
-
 /// Writes a JSON text atomically (temporary file, then rename).
 pub fn write_json(path: &Path, text: &str) -> Result<()> {
     let mut bytes = text.as_bytes().to_vec();
@@ -141,13 +128,13 @@ pub fn write_json(path: &Path, text: &str) -> Result<()> {
 /// Writes the output mesh and, if asked, its JSON report, as one atomic group: both are
 /// encoded (and the report checked for non-finite numbers) first, so any failure leaves no
 /// output at all.
-pub fn write_mesh_and_report<R: serde::Serialize>(
+pub fn write_mesh_and_report(
     output: &Path,
     mesh: &polyaffine::PolyMesh,
     report_path: Option<&Path>,
-    report: &R,
+    report: &crate::report::Report,
 ) -> Result<()> {
-    let text = report_json(report)?;
+    let text = report.text()?;
     let mesh_bytes = polyaffine::io::mesh_bytes(output, mesh)?;
     let mut files: Vec<(&Path, &[u8])> = vec![(output, &mesh_bytes)];
     if let Some(path) = report_path {
@@ -178,4 +165,125 @@ pub fn with_spinner<T>(message: &str, work: impl FnOnce() -> T) -> T {
     let out = work();
     spinner.finish_and_clear();
     out
+}
+
+/// A directory output that a command owns whole: `interpolate`'s frames and `explore`'s
+/// modes or grid. Before any work, [`OwnedDir::check`] accepts a new or empty directory or
+/// one that holds only this command's own earlier output (every entry's name is one the
+/// command writes) and no input; anything else is refused. [`OwnedDir::replace`] then
+/// replaces the earlier output whole, so no stale frame or mode of a longer earlier run
+/// survives next to a report that no longer lists it.
+pub struct OwnedDir<'a> {
+    pub dir: &'a Path,
+    /// The command, for the message.
+    pub command: &'a str,
+    /// Whether a file name is one the command writes.
+    pub owns: fn(&str) -> bool,
+}
+
+impl OwnedDir<'_> {
+    pub fn check(&self, names: &[String], inputs: &[&Path]) -> Result<()> {
+        check_dir_outputs(self.dir, names, inputs)?;
+        if !self.dir.is_dir() {
+            return Ok(());
+        }
+        let key = file_key(self.dir);
+        if let Some(input) = inputs.iter().find(|i| file_key(i).starts_with(&key)) {
+            return Err(Error::InvalidSetup(format!(
+                "the output directory {} holds the input {}: {} replaces the directory whole, \
+                 choose another output directory",
+                self.dir.display(),
+                input.display(),
+                self.command
+            )));
+        }
+        let entries = std::fs::read_dir(self.dir).map_err(|e| Error::io(self.dir, e))?;
+        for entry in entries {
+            let entry = entry.map_err(|e| Error::io(self.dir, e))?;
+            let name = entry.file_name().to_string_lossy().into_owned();
+            let is_file = entry.file_type().is_ok_and(|t| t.is_file());
+            if !(is_file && (self.owns)(&name)) {
+                return Err(Error::InvalidSetup(format!(
+                    "{} exists and holds {name}, which is not an earlier `{}` output; choose a \
+                     new or empty output directory ({} replaces its own earlier output whole)",
+                    self.dir.display(),
+                    self.command,
+                    self.command
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// Writes `files` as the directory's whole content: staged in a sibling directory,
+    /// then swapped in for the earlier output, which is removed.
+    pub fn replace(&self, files: &[(String, Vec<u8>)]) -> Result<()> {
+        if !self.dir.exists() {
+            return polyaffine::io::write_dir_atomic(self.dir, files);
+        }
+        let name = self
+            .dir
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "out".into());
+        let sibling = |what: &str| {
+            self.dir
+                .with_file_name(format!(".{name}.polyaffine-{what}-{}", std::process::id()))
+        };
+        let (new, old) = (sibling("new"), sibling("old"));
+        polyaffine::io::write_dir_atomic(&new, files)?;
+        std::fs::rename(self.dir, &old).map_err(|e| {
+            let _ = std::fs::remove_dir_all(&new);
+            Error::io(self.dir, e)
+        })?;
+        if let Err(e) = std::fs::rename(&new, self.dir) {
+            let _ = std::fs::rename(&old, self.dir);
+            let _ = std::fs::remove_dir_all(&new);
+            return Err(Error::io(self.dir, e));
+        }
+        std::fs::remove_dir_all(&old).map_err(|e| Error::io(&old, e))
+    }
+}
+
+/// `name` is `prefix` + digits/underscores + `.obj|.off|.ply`.
+pub fn is_numbered_mesh(name: &str, prefix: &str, suffixes: &[&str]) -> bool {
+    let Some(rest) = name.strip_prefix(prefix) else {
+        return false;
+    };
+    let Some((stem, ext)) = rest.rsplit_once('.') else {
+        return false;
+    };
+    let stem = suffixes
+        .iter()
+        .find_map(|s| stem.strip_suffix(s))
+        .unwrap_or(stem);
+    matches!(ext, "obj" | "off" | "ply")
+        && !stem.is_empty()
+        && stem.chars().all(|c| c.is_ascii_digit() || c == '_')
+}
+
+/// `--format` and the output path must agree, in every command: a file output takes its
+/// format from its extension, so a different `--format` is an error; a directory output
+/// whose name ends in a mesh extension is refused too (`-o pt.off` where a directory is
+/// meant).
+pub fn check_format_agrees(format: Option<&str>, output: &Path, output_is_dir: bool) -> Result<()> {
+    let ext = output
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase());
+    let mesh_ext = ext
+        .as_deref()
+        .filter(|e| matches!(*e, "obj" | "off" | "ply"));
+    match (output_is_dir, format, mesh_ext) {
+        (true, _, Some(e)) => Err(Error::InvalidSetup(format!(
+            "-o {} names the output directory, but ends in .{e} like a mesh file; give a \
+             directory name (the meshes' format is --format)",
+            output.display()
+        ))),
+        (false, Some(f), Some(e)) if f != e => Err(Error::InvalidSetup(format!(
+            "--format {f} disagrees with -o {}: a mesh file's format is its extension; drop \
+             --format or name the file .{f}",
+            output.display()
+        ))),
+        _ => Ok(()),
+    }
 }

@@ -6,6 +6,8 @@
 mod cmd;
 mod common;
 mod finite;
+mod human;
+mod report;
 
 use clap::{Parser, Subcommand};
 
@@ -68,6 +70,7 @@ fn install_signal_handling() {
 }
 
 fn main() {
+    report::start_clock();
     install_signal_handling();
     let cli = Cli::parse();
     let result = match cli.command {

@@ -61,7 +61,7 @@ fn modes_json_and_mode_meshes() {
     assert_eq!(json["trivial_modes"], 12);
     assert_eq!(json["eigenvalues"].as_array().unwrap().len(), 4);
     for k in ["null_space", "hessian", "eigen", "total"] {
-        assert!(json["timings_ms"][k].as_f64().unwrap() >= 0.0);
+        assert!(json["stages_ms"][k].as_f64().unwrap() >= 0.0);
     }
     for i in 0..4 {
         for s in ["minus", "plus"] {

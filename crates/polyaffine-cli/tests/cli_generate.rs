@@ -39,7 +39,9 @@ fn generate(args: &[&str], file: &str) -> (PolyMesh, String) {
         max <= 1e-10,
         "{args:?}: planarity {max:e} % after write and read"
     );
-    (mesh, String::from_utf8_lossy(&out.stdout).to_string())
+    // The human line is on stderr (stdout carries only --json).
+    assert!(out.stdout.is_empty());
+    (mesh, String::from_utf8_lossy(&out.stderr).to_string())
 }
 
 fn topo(mesh: &PolyMesh) -> Topology {

@@ -44,7 +44,7 @@ fn info_json_reports_the_contract_keys() {
         "euler_characteristic": 2, "genus": 0, "face_degrees": {"4": 6},
         "non_manifold_edges": 0, "unused_vertices": 1, "one_based": true,
         // 3F + V - 2E = 18 + 8 - 24.
-        "affine_dof_lower_bound": 2,
+        "appendix_b_bound": 2,
     });
     for (k, want) in expect.as_object().unwrap() {
         assert_eq!(&v[k], want, "key {k}");
@@ -65,7 +65,8 @@ fn info_json_reports_the_contract_keys() {
     // Human-readable output names the file and the key figures.
     let out = run(&["info".as_ref(), path.as_os_str()]);
     assert!(out.status.success());
-    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(out.stdout.is_empty(), "the human report is on stderr");
+    let text = String::from_utf8(out.stderr).unwrap();
     assert!(
         text.contains("cube.off") && text.contains("1-based"),
         "{text}"
@@ -251,19 +252,19 @@ fn info_lists_the_boundary_loops() {
 
     let out = run(&["info".as_ref(), mesh.as_os_str()]);
     assert!(out.status.success());
-    let text = String::from_utf8(out.stdout).unwrap();
+    let text = String::from_utf8(out.stderr).unwrap();
     let lines: Vec<&str> = text
         .lines()
         .filter(|l| l.contains("boundary loop "))
         .collect();
     assert_eq!(lines.len(), 2, "{text}");
     assert!(
-        lines[0].contains("boundary loop 0: 96 vertices, length 118.59"),
+        lines[0].contains("boundary loop 0: 96 vertices, length 119"),
         "{}",
         lines[0]
     );
     assert!(
-        lines[1].contains("boundary loop 1: 32 vertices, length 19.33"),
+        lines[1].contains("boundary loop 1: 32 vertices, length 19.3"),
         "{}",
         lines[1]
     );

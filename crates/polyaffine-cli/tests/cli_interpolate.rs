@@ -91,7 +91,7 @@ fn frames_and_report_follow_the_contract() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let report: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap()).unwrap();
-    assert!(report["factorize_ms"].as_f64().unwrap() >= 0.0);
+    assert!(report["timings_ms"]["factorize"].as_f64().unwrap() >= 0.0);
     // Default endpoints, and the (compatible) target's distance from the affine space.
     assert_eq!(report["endpoints"], "exact");
     let dist = report["target_distance_from_space"].as_array().unwrap();

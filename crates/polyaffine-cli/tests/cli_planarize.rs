@@ -52,7 +52,7 @@ fn planarize_reaches_the_tolerance_and_reports() {
         "output_planarity",
         "max_displacement",
         "mean_displacement",
-        "time_ms",
+        "timings_ms",
         "converged",
     ] {
         assert!(r.get(key).is_some(), "missing {key}");

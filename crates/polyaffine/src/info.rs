@@ -1,7 +1,7 @@
 //! `MeshInfo`: the summary `polyaffine info` prints. Its JSON key names are a contract
 //! (issue 2): `vertices, faces, edges, boundary_loops, components, euler_characteristic,
 //! genus, face_degrees, non_manifold_edges, inconsistent_edges, unused_vertices, one_based,
-//! planarity {max, mean, p95, over_1_percent}, affine_dof_lower_bound, loops [{index,
+//! planarity {max, mean, p95, over_1_percent}, appendix_b_bound, loops [{index,
 //! vertex_count, length, centroid, bbox {min, max}, vertices}]`. The other keys are extras
 //! and may grow.
 
@@ -45,7 +45,9 @@ pub struct MeshInfo {
     pub one_based: bool,
     /// The paper's planarity, in percent, over faces of degree >= 4 (all zero if none).
     pub planarity: PlanaritySummary,
-    /// 3|F| + |V| − |H| with |H| = 2|E| − |B| (paper, Appendix B), per coordinate.
+    /// 3|F| + |V| − |H| with |H| = 2|E| − |B| (paper, Appendix B), per coordinate. The
+    /// JSON key is `appendix_b_bound`, the name `explore` reports the same count under.
+    #[serde(rename = "appendix_b_bound")]
     pub affine_dof_lower_bound: i64,
 
     // Extras beyond the contract.

@@ -83,51 +83,25 @@ pub fn face_planarity(mesh: &PolyMesh) -> Vec<f64> {
         .collect()
 }
 
-/// Summary of per-face planarity over the faces that can be non-planar (degree >= 4).
+/// The planarity summary every report carries (`info`, `deform`, `planarize`,
+/// `interpolate`, `explore`, `bench`): the paper's planarity, in percent, over the faces
+/// that can be non-planar (degree >= 4); all zero when there are none (a triangle mesh).
 #[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PlanaritySummary {
     pub max: f64,
     pub mean: f64,
+    /// Nearest-rank 95th percentile.
+    #[serde(default)]
     pub p95: f64,
+    /// Faces above 1 %.
+    #[serde(default)]
     pub over_1_percent: usize,
 }
 
+/// The same summary under its older name (deform, planarize and interpolate reports).
+pub type PlanarityStats = PlanaritySummary;
+
 impl PlanaritySummary {
-    pub fn of_mesh(mesh: &PolyMesh) -> Self {
-        let values: Vec<f64> = face_planarity(mesh)
-            .into_iter()
-            .enumerate()
-            .filter(|(f, _)| mesh.faces().degree(*f) >= 4)
-            .map(|(_, p)| p)
-            .collect();
-        Self::of_values(&values)
-    }
-    pub fn of_values(values: &[f64]) -> Self {
-        if values.is_empty() {
-            return Self::default();
-        }
-        let mut sorted = values.to_vec();
-        sorted.sort_by(f64::total_cmp);
-        // Nearest-rank 95th percentile.
-        let rank = ((0.95 * sorted.len() as f64).ceil() as usize).clamp(1, sorted.len());
-        PlanaritySummary {
-            max: sorted[sorted.len() - 1],
-            mean: sorted.iter().sum::<f64>() / sorted.len() as f64,
-            p95: sorted[rank - 1],
-            over_1_percent: sorted.iter().filter(|&&p| p > 1.0).count(),
-        }
-    }
-}
-
-/// Maximum and mean planarity (percent) over faces of degree ≥ 4: the pair every report
-/// (deform, planarize, interpolate, explore) carries.
-#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct PlanarityStats {
-    pub max: f64,
-    pub mean: f64,
-}
-
-impl PlanarityStats {
     pub fn of_mesh(mesh: &PolyMesh) -> Self {
         Self::of_positions(mesh.faces(), &mesh.positions)
     }
@@ -135,24 +109,41 @@ impl PlanarityStats {
     pub fn of_positions(faces: &crate::mesh::FaceList, positions: &[Vec3]) -> Self {
         Self::of_faces(faces.iter(), positions)
     }
-    /// Planarity of a subset of faces (vertex lists) placed at `positions`.
+    /// Planarity of a subset of faces (vertex lists) placed at `positions`; faces of
+    /// degree < 4 are skipped.
     pub fn of_faces<'a>(faces: impl IntoIterator<Item = &'a [usize]>, positions: &[Vec3]) -> Self {
         let mut buf = Vec::new();
-        let (mut max, mut sum, mut count) = (0.0f64, 0.0, 0usize);
+        let mut values = Vec::new();
         for face in faces {
             if face.len() < 4 {
                 continue;
             }
             buf.clear();
             buf.extend(face.iter().map(|&v| positions[v]));
-            let p = polygon_planarity(&buf);
-            max = max.max(p);
-            sum += p;
-            count += 1;
+            values.push(polygon_planarity(&buf));
         }
-        PlanarityStats {
+        Self::of_values_unordered(&mut values)
+    }
+    pub fn of_values(values: &[f64]) -> Self {
+        Self::of_values_unordered(&mut values.to_vec())
+    }
+    /// Linear time (a selection, not a sort: this runs after every interactive solve).
+    fn of_values_unordered(values: &mut [f64]) -> Self {
+        if values.is_empty() {
+            return Self::default();
+        }
+        let n = values.len();
+        let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let mean = values.iter().sum::<f64>() / n as f64;
+        let over_1_percent = values.iter().filter(|&&p| p > 1.0).count();
+        // Nearest-rank 95th percentile.
+        let rank = ((0.95 * n as f64).ceil() as usize).clamp(1, n);
+        let (_, &mut p95, _) = values.select_nth_unstable_by(rank - 1, f64::total_cmp);
+        PlanaritySummary {
             max,
-            mean: if count > 0 { sum / count as f64 } else { 0.0 },
+            mean,
+            p95,
+            over_1_percent,
         }
     }
 }
@@ -225,6 +216,33 @@ pub fn max_constraint_error(rest: &PolyMesh, deformed: &[Vec3], maps: &[Matrix3<
         }
     }
     worst
+}
+
+/// Largest distance of `points` from a plane: the prescribed `(unit normal, point)`, or,
+/// for `None`, the least-squares plane through them (normal: the eigenvector of the
+/// smallest eigenvalue of their covariance). The residual of a planar curve (§3.4).
+pub fn distance_from_plane(points: &[Vec3], plane: Option<(Vec3, Vec3)>) -> f64 {
+    if points.is_empty() {
+        return 0.0;
+    }
+    let (normal, origin) = match plane {
+        Some(p) => p,
+        None => {
+            let centroid = points.iter().sum::<Vec3>() / points.len() as f64;
+            let mut cov = Matrix3::zeros();
+            for p in points {
+                let d = p - centroid;
+                cov += d * d.transpose();
+            }
+            let eigen = cov.symmetric_eigen();
+            let k = eigen.eigenvalues.imin();
+            (eigen.eigenvectors.column(k).into_owned(), centroid)
+        }
+    };
+    points
+        .iter()
+        .map(|p| normal.dot(&(p - origin)).abs())
+        .fold(0.0, f64::max)
 }
 
 #[cfg(test)]
@@ -334,5 +352,32 @@ mod tests {
             })
             .collect();
         assert!(polygon_planarity(&hex) > 0.1);
+    }
+
+    #[test]
+    fn distance_from_plane_is_zero_on_the_plane_and_the_offset_off_it() {
+        let ring: Vec<Vec3> = (0..6)
+            .map(|k| {
+                let a = k as f64;
+                Vec3::new(a.cos(), a.sin(), 0.5 * a.cos() + 0.25 * a.sin() + 2.0)
+            })
+            .collect();
+        // A tilted plane: the least-squares plane is that plane itself.
+        assert!(distance_from_plane(&ring, None) < 1e-12);
+        // Against z = 0 the distance is the largest height.
+        let top = ring.iter().map(|p| p.z).fold(0.0, f64::max);
+        let d = distance_from_plane(&ring, Some((Vec3::z(), Vec3::zeros())));
+        assert!((d - top).abs() < 1e-12);
+        // One point lifted by h off a planar square: the best plane splits the offset,
+        // the four-point fit puts h/4 at each corner (to O(h²) of the tilt).
+        let h = 0.01;
+        let square = [
+            Vec3::new(0.0, 0.0, 0.0),
+            Vec3::new(1.0, 0.0, 0.0),
+            Vec3::new(1.0, 1.0, h),
+            Vec3::new(0.0, 1.0, 0.0),
+        ];
+        let d = distance_from_plane(&square, None);
+        assert!((d - h / 4.0).abs() < 1e-3 * h, "{d}");
     }
 }

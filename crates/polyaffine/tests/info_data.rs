@@ -197,7 +197,7 @@ fn json_keys_are_the_contract() {
         "unused_vertices",
         "one_based",
         "planarity",
-        "affine_dof_lower_bound",
+        "appendix_b_bound",
     ] {
         assert!(v.get(key).is_some(), "missing key {key}");
     }
@@ -208,5 +208,5 @@ fn json_keys_are_the_contract() {
     assert_eq!(v["edges"], 48);
     assert_eq!(v["genus"], 0);
     // A closed genus-0 surface: 3F + V − 2E = 78 + 24 − 96.
-    assert_eq!(v["affine_dof_lower_bound"], 6);
+    assert_eq!(v["appendix_b_bound"], 6);
 }

@@ -122,15 +122,6 @@ pub fn run_methods(
     ])
 }
 
-/// A planarity percentage for a caption: two decimals, or scientific when tiny.
-pub fn percent(x: f64) -> String {
-    if x >= 0.01 {
-        format!("{x:.2}")
-    } else {
-        format!("{x:.1e}")
-    }
-}
-
 fn ms(t: Instant) -> f64 {
     t.elapsed().as_secs_f64() * 1e3
 }
@@ -162,7 +153,10 @@ pub fn run(args: Args) -> Result<()> {
         .iter()
         .zip(&labels)
         .map(|((m, r), label)| {
-            Panel::new(m, format!("{label}: max {} %", percent(r.planarity.max)))
+            Panel::new(
+                m,
+                format!("{label}: max {}", crate::human::percent(r.planarity.max)),
+            )
         })
         .collect();
     let picture = polyaffine_render::render(
@@ -208,12 +202,13 @@ pub fn run(args: Args) -> Result<()> {
     }
     polyaffine::io::write_atomic(&args.output.join("compare.png"), &png)?;
     write_json(&args.output.join("compare.json"), &text)?;
+    use crate::human::percent;
     eprintln!(
-        "wrote {}: planarity max (a) {:.2e} %, (b) {:.2e} %, (c) {:.2e} %",
+        "compare: wrote {}: planarity max (a) {}, (b) {}, (c) {}",
         args.output.display(),
-        report.polyaffine.planarity.max,
-        report.vertex_arap.planarity.max,
-        report.first_order.planarity.max
+        percent(report.polyaffine.planarity.max),
+        percent(report.vertex_arap.planarity.max),
+        percent(report.first_order.planarity.max)
     );
     Ok(())
 }

@@ -24,6 +24,9 @@ pub struct Args {
     /// Orient every connected component consistently (keeps each component's first face)
     #[arg(long)]
     pub orient: bool,
+    /// Print a report (what was repaired, counts) as JSON on stdout
+    #[arg(long)]
+    pub json: bool,
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -37,9 +40,19 @@ pub fn run(args: Args) -> Result<()> {
     check_outputs(&args.output, None, &[args.input.as_path()])?;
     let mut mesh = polyaffine::io::read_mesh(&args.input)?.mesh;
     let mut done = Vec::new();
+    let mut report = crate::report::Report::about(&args.input)
+        .with("output", args.output.display().to_string())?;
     if let Some(tol) = args.weld {
         let diag = polyaffine::quality::bounding_box_diagonal(&mesh.positions);
         let r = mesh.weld(tol * diag);
+        report = report.with(
+            "weld",
+            polyaffine::info::WeldInfo {
+                tolerance: tol * diag,
+                vertices_before: r.vertices_before,
+                vertices_after: r.vertices_after,
+            },
+        )?;
         done.push(format!(
             "welded {} -> {} vertices",
             r.vertices_before, r.vertices_after
@@ -54,10 +67,15 @@ pub fn run(args: Args) -> Result<()> {
     if args.drop_unused {
         let map = mesh.drop_unused_vertices();
         let dropped = map.iter().filter(|m| m.is_none()).count();
+        report = report.with("dropped_vertices", dropped)?;
         done.push(format!("dropped {dropped} unused vertices"));
     }
     if args.orient {
         let r = mesh.orient_consistently();
+        report = report.with("flipped_faces", r.flipped_faces)?.with(
+            "remaining_inconsistent_edges",
+            r.remaining_inconsistent_edges,
+        )?;
         done.push(format!("flipped {} faces", r.flipped_faces));
         if r.remaining_inconsistent_edges > 0 {
             done.push(format!(
@@ -66,12 +84,21 @@ pub fn run(args: Args) -> Result<()> {
             ));
         }
     }
+    let report = report
+        .with("vertices", mesh.num_vertices())?
+        .with("faces", mesh.num_faces())?
+        .with(
+            "planarity",
+            polyaffine::quality::PlanaritySummary::of_mesh(&mesh),
+        )?
+        .timings(crate::report::Timings::command(None, None, None))?;
     polyaffine::io::write_mesh(&args.output, &mesh)?;
+    report.print_if(args.json)?;
     eprintln!(
-        "wrote {}: {} vertices, {} faces{}{}",
+        "convert: wrote {}: {}, {}{}{}",
         args.output.display(),
-        mesh.num_vertices(),
-        mesh.num_faces(),
+        crate::human::count_of(mesh.num_vertices(), "vertex", "vertices"),
+        crate::human::count(mesh.num_faces(), "face"),
         if done.is_empty() { "" } else { "; " },
         done.join("; ")
     );

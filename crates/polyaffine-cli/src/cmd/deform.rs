@@ -51,23 +51,17 @@ pub struct Args {
     /// Output mesh (.obj, .off or .ply)
     #[arg(short, long)]
     pub output: PathBuf,
-    /// Write the solve report as JSON
+    /// Write the solve report as JSON to this file
     #[arg(long)]
     pub report: Option<PathBuf>,
+    /// Print the solve report as JSON on stdout
+    #[arg(long)]
+    pub json: bool,
     /// After the affine solve, planarize every face exactly (to 1e-8 %), keeping handles
     /// and vertices outside the ROI fixed: hexagon-heavy and closed meshes, whose handle
     /// edits the affine space can only meet in least squares, then end exactly planar too
     #[arg(long)]
     pub planarize: bool,
-}
-
-/// The deform report, plus the planarize report when `--planarize` is given.
-#[derive(serde::Serialize)]
-struct Report<'a> {
-    #[serde(flatten)]
-    deform: &'a polyaffine::deform::DeformReport,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    planarize: Option<&'a polyaffine::planarize::PlanarizeReport>,
 }
 
 pub fn options(
@@ -98,11 +92,6 @@ pub fn options(
 pub fn run(args: Args) -> Result<()> {
     let inputs = [args.mesh.as_path(), args.setup.as_path()];
     check_outputs(&args.output, args.report.as_deref(), &inputs)?;
-    let mesh = read_mesh(&args.mesh)?.mesh;
-    let topo = Topology::new(mesh.faces(), mesh.num_vertices());
-    let setup = Setup::load(&args.setup)?
-        .resolve(&mesh, &topo)
-        .map_err(|e| in_file(&args.setup, e))?;
     let opts = options(
         args.energy,
         args.lambda,
@@ -111,7 +100,15 @@ pub fn run(args: Args) -> Result<()> {
         args.weights,
         args.anderson,
     );
+    // Option errors name the option, not the setup file.
+    polyaffine::deform::check_options(&opts).map_err(as_option_error)?;
+    let mesh = read_mesh(&args.mesh)?.mesh;
+    let topo = Topology::new(mesh.faces(), mesh.num_vertices());
+    let setup = Setup::load(&args.setup)?
+        .resolve(&mesh, &topo)
+        .map_err(|e| in_file(&args.setup, e))?;
     let mut deformer = Deformer::new(&mesh, &setup, &opts).map_err(|e| in_file(&args.setup, e))?;
+    let built_ms = crate::report::elapsed_ms();
     let targets = deformer.targets_from_setup(&setup);
     // A progress bar on stderr (drawn only on a terminal): large meshes take seconds.
     let bar = indicatif::ProgressBar::new(args.max_iters as u64).with_style(
@@ -122,7 +119,7 @@ pub fn run(args: Args) -> Result<()> {
     bar.set_prefix("deform");
     let solution = deformer.solve_with_progress(&targets, &mut |it, energy| {
         bar.set_position(it as u64);
-        bar.set_message(format!("energy {energy:.4e}"));
+        bar.set_message(format!("energy {}", crate::human::number(energy)));
     });
     bar.finish_and_clear();
     let solution = solution?;
@@ -143,45 +140,199 @@ pub fn run(args: Args) -> Result<()> {
         positions = result.positions;
         planarized = Some(result.report);
     }
+    let curves = curve_residuals(&setup, &positions, &mesh);
     let out = mesh.with_positions(positions)?;
-    let report = Report {
-        deform: r,
-        planarize: planarized.as_ref(),
-    };
-    write_mesh_and_report(&args.output, &out, args.report.as_deref(), &report)?;
-    eprintln!(
-        "{} iterations ({}), planarity max {:.3e} % (input {:.3e} %), constraint error {:.2e}, rigidity error {:.3e}, {:.1} ms",
-        r.iterations,
-        if r.converged {
-            "converged"
-        } else {
-            "not converged"
-        },
-        r.output_planarity.max,
-        r.input_planarity.max,
-        r.max_constraint_error,
-        r.rigidity_error,
-        r.timings_ms.total
-    );
+    // The final planarity: the deform solve's, or planarize's after --planarize.
+    let final_planarity = planarized
+        .as_ref()
+        .map_or(r.output_planarity, |p| p.output_planarity);
+    let mut report = crate::report::Report::about(&args.mesh).merge(r)?;
     if let Some(p) = &planarized {
-        eprintln!(
-            "planarize: {} iterations ({}), planarity max {:.3e} %, max displacement {:.2e} of the diagonal, {:.1} ms{}",
-            p.iterations,
-            if p.converged {
-                "converged"
-            } else {
-                "not converged"
-            },
-            p.output_planarity.max,
-            p.max_displacement,
-            p.time_ms,
+        // Its time is inside the command's timings_ms.total.
+        let nested = crate::report::Report::default()
+            .merge(p)?
+            .without("time_ms");
+        report = report.nested("planarize", nested);
+    }
+    let report = report
+        .with(
+            "planar_curve_residual",
+            curves.iter().map(|c| c.residual).fold(0.0, f64::max),
+        )?
+        .with("planar_curves", &curves)?
+        .timings(crate::report::Timings::command(
+            Some(built_ms - r.timings_ms.factorize),
+            Some(r.timings_ms.factorize),
+            Some(r.timings_ms.per_iteration),
+        ))?;
+    write_mesh_and_report(&args.output, &out, args.report.as_deref(), &report)?;
+    report.print_if(args.json)?;
+    for line in summary(
+        r,
+        planarized.as_ref(),
+        &final_planarity,
+        crate::human::planarity_applies(&mesh),
+        &curves,
+    ) {
+        eprintln!("{line}");
+    }
+    Ok(())
+}
+
+/// How far each planar curve ended from its plane (prescribed or free), over the bbox
+/// diagonal, and how many of its vertices the setup holds (handles or outside the ROI).
+#[derive(serde::Serialize)]
+struct CurveResidual {
+    index: usize,
+    residual: f64,
+    held_vertices: usize,
+    vertices: usize,
+}
+
+fn curve_residuals(
+    setup: &polyaffine::setup::ResolvedSetup,
+    positions: &[polyaffine::Vec3],
+    mesh: &polyaffine::PolyMesh,
+) -> Vec<CurveResidual> {
+    let diag = polyaffine::quality::bounding_box_diagonal(&mesh.positions);
+    let mut held = vec![false; mesh.num_vertices()];
+    for v in setup.constrained_vertices() {
+        held[v] = true;
+    }
+    setup
+        .planar_curves
+        .iter()
+        .enumerate()
+        .map(|(index, c)| {
+            let pts: Vec<_> = c.vertices.iter().map(|&v| positions[v]).collect();
+            CurveResidual {
+                index,
+                residual: polyaffine::quality::distance_from_plane(&pts, c.plane)
+                    / diag.max(f64::MIN_POSITIVE),
+                held_vertices: c.vertices.iter().filter(|&&v| held[v]).count(),
+                vertices: c.vertices.len(),
+            }
+        })
+        .collect()
+}
+
+/// Above this (× bbox diagonal) a constraint or curve residual is "not met": the paper's
+/// exact affine space is met to round-off, about 1e-12 here.
+const EXACT: f64 = 1e-9;
+/// Above this RMS ‖A_f − T_f‖_F the faces are visibly sheared or stretched: 0 is a rigid
+/// (ARAP) or similar (ASAP) motion of every face; 0.1 is a 10 % distortion.
+const LARGE_RIGIDITY_ERROR: f64 = 0.1;
+
+/// The human lines after a solve: what happened, and in plain words what went wrong and
+/// what helps when the result left the exact affine space, planarity got worse, the faces
+/// are far from rigid, or a planar curve could not be made planar.
+fn summary(
+    r: &polyaffine::deform::DeformReport,
+    planarized: Option<&polyaffine::planarize::PlanarizeReport>,
+    final_planarity: &polyaffine::quality::PlanaritySummary,
+    planarity_applies: bool,
+    curves: &[CurveResidual],
+) -> Vec<String> {
+    use crate::human::{converged, count, duration_ms, number, percent, planarity};
+    let mut lines = vec![format!(
+        "deform: {} ({}), {} (input max {}), constraint error {} of the diagonal, rigidity error {}, {}",
+        count(r.iterations, "iteration"),
+        converged(r.converged),
+        planarity(&r.output_planarity, planarity_applies),
+        percent(r.input_planarity.max),
+        number(r.max_constraint_error),
+        number(r.rigidity_error),
+        duration_ms(crate::report::elapsed_ms())
+    )];
+    if let Some(p) = planarized {
+        lines.push(format!(
+            "planarize: {} ({}), planarity max {}, vertices moved at most {} of the diagonal, {}{}",
+            count(p.iterations, "iteration"),
+            converged(p.converged),
+            percent(p.output_planarity.max),
+            number(p.max_displacement),
+            duration_ms(p.time_ms),
             p.message
                 .as_deref()
                 .map(|m| format!(" ({m})"))
                 .unwrap_or_default()
-        );
+        ));
     }
-    Ok(())
+    // After --planarize the output is planar whatever the affine solve met.
+    let left_space = planarized.is_none() && r.max_constraint_error > EXACT;
+    // "Well above": ten times the input's worst face and above 1e-6 %.
+    let worse = planarity_applies
+        && final_planarity.max > 10.0 * r.input_planarity.max
+        && final_planarity.max > 1e-6;
+    if left_space || worse {
+        let mut what = Vec::new();
+        if left_space {
+            what.push(format!(
+                "the faces' affine maps disagree by up to {} of the diagonal",
+                number(r.max_constraint_error)
+            ));
+        }
+        if worse {
+            what.push(format!(
+                "the worst face is {} non-planar against {} in the input",
+                percent(final_planarity.max),
+                percent(r.input_planarity.max)
+            ));
+        }
+        lines.push(format!(
+            "warning: the handles ask for a shape outside the space of planar meshes this mesh \
+             can reach, so the result only meets it in least squares ({}). What helps: {}a \
+             softer setup (smaller handle moves, a larger region of interest) or fewer fixed \
+             vertices.",
+            what.join("; "),
+            if planarized.is_none() {
+                "--planarize (makes every face planar afterwards, keeping the handles), "
+            } else {
+                ""
+            }
+        ));
+    }
+    if r.rigidity_error > LARGE_RIGIDITY_ERROR {
+        lines.push(format!(
+            "warning: the rigidity error is {} (0 = every face moved rigidly, 0.1 = faces \
+             sheared or stretched by about 10 %): the faces had to distort to follow the \
+             handles. A larger region of interest, fewer or closer handles, or --energy asap \
+             (which allows scaling) distort less.",
+            number(r.rigidity_error)
+        ));
+    }
+    for c in curves.iter().filter(|c| c.residual > EXACT) {
+        let why = if c.held_vertices == c.vertices {
+            format!(
+                "all {} of its vertices are held (handles or outside the region of interest), \
+                 so the constraint cannot move them",
+                c.vertices
+            )
+        } else if c.held_vertices > 0 {
+            format!(
+                "{} of its {} vertices are held (handles or outside the region of interest) \
+                 and are not on one plane with the rest",
+                c.held_vertices, c.vertices
+            )
+        } else {
+            "the handles pull it off its plane".to_string()
+        };
+        lines.push(format!(
+            "warning: planar curve {} is off its plane by {} of the diagonal: {why}. Release \
+             its vertices from the handles, or move the plane through the held ones.",
+            c.index,
+            number(c.residual)
+        ));
+    }
+    lines
+}
+
+/// An invalid option (checked before the setup is read) is named as the option.
+fn as_option_error(e: Error) -> Error {
+    match e {
+        Error::InvalidSetup(msg) => Error::InvalidSetup(format!("--{msg}")),
+        other => other,
+    }
 }
 
 /// Setup problems are reported against the setup file.

@@ -41,13 +41,12 @@ pub fn run(args: Args) -> Result<()> {
     // 1. An exactly planar quad mesh: a surface of revolution (planar trapezoids).
     let vase = RevolutionParams::default().build()?;
     let info = MeshInfo::compute(&vase, false);
-    println!(
-        "vase: {} vertices, {} planar quads, {} boundary loops, planarity max {:.1e} %, App. B dimension >= {}",
+    eprintln!(
+        "vase: {} vertices, {} planar quads, {}, planarity max {}",
         info.vertices,
         info.faces,
-        info.boundary_loops,
-        info.planarity.max,
-        info.affine_dof_lower_bound
+        crate::human::count(info.boundary_loops, "boundary loop"),
+        crate::human::percent(info.planarity.max)
     );
     save(dir, "vase.obj", &vase)?;
     summary.insert("vase_info".into(), json(&info)?);
@@ -70,13 +69,13 @@ pub fn run(args: Args) -> Result<()> {
     let mut deformer = Deformer::new(&vase, &setup, &opts)?;
     let solution = deformer.solve(&deformer.targets_from_setup(&setup))?;
     let r = &solution.report;
-    println!(
-        "deform (ASAP): {} iterations, planarity max {:.1e} %, constraint error {:.1e}, factor {:.1} ms, {:.2} ms/iteration",
+    eprintln!(
+        "deform (ASAP): {} iterations, planarity max {}, constraint error {} of the diagonal, factorize {}, {} per iteration",
         r.iterations,
-        r.output_planarity.max,
-        r.max_constraint_error,
-        r.timings_ms.factorize,
-        r.timings_ms.per_iteration
+        crate::human::percent(r.output_planarity.max),
+        crate::human::number(r.max_constraint_error),
+        crate::human::duration_ms(r.timings_ms.factorize),
+        crate::human::duration_ms(r.timings_ms.per_iteration)
     );
     let deformed = vase.with_positions(solution.positions.clone())?;
     save(dir, "vase-deformed.obj", &deformed)?;
@@ -136,9 +135,10 @@ pub fn run(args: Args) -> Result<()> {
         ));
         let name = format!("vase-t{t}.obj");
         save(dir, &name, &vase.with_positions(f.positions.clone())?)?;
-        println!(
-            "interpolate t = {t}: planarity max {:.1e} %, {:.2} ms",
-            f.output_planarity.max, f.solve_ms
+        eprintln!(
+            "interpolate t = {t}: planarity max {}, {}",
+            crate::human::percent(f.output_planarity.max),
+            crate::human::duration_ms(f.solve_ms)
         );
         frames.push(
             serde_json::json!({"t": t, "file": name, "output_planarity": f.output_planarity}),
@@ -180,12 +180,12 @@ pub fn run(args: Args) -> Result<()> {
         },
     )?;
     let planar = planarizer.solve(&hsol.positions, Some(&fixed_targets))?;
-    println!(
-        "planar hexagons bent 40°: least-squares planarity max {:.2} %, after planarize {:.1e} % ({} iterations, max move {:.1e} of the diagonal)",
-        hsol.report.output_planarity.max,
-        planar.report.output_planarity.max,
+    eprintln!(
+        "planar hexagons bent 40°: least-squares planarity max {}, after planarize {} ({} iterations, max move {} of the diagonal)",
+        crate::human::percent(hsol.report.output_planarity.max),
+        crate::human::percent(planar.report.output_planarity.max),
         planar.report.iterations,
-        planar.report.max_displacement
+        crate::human::number(planar.report.max_displacement)
     );
     save(
         dir,
@@ -260,9 +260,10 @@ pub fn run(args: Args) -> Result<()> {
     let mut rows = Vec::new();
     let mut panels = Vec::new();
     for ((m, rep), name) in methods.iter().zip(names) {
-        println!(
-            "Fig. 1 {name}: planarity max {:.2e} %, mean {:.2e} %",
-            rep.planarity.max, rep.planarity.mean
+        eprintln!(
+            "Fig. 1 {name}: planarity max {}, mean {}",
+            crate::human::percent(rep.planarity.max),
+            crate::human::percent(rep.planarity.mean)
         );
         rows.push((
             name,
@@ -270,10 +271,7 @@ pub fn run(args: Args) -> Result<()> {
         ));
         panels.push((
             m,
-            format!(
-                "{name}: max {} %",
-                crate::cmd::compare::percent(rep.planarity.max)
-            ),
+            format!("{name}: max {}", crate::human::percent(rep.planarity.max)),
         ));
     }
     summary.insert(
@@ -295,7 +293,7 @@ pub fn run(args: Args) -> Result<()> {
     let text = serde_json::to_string_pretty(&serde_json::Value::Object(summary))
         .map_err(|e| Error::InvalidSetup(format!("cannot encode the summary: {e}")))?;
     write_json(&dir.join("summary.json"), &text)?;
-    println!(
+    eprintln!(
         "wrote the meshes, pictures, index.html and summary.json to {}",
         dir.display()
     );
@@ -319,7 +317,8 @@ fn json<T: serde::Serialize>(v: &T) -> Result<serde_json::Value> {
 }
 
 fn stats(p: &polyaffine::quality::PlanarityStats) -> String {
-    format!("{:.2e} / {:.2e}", p.max, p.mean)
+    use crate::human::number;
+    format!("{} / {}", number(p.max), number(p.mean))
 }
 
 /// The demo's gallery: one section per picture with its metrics, written as a single HTML

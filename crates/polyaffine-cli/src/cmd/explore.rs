@@ -8,7 +8,7 @@
 //! Every output path is checked before the computation, and nothing is written unless the
 //! whole computation succeeded; a directory of meshes appears whole or not at all.
 
-use crate::common::{check_dir_outputs, check_outputs, mesh_files, report_json};
+use crate::common::{check_outputs, mesh_files};
 use polyaffine::quality::PlanaritySummary;
 use polyaffine::shape_space::{
     EigenSolver, EnergyMix, ShapeSpace, ShapeSpaceOptions, ShapeSpaceReport, TrivialFilter,
@@ -41,15 +41,20 @@ pub struct Args {
     /// there
     #[arg(long, value_name = "POINT")]
     pub origin: Option<PathBuf>,
-    /// Mesh format of the written meshes in OUTDIR (obj, off, ply)
-    #[arg(long, default_value = "obj")]
-    pub format: String,
+    /// Mesh format of the written meshes in OUTDIR (obj, off, ply) [default: obj]; with
+    /// --at the format is the output file's extension (a different --format is an error)
+    #[arg(long)]
+    pub format: Option<String>,
     /// Output directory, or the mesh file for --at
     #[arg(short, long)]
     pub output: PathBuf,
     /// With --grid: also draw the grid of shapes (a PNG, the paper's Figs. 10–11)
     #[arg(long, value_name = "GRID.png")]
     pub render: Option<PathBuf>,
+    /// Also print the report (modes.json, grid.json, or for --at the point's report) on
+    /// stdout
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// The shape-space options shared by `explore` and `bench explore`.
@@ -97,7 +102,7 @@ struct ModeFiles {
 }
 
 #[derive(Serialize)]
-struct ModesJson<'a> {
+struct ModesJson {
     /// Why there are no modes and what to try (only when there are none).
     #[serde(skip_serializing_if = "Option::is_none")]
     note: Option<String>,
@@ -107,25 +112,19 @@ struct ModesJson<'a> {
     origin: Option<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
     origin_distance: Option<f64>,
-    file: String,
     vertices: usize,
     faces: usize,
     energy: EnergyMix,
     amplitude: f64,
     input_planarity: PlanaritySummary,
-    #[serde(flatten)]
-    report: &'a ShapeSpaceReport,
     modes: Vec<ModeFiles>,
 }
 
 #[derive(Serialize)]
-struct GridJson<'a> {
-    file: String,
+struct GridJson {
     pair: [usize; 2],
     amplitude: f64,
     n: usize,
-    #[serde(flatten)]
-    report: &'a ShapeSpaceReport,
     points: Vec<GridPoint>,
 }
 
@@ -232,6 +231,31 @@ fn parse_pair<T: std::str::FromStr>(s: &str, what: &str) -> Result<(T, T)> {
     ))
 }
 
+/// Names `explore` writes into its output directory (and may replace).
+fn owns(name: &str) -> bool {
+    matches!(name, "modes.json" | "grid.json")
+        || crate::common::is_numbered_mesh(name, "mode_", &["_minus", "_plus"])
+        || crate::common::is_numbered_mesh(name, "grid_", &[])
+}
+
+/// The shape space's report in the shared vocabulary: its stage times move to `stages_ms`
+/// and `timings_ms` is the command's (`null_space` and `hessian` are the setup, there is
+/// no factorization or iteration to report).
+fn space_report(
+    mesh: &std::path::Path,
+    report: &ShapeSpaceReport,
+) -> Result<crate::report::Report> {
+    let stages = report.timings_ms;
+    crate::report::Report::about(mesh)
+        .merge(report)?
+        .with("stages_ms", stages)?
+        .timings(crate::report::Timings::command(
+            Some(stages.null_space + stages.hessian),
+            None,
+            None,
+        ))
+}
+
 fn check_format(f: &str) -> Result<&str> {
     match f {
         "obj" | "off" | "ply" => Ok(f),
@@ -273,7 +297,8 @@ pub fn run(args: Args) -> Result<()> {
     }
     // Validate everything cheap before the computation.
     let opts = args.space.options()?;
-    let format = check_format(&args.format)?.to_string();
+    let format = check_format(args.format.as_deref().unwrap_or("obj"))?.to_string();
+    crate::common::check_format_agrees(args.format.as_deref(), &args.output, args.at.is_none())?;
     if !(args.amplitude.is_finite() && args.amplitude > 0.0) {
         return Err(Error::InvalidSetup(format!(
             "--amplitude must be a positive number, got {}",
@@ -330,11 +355,16 @@ pub fn run(args: Args) -> Result<()> {
     // Every output path is checked before the (possibly long) computation.
     let mut inputs = vec![args.mesh.as_path()];
     inputs.extend(args.origin.as_deref());
+    let out_dir = crate::common::OwnedDir {
+        dir: &args.output,
+        command: "explore",
+        owns,
+    };
     match (at, args.grid) {
         (Some(_), _) => check_outputs(&args.output, None, &inputs)?,
-        (None, Some(n)) => check_dir_outputs(&args.output, &grid_names(n, &format), &inputs)?,
+        (None, Some(n)) => out_dir.check(&grid_names(n, &format), &inputs)?,
         // At most `modes` modes are computed: check every name they could take.
-        (None, None) => check_dir_outputs(&args.output, &mode_names(opts.modes, &format), &inputs)?,
+        (None, None) => out_dir.check(&mode_names(opts.modes, &format), &inputs)?,
     }
     let mesh = polyaffine::io::read_mesh(&args.mesh)?.mesh;
     let origin_mesh = match &args.origin {
@@ -363,13 +393,13 @@ pub fn run(args: Args) -> Result<()> {
         Some(o) => {
             let d = space.recenter_at(&o.positions)?;
             eprintln!(
-                "expanding about {} ({:.2e} × the diagonal from the shape space before \
+                "expanding about {} ({} of the diagonal from the shape space before \
                  projection)",
                 args.origin
                     .as_ref()
                     .map(|p| p.display().to_string())
                     .unwrap_or_default(),
-                d
+                crate::human::number(d)
             );
             Some(d)
         }
@@ -380,7 +410,6 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(note) = &report.solver_note {
         eprintln!("note: {note}");
     }
-    let file = args.mesh.display().to_string();
     if let Some(pair) = pair
         && space.modes().len() <= pair.0.max(pair.1)
     {
@@ -400,15 +429,22 @@ pub fn run(args: Args) -> Result<()> {
             let out = with(space.at(pair, u, v)?)?;
             crate::finite::check(report)
                 .map_err(|e| Error::Numerical(format!("the shape space is not finite ({e})")))?;
-            polyaffine::io::write_mesh(&args.output, &out)?;
             let p = PlanaritySummary::of_mesh(&out);
+            let json = space_report(&args.mesh, report)?
+                .with("output", args.output.display().to_string())?
+                .with("pair", [pair.0, pair.1])?
+                .with("at", [u, v])?
+                .with("output_planarity", p)?;
+            polyaffine::io::write_mesh(&args.output, &out)?;
+            json.print_if(args.json)?;
             eprintln!(
-                "wrote {} (modes {},{} at {u},{v}; planarity max {:.3e} %, dimension {})",
+                "explore: wrote {} (modes {} and {} at {u}, {v}; {}; the space has {} per \
+                 coordinate)",
                 args.output.display(),
                 pair.0,
                 pair.1,
-                p.max,
-                report.dimension
+                crate::human::planarity(&p, crate::human::planarity_applies(&out)),
+                crate::human::count(report.dimension, "dimension")
             );
         }
         (Some(pair), None, Some(n)) => {
@@ -436,12 +472,10 @@ pub fn run(args: Args) -> Result<()> {
                 .iter()
                 .map(|p| format!("u {:.3}, v {:.3}", p.u, p.v))
                 .collect();
-            let json = report_json(&GridJson {
-                file,
+            let json = space_report(&args.mesh, report)?.merge(&GridJson {
                 pair: [pair.0, pair.1],
                 amplitude: a,
                 n,
-                report,
                 points,
             })?;
             let picture = match &args.render {
@@ -459,12 +493,13 @@ pub fn run(args: Args) -> Result<()> {
                 None => None,
             };
             let mut files = mesh_files(&meshes)?;
-            files.push(("grid.json".to_string(), json.into_bytes()));
-            polyaffine::io::write_dir_atomic(&args.output, &files)?;
+            files.push(("grid.json".to_string(), json.text()?.into_bytes()));
+            out_dir.replace(&files)?;
             if let Some((path, png)) = picture {
                 polyaffine::io::write_atomic(path, &png)?;
             }
-            eprintln!("wrote {n}x{n} grid to {}", args.output.display());
+            json.print_if(args.json)?;
+            eprintln!("explore: wrote a {n}×{n} grid to {}", args.output.display());
         }
         _ => {
             let a = args.amplitude;
@@ -499,23 +534,47 @@ pub fn run(args: Args) -> Result<()> {
             if let Some(n) = &note {
                 eprintln!("{n}");
             }
-            let json = report_json(&ModesJson {
+            let json = space_report(&args.mesh, report)?.merge(&ModesJson {
                 note,
                 origin: args.origin.as_ref().map(|p| p.display().to_string()),
                 origin_distance,
-                file,
                 vertices: mesh.num_vertices(),
                 faces: mesh.num_faces(),
                 energy: opts.energy,
                 amplitude: a,
                 input_planarity: PlanaritySummary::of_mesh(&mesh),
-                report,
                 modes: files,
             })?;
             let mut files = mesh_files(&meshes)?;
-            files.push(("modes.json".to_string(), json.into_bytes()));
-            polyaffine::io::write_dir_atomic(&args.output, &files)?;
-            println!("{}", serde_json::to_string(report).unwrap_or_default());
+            files.push(("modes.json".to_string(), json.text()?.into_bytes()));
+            out_dir.replace(&files)?;
+            json.print_if(args.json)?;
+            if !space.modes().is_empty() {
+                let lowest: Vec<String> = report
+                    .eigenvalues
+                    .iter()
+                    .take(4)
+                    .map(|&e| crate::human::number(e))
+                    .collect();
+                eprintln!(
+                    "explore: {} in {} (the shape space has {} per coordinate{}; lowest \
+                     eigenvalues {}{})",
+                    crate::human::count(space.modes().len(), "mode"),
+                    args.output.display(),
+                    crate::human::count(report.dimension, "dimension"),
+                    if report.dimension_exact {
+                        ""
+                    } else {
+                        ", at least: the sparse solver counts, it does not compute the rank"
+                    },
+                    lowest.join(", "),
+                    if report.eigenvalues.len() > 4 {
+                        ", ..."
+                    } else {
+                        ""
+                    }
+                );
+            }
         }
     }
     Ok(())

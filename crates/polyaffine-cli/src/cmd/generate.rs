@@ -35,6 +35,22 @@ enum Kind {
     PolygonMix(PolygonMixArgs),
 }
 
+/// An option's help line with the library default it takes when it is not given.
+fn with_default(text: &str, value: impl std::fmt::Display) -> String {
+    format!("{text} [default: {value}]")
+}
+
+/// The default paraboloid curvatures (a, b) of `generate planar-hex`.
+fn paraboloid_default() -> (f64, f64) {
+    match PlanarHexParams::default().surface {
+        ConvexSurface::Paraboloid { a, b } => (a, b),
+        ConvexSurface::Sphere { .. } => (1.0, 1.0),
+    }
+}
+
+/// The sphere radius of `generate planar-hex --surface sphere` when `--radius` is not given.
+const SPHERE_RADIUS: f64 = 1.0;
+
 #[derive(clap::Args)]
 struct Output {
     /// Output mesh (.obj, .off or .ply)
@@ -43,32 +59,28 @@ struct Output {
     /// Choose the size parameters to get at least N faces (instead of giving them)
     #[arg(long, value_name = "N")]
     faces: Option<usize>,
+    /// Print a report (the mesh written, counts, planarity) as JSON on stdout
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(clap::Args)]
 // Negative numbers are values (a saddle has a < 0), and bad ones reach our own checks.
 #[command(allow_negative_numbers = true)]
 struct TranslationalArgs {
-    /// Quads along x
-    #[arg(long, conflicts_with = "faces")]
+    #[arg(long, conflicts_with = "faces", help = with_default("Quads along x", TranslationalParams::default().nx))]
     nx: Option<usize>,
-    /// Quads along y
-    #[arg(long, conflicts_with = "faces")]
+    #[arg(long, conflicts_with = "faces", help = with_default("Quads along y", TranslationalParams::default().ny))]
     ny: Option<usize>,
-    /// Extent in x
-    #[arg(long)]
+    #[arg(long, help = with_default("Extent in x", TranslationalParams::default().size_x))]
     size_x: Option<f64>,
-    /// Extent in y
-    #[arg(long)]
+    #[arg(long, help = with_default("Extent in y", TranslationalParams::default().size_y))]
     size_y: Option<f64>,
-    /// f(x) = a·x²
-    #[arg(long)]
+    #[arg(long, help = with_default("f(x) = a·x²", TranslationalParams::default().a))]
     a: Option<f64>,
-    /// g(y) = b·y²
-    #[arg(long)]
+    #[arg(long, help = with_default("g(y) = b·y²", TranslationalParams::default().b))]
     b: Option<f64>,
-    /// Non-uniform spacing: > 0 denser at the centre, < 0 denser at the rim, 0 uniform
-    #[arg(long)]
+    #[arg(long, help = with_default("Non-uniform spacing: > 0 denser at the centre, < 0 denser at the rim, 0 uniform", TranslationalParams::default().grading))]
     grading: Option<f64>,
     #[command(flatten)]
     out: Output,
@@ -78,17 +90,13 @@ struct TranslationalArgs {
 // Negative numbers are values (a saddle has a < 0), and bad ones reach our own checks.
 #[command(allow_negative_numbers = true)]
 struct RevolutionArgs {
-    /// Bands along the meridian (built-in vase profile)
-    #[arg(long, conflicts_with_all = ["faces", "profile"])]
+    #[arg(long, conflicts_with_all = ["faces", "profile"], help = with_default("Bands along the meridian (built-in vase profile)", RevolutionParams::default().rings))]
     rings: Option<usize>,
-    /// Angular segments
-    #[arg(long)]
+    #[arg(long, help = with_default("Angular segments", RevolutionParams::default().segments))]
     segments: Option<usize>,
-    /// Radius of the built-in profile
-    #[arg(long, conflicts_with = "profile")]
+    #[arg(long, conflicts_with = "profile", help = with_default("Radius of the built-in profile", RevolutionParams::default().radius))]
     radius: Option<f64>,
-    /// Height of the built-in profile
-    #[arg(long, conflicts_with = "profile")]
+    #[arg(long, conflicts_with = "profile", help = with_default("Height of the built-in profile", RevolutionParams::default().height))]
     height: Option<f64>,
     /// Own meridian polyline "r,z r,z ...": an end with r = 0 is a pole (triangle fan)
     #[arg(long, value_name = "POINTS", allow_hyphen_values = true)]
@@ -104,15 +112,13 @@ struct RevolutionArgs {
 // Negative numbers are values (a saddle has a < 0), and bad ones reach our own checks.
 #[command(allow_negative_numbers = true)]
 struct TorusArgs {
-    /// Segments around the axis
-    #[arg(long, conflicts_with = "faces")]
+    #[arg(long, conflicts_with = "faces", help = with_default("Segments around the axis", TorusParams::default().segments))]
     segments: Option<usize>,
-    /// Segments around the tube
-    #[arg(long, conflicts_with = "faces")]
+    #[arg(long, conflicts_with = "faces", help = with_default("Segments around the tube", TorusParams::default().minor_segments))]
     minor_segments: Option<usize>,
-    #[arg(long)]
+    #[arg(long, help = with_default("Distance from the axis to the tube centre", TorusParams::default().major_radius))]
     major_radius: Option<f64>,
-    #[arg(long)]
+    #[arg(long, help = with_default("Tube radius", TorusParams::default().minor_radius))]
     minor_radius: Option<f64>,
     #[command(flatten)]
     out: Output,
@@ -128,26 +134,20 @@ enum SurfaceKind {
 // Negative numbers are values (a saddle has a < 0), and bad ones reach our own checks.
 #[command(allow_negative_numbers = true)]
 struct PlanarHexArgs {
-    /// Hexagons per row
-    #[arg(long, conflicts_with = "faces")]
+    #[arg(long, conflicts_with = "faces", help = with_default("Hexagons per row", PlanarHexParams::default().nx))]
     nx: Option<usize>,
-    /// Rows of hexagons
-    #[arg(long, conflicts_with = "faces")]
+    #[arg(long, conflicts_with = "faces", help = with_default("Rows of hexagons", PlanarHexParams::default().ny))]
     ny: Option<usize>,
-    /// Width of the sample lattice
-    #[arg(long)]
+    #[arg(long, help = with_default("Width of the sample lattice", PlanarHexParams::default().size))]
     size: Option<f64>,
     /// The convex surface whose tangent planes are intersected
     #[arg(long, value_enum, default_value = "paraboloid")]
     surface: SurfaceKind,
-    /// Paraboloid curvature along x
-    #[arg(long, conflicts_with = "radius")]
+    #[arg(long, conflicts_with = "radius", help = with_default("Paraboloid curvature along x", paraboloid_default().0))]
     a: Option<f64>,
-    /// Paraboloid curvature along y
-    #[arg(long, conflicts_with = "radius")]
+    #[arg(long, conflicts_with = "radius", help = with_default("Paraboloid curvature along y", paraboloid_default().1))]
     b: Option<f64>,
-    /// Sphere radius (with --surface sphere)
-    #[arg(long)]
+    #[arg(long, help = with_default("Sphere radius (with --surface sphere)", SPHERE_RADIUS))]
     radius: Option<f64>,
     #[command(flatten)]
     out: Output,
@@ -157,13 +157,11 @@ struct PlanarHexArgs {
 // Negative numbers are values (a saddle has a < 0), and bad ones reach our own checks.
 #[command(allow_negative_numbers = true)]
 struct MixedArgs {
-    /// Latitude bands
-    #[arg(long, conflicts_with = "faces")]
+    #[arg(long, conflicts_with = "faces", help = with_default("Latitude bands", MixedParams::default().rings))]
     rings: Option<usize>,
-    /// Angular segments
-    #[arg(long, conflicts_with = "faces")]
+    #[arg(long, conflicts_with = "faces", help = with_default("Angular segments", MixedParams::default().segments))]
     segments: Option<usize>,
-    #[arg(long)]
+    #[arg(long, help = with_default("Sphere radius", MixedParams::default().radius))]
     radius: Option<f64>,
     /// The whole sphere (two poles, closed) instead of a dome
     #[arg(long)]
@@ -176,14 +174,11 @@ struct MixedArgs {
 // Negative numbers are values (a saddle has a < 0), and bad ones reach our own checks.
 #[command(allow_negative_numbers = true)]
 struct PolygonMixArgs {
-    /// Octagon columns
-    #[arg(long, conflicts_with = "faces")]
+    #[arg(long, conflicts_with = "faces", help = with_default("Octagon columns", PolygonMixParams::default().nx))]
     nx: Option<usize>,
-    /// Octagon rows
-    #[arg(long, conflicts_with = "faces")]
+    #[arg(long, conflicts_with = "faces", help = with_default("Octagon rows", PolygonMixParams::default().ny))]
     ny: Option<usize>,
-    /// Edge length
-    #[arg(long)]
+    #[arg(long, help = with_default("Edge length", PolygonMixParams::default().edge))]
     edge: Option<f64>,
     /// Leave the patch in the xy plane (no tilt)
     #[arg(long)]
@@ -194,25 +189,34 @@ struct PolygonMixArgs {
 
 pub fn run(args: Args) -> Result<()> {
     let (name, mesh, out) = build(args.kind)?;
-    polyaffine::io::write_mesh(&out, &mesh)?;
     let summary = PlanaritySummary::of_mesh(&mesh);
     let mut degrees = BTreeMap::new();
     for f in 0..mesh.num_faces() {
         *degrees.entry(mesh.faces().degree(f)).or_insert(0usize) += 1;
     }
+    let report = crate::report::Report::about(&out.output)
+        .with("kind", name)?
+        .with("vertices", mesh.num_vertices())?
+        .with("faces", mesh.num_faces())?
+        .with("face_degrees", &degrees)?
+        .with("planarity", summary)?
+        .timings(crate::report::Timings::command(None, None, None))?;
+    polyaffine::io::write_mesh(&out.output, &mesh)?;
+    report.print_if(out.json)?;
     let degrees: Vec<String> = degrees.iter().map(|(d, n)| format!("{n}×{d}")).collect();
-    println!(
-        "wrote {}: {name}, {} vertices, {} faces ({}), planarity max {:.3e} %",
-        out.display(),
-        mesh.num_vertices(),
-        mesh.num_faces(),
+    use crate::human::{count, count_of, planarity};
+    eprintln!(
+        "generate: wrote {}: {name}, {}, {} ({} vertices each), {}",
+        out.output.display(),
+        count_of(mesh.num_vertices(), "vertex", "vertices"),
+        count(mesh.num_faces(), "face"),
         degrees.join(", "),
-        summary.max
+        planarity(&summary, crate::human::planarity_applies(&mesh))
     );
     Ok(())
 }
 
-fn build(kind: Kind) -> Result<(&'static str, PolyMesh, PathBuf)> {
+fn build(kind: Kind) -> Result<(&'static str, PolyMesh, Output)> {
     Ok(match kind {
         Kind::Translational(a) => {
             let d = TranslationalParams::default();
@@ -228,7 +232,7 @@ fn build(kind: Kind) -> Result<(&'static str, PolyMesh, PathBuf)> {
             if let Some(n) = a.out.faces {
                 p = p.with_target_faces(positive_target(n)?);
             }
-            ("translational surface", p.build()?, a.out.output)
+            ("translational surface", p.build()?, a.out)
         }
         Kind::Revolution(a) => {
             let mesh = match &a.profile {
@@ -277,7 +281,7 @@ fn build(kind: Kind) -> Result<(&'static str, PolyMesh, PathBuf)> {
                     p.build()?
                 }
             };
-            ("surface of revolution", mesh, a.out.output)
+            ("surface of revolution", mesh, a.out)
         }
         Kind::Torus(a) => {
             let d = TorusParams::default();
@@ -290,16 +294,13 @@ fn build(kind: Kind) -> Result<(&'static str, PolyMesh, PathBuf)> {
             if let Some(n) = a.out.faces {
                 p = p.with_target_faces(positive_target(n)?);
             }
-            ("torus", p.build()?, a.out.output)
+            ("torus", p.build()?, a.out)
         }
         Kind::PlanarHex(a) => {
             let d = PlanarHexParams::default();
             let surface = match a.surface {
                 SurfaceKind::Paraboloid => {
-                    let (da, db) = match d.surface {
-                        ConvexSurface::Paraboloid { a, b } => (a, b),
-                        ConvexSurface::Sphere { .. } => (1.0, 1.0),
-                    };
+                    let (da, db) = paraboloid_default();
                     if a.radius.is_some() {
                         return Err(Error::InvalidSetup(
                             "--radius needs --surface sphere".into(),
@@ -317,7 +318,7 @@ fn build(kind: Kind) -> Result<(&'static str, PolyMesh, PathBuf)> {
                         ));
                     }
                     ConvexSurface::Sphere {
-                        radius: a.radius.unwrap_or(1.0),
+                        radius: a.radius.unwrap_or(SPHERE_RADIUS),
                     }
                 }
             };
@@ -330,7 +331,7 @@ fn build(kind: Kind) -> Result<(&'static str, PolyMesh, PathBuf)> {
             if let Some(n) = a.out.faces {
                 p = p.with_target_faces(positive_target(n)?);
             }
-            ("planar-hexagon mesh", p.build()?, a.out.output)
+            ("planar-hexagon mesh", p.build()?, a.out)
         }
         Kind::Mixed(a) => {
             let d = MixedParams {
@@ -351,7 +352,7 @@ fn build(kind: Kind) -> Result<(&'static str, PolyMesh, PathBuf)> {
             } else {
                 "triangle/quad dome"
             };
-            (name, p.build()?, a.out.output)
+            (name, p.build()?, a.out)
         }
         Kind::PolygonMix(a) => {
             let d = PolygonMixParams::default();
@@ -364,7 +365,7 @@ fn build(kind: Kind) -> Result<(&'static str, PolyMesh, PathBuf)> {
             if let Some(n) = a.out.faces {
                 p = p.with_target_faces(positive_target(n)?);
             }
-            ("4/6/8-gon tiling", p.build()?, a.out.output)
+            ("4/6/8-gon tiling", p.build()?, a.out)
         }
     })
 }

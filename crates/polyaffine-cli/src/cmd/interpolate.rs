@@ -9,16 +9,14 @@
 //!   of targets; with one target, `--weights 0.5` is `--t 0.5`.
 //!
 //! OUTDIR receives `frame_000.EXT`, `frame_001.EXT`, … in the order given (EXT: `--format`,
-//! by default the source's extension) and `report.json`:
-//! `{ "factorize_ms", "setup_ms", "frames": [ { "t" | "weights", "file",
-//! "output_planarity": {"max", "mean"}, "max_constraint_error", "solve_ms" } ],
-//! "endpoints", "target_distance_from_space": [per target], … }`.
+//! by default the source's extension) and `report.json` (keys: docs/reports.md).
 //! Every output path is checked first, every input read and every frame computed before
 //! anything is written, and the frames and the report are staged in a temporary directory
-//! and moved into OUTDIR together, so an error (exit 2) or an interrupt leaves OUTDIR
-//! untouched; an output that would overwrite an input is refused.
+//! that replaces OUTDIR whole (an earlier `interpolate` output, never a directory holding
+//! other files), so an error (exit 2) leaves OUTDIR untouched and no stale frame of an
+//! earlier, longer run survives; an output that would overwrite an input is refused.
 
-use crate::common::{check_dir_outputs, mesh_files, report_json};
+use crate::common::mesh_files;
 use polyaffine::deform::FaceWeighting;
 use polyaffine::interp::{Endpoints, InterpOptions, Interpolator};
 use polyaffine::io::{Format, read_mesh};
@@ -70,6 +68,9 @@ pub struct Args {
     /// Also draw every frame side by side with its t or weights (a PNG strip)
     #[arg(long, value_name = "STRIP.png")]
     pub render: Option<PathBuf>,
+    /// Also print the report (report.json) on stdout
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// One frame of `report.json`; the key names are a contract.
@@ -85,21 +86,24 @@ struct FrameReport {
     solve_ms: f64,
 }
 
+/// The keys of `report.json` beside `mesh` (the source) and `timings_ms`.
 #[derive(Serialize)]
 struct Report {
-    source: String,
     targets: Vec<String>,
     lambda: f64,
     vertices: usize,
     faces: usize,
-    setup_ms: f64,
-    factorize_ms: f64,
     /// "exact" or "compatible" (`--endpoints`).
     endpoints: Endpoints,
     /// Per target: largest vertex distance to its closest compatible mesh / source bbox
     /// diagonal (how far it is from the affine space).
     target_distance_from_space: Vec<f64>,
     frames: Vec<FrameReport>,
+}
+
+/// Names `interpolate` writes into its output directory (and may replace).
+fn owns(name: &str) -> bool {
+    name == "report.json" || crate::common::is_numbered_mesh(name, "frame_", &[])
 }
 
 /// What to compute: parameters t (one target) or weight sets.
@@ -199,7 +203,13 @@ pub fn run(args: Args) -> Result<()> {
         .map(frame_name)
         .chain(["report.json".to_string()])
         .collect();
-    check_dir_outputs(&args.output, &names, &inputs)?;
+    crate::common::check_format_agrees(None, &args.output, true)?;
+    let out_dir = crate::common::OwnedDir {
+        dir: &args.output,
+        command: "interpolate",
+        owns,
+    };
+    out_dir.check(&names, &inputs)?;
     if let Some(png) = &args.render {
         crate::cmd::render::check_png_output(png, &inputs)?;
     }
@@ -218,6 +228,7 @@ pub fn run(args: Args) -> Result<()> {
         },
     };
     let mut interp = Interpolator::new(&source, &targets, &options)?;
+    let built_ms = crate::report::elapsed_ms();
 
     let mut meshes = Vec::with_capacity(count);
     let mut frames = Vec::with_capacity(count);
@@ -238,7 +249,6 @@ pub fn run(args: Args) -> Result<()> {
         meshes.push((file, source.with_positions(frame.positions)?));
     }
     let report = Report {
-        source: args.source.display().to_string(),
         targets: args
             .targets
             .iter()
@@ -247,37 +257,51 @@ pub fn run(args: Args) -> Result<()> {
         lambda: args.lambda,
         vertices: source.num_vertices(),
         faces: source.num_faces(),
-        setup_ms: interp.setup_ms(),
-        factorize_ms: interp.factorize_ms(),
         endpoints: interp.endpoints(),
         target_distance_from_space: (0..interp.num_targets())
             .map(|k| interp.target_distance(k).unwrap_or(0.0))
             .collect(),
         frames,
     };
-    let text = report_json(&report)?;
+    let per_frame = report.frames.iter().map(|f| f.solve_ms).sum::<f64>() / count.max(1) as f64;
+    let factorize_ms = interp.factorize_ms();
+    let json = crate::report::Report::about(&args.source)
+        .merge(&report)?
+        .timings(crate::report::Timings::command(
+            // Reading the inputs and building the interpolator, without its factorization.
+            Some(built_ms - factorize_ms),
+            Some(factorize_ms),
+            Some(per_frame),
+        ))?;
+    let text = json.text()?;
     let strip = match &args.render {
         Some(path) => Some((path, strip_png(&meshes, &report)?)),
         None => None,
     };
     let mut files = mesh_files(&meshes)?;
     files.push(("report.json".to_string(), text.into_bytes()));
-    polyaffine::io::write_dir_atomic(&args.output, &files)?;
+    out_dir.replace(&files)?;
     if let Some((path, png)) = strip {
         polyaffine::io::write_atomic(path, &png)?;
     }
+    json.print_if(args.json)?;
     let worst = report
         .frames
         .iter()
         .map(|f| f.output_planarity.max)
         .fold(0.0, f64::max);
+    use crate::human::{duration_ms, number, percent};
     eprintln!(
-        "{} frames in {}, factorize {:.1} ms, solve {:.1} ms per frame, planarity max {:.3e} %",
-        count,
+        "interpolate: {} in {}, factorize {}, solve {} per frame, {}",
+        crate::human::count(count, "frame"),
         args.output.display(),
-        report.factorize_ms,
-        report.frames.iter().map(|f| f.solve_ms).sum::<f64>() / count.max(1) as f64,
-        worst
+        duration_ms(factorize_ms),
+        duration_ms(per_frame),
+        if crate::human::planarity_applies(&source) {
+            format!("planarity max {} over all frames", percent(worst))
+        } else {
+            "planarity does not apply (only triangles, which are always planar)".into()
+        }
     );
     let far = report
         .target_distance_from_space
@@ -285,7 +309,8 @@ pub fn run(args: Args) -> Result<()> {
         .fold(0.0f64, |a, &b| a.max(b));
     if far > 1e-9 {
         eprintln!(
-            "a target is {far:.2e} × the diagonal away from the source's affine space: {}",
+            "a target is {} of the diagonal away from the source's affine space: {}",
+            number(far),
             match report.endpoints {
                 Endpoints::Exact => {
                     "the frames at its weight return it exactly, with the residual carried \

@@ -37,9 +37,12 @@ pub struct Args {
     /// Continue to a first-order optimum of the least-movement problem (KKT point; slower)
     #[arg(long)]
     pub least_movement: bool,
-    /// Write the report as JSON
+    /// Write the report as JSON to this file
     #[arg(long)]
     pub report: Option<PathBuf>,
+    /// Print the report as JSON on stdout
+    #[arg(long)]
+    pub json: bool,
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -68,28 +71,49 @@ pub fn run(args: Args) -> Result<()> {
         max_iterations: args.max_iters,
         least_movement: args.least_movement,
     };
-    let result = crate::common::with_spinner("planarizing", || {
-        Planarizer::new(&mesh, &options)?.solve(&mesh.positions, targets.as_deref())
-    })?;
+    let (setup_ms, result) = crate::common::with_spinner("planarizing", || {
+        let planarizer = Planarizer::new(&mesh, &options);
+        let setup_ms = crate::report::elapsed_ms();
+        (
+            setup_ms,
+            planarizer.and_then(|mut p| p.solve(&mesh.positions, targets.as_deref())),
+        )
+    });
+    let result = result?;
     let out = mesh.with_positions(result.positions)?;
     let r = &result.report;
-    write_mesh_and_report(&args.output, &out, args.report.as_deref(), r)?;
-    eprintln!(
-        "{} iterations ({}), planarity max {:.3e} % mean {:.3e} % (input {:.3e} % / {:.3e} %), displacement max {:.3e} mean {:.3e} × diagonal, {:.1} ms",
-        r.iterations,
-        if r.converged {
-            "converged"
-        } else {
-            "NOT converged"
-        },
-        r.output_planarity.max,
-        r.output_planarity.mean,
-        r.input_planarity.max,
-        r.input_planarity.mean,
-        r.max_displacement,
-        r.mean_displacement,
-        r.time_ms
-    );
+    // The planarizer factors its system anew in every iteration: the factorizations are
+    // inside per_iteration, there is no separate factorize phase.
+    let per_iteration = (r.iterations > 0).then(|| r.time_ms / r.iterations as f64);
+    let report = crate::report::Report::about(&args.mesh)
+        .merge(r)?
+        .without("time_ms")
+        .timings(crate::report::Timings::command(
+            Some(setup_ms),
+            None,
+            per_iteration,
+        ))?;
+    write_mesh_and_report(&args.output, &out, args.report.as_deref(), &report)?;
+    report.print_if(args.json)?;
+    use crate::human::{converged, count, duration_ms, number, percent};
+    if crate::human::planarity_applies(&mesh) {
+        eprintln!(
+            "planarize: {} ({}), planarity max {}, mean {} (input max {}, mean {}), vertices moved at most {} of the diagonal (mean {}), {}",
+            count(r.iterations, "iteration"),
+            converged(r.converged),
+            percent(r.output_planarity.max),
+            percent(r.output_planarity.mean),
+            percent(r.input_planarity.max),
+            percent(r.input_planarity.mean),
+            number(r.max_displacement),
+            number(r.mean_displacement),
+            duration_ms(crate::report::elapsed_ms())
+        );
+    } else {
+        eprintln!(
+            "planarize: nothing to do: planarity does not apply (only triangles, which are always planar)"
+        );
+    }
     if let Some(m) = &r.message {
         eprintln!("warning: {m}");
     }

@@ -55,7 +55,7 @@ pub fn run(args: Args) -> Result<()> {
     };
     let open = args.open;
     polyaffine_server::run(config, &name, mesh, args.port, |url| {
-        println!("polyaffine editor: {url}  (Ctrl-C stops it)");
+        eprintln!("polyaffine editor: {url}  (Ctrl-C stops it)");
         if open
             && std::process::Command::new("xdg-open")
                 .arg(url)

@@ -764,7 +764,9 @@ impl Deformer {
     }
 }
 
-fn check_options(o: &DeformOptions) -> Result<()> {
+/// The checks [`Deformer::new`] makes on the options (before any setup check), public so a
+/// caller can report option errors as such.
+pub fn check_options(o: &DeformOptions) -> Result<()> {
     if !(o.lambda.is_finite() && o.lambda >= 0.0) {
         return Err(Error::InvalidSetup(format!(
             "lambda must be a non-negative number, got {}",

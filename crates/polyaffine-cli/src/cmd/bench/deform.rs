@@ -97,7 +97,9 @@ pub fn run(args: Args) -> Result<()> {
                         / (mesh.positions[a] - mesh.positions[b]).norm()
                 })
                 .fold(0.0, f64::max);
+            let solve_ms = super::median(totals);
             let line = serde_json::json!({
+                "bench": "deform",
                 "mesh": name,
                 "vertices": mesh.num_vertices(),
                 "faces": mesh.num_faces(),
@@ -105,16 +107,19 @@ pub fn run(args: Args) -> Result<()> {
                 "anderson": args.anderson,
                 "unknowns": r.unknowns,
                 "constraints": r.constraints,
-                "setup_ms": r.timings_ms.setup,
-                "factorize_ms": r.timings_ms.factorize,
-                "per_iteration_ms": super::median(per_iter),
+                "timings_ms": {
+                    "setup": r.timings_ms.setup,
+                    "factorize": r.timings_ms.factorize,
+                    "per_iteration": super::median(per_iter),
+                    "total": r.timings_ms.setup + r.timings_ms.factorize + solve_ms,
+                },
                 "iterations": r.iterations,
                 "converged": r.converged,
                 "rigidity_error": r.rigidity_error,
                 "input_planarity": r.input_planarity,
                 "output_planarity": r.output_planarity,
                 "max_constraint_error": r.max_constraint_error,
-                "solve_ms": super::median(totals),
+                "solve_ms": solve_ms,
                 "max_edge_stretch": max_edge_stretch,
                 "step_ms": {
                     "local": step(|p| p.local_ms),

@@ -4,7 +4,7 @@
 //! 60 updates along the shortest axis to 20 % of the diagonal. Prints one JSON line:
 //! `median_ms`, `max_ms` (per update: solve within the frame budget plus encoding),
 //! `first_update_ms` (includes the one factorization), the refinement to convergence after
-//! the hand stops, and the final `planarity {max, mean}`.
+//! the hand stops, and the final `planarity {max, mean, p95, over_1_percent}`.
 
 use polyaffine::io::read_mesh;
 use polyaffine::quality::bounding_box;
@@ -110,6 +110,7 @@ pub fn run(args: Args) -> Result<()> {
     let stats =
         stats.ok_or_else(|| Error::Numerical("bench drag: no solve produced positions".into()))?;
     let max_ms = times.iter().copied().fold(0.0, f64::max);
+    let median_ms = super::median(times.clone());
     let line = serde_json::json!({
         "bench": "drag",
         "mesh": name,
@@ -117,14 +118,25 @@ pub fn run(args: Args) -> Result<()> {
         "faces": session.rest().num_faces(),
         "updates": args.updates,
         "frame_budget_ms": args.frame_budget_ms,
-        "median_ms": super::median(times),
+        "median_ms": median_ms,
         "max_ms": max_ms,
         "first_update_ms": first_update_ms,
+        // The session's setup and factorization happen in the first update; a drag update
+        // is one step of the loop.
+        "timings_ms": {
+            "setup": null,
+            "factorize": null,
+            "per_iteration": median_ms,
+            "total": first_update_ms + times.iter().sum::<f64>() + refine_ms,
+        },
         "drag_iterations": iterations,
         "refine_ms": refine_ms,
         "refine_updates": refine_updates,
         "converged": stats.converged,
-        "planarity": { "max": stats.planarity_max, "mean": stats.planarity_mean },
+        "planarity": polyaffine::quality::PlanaritySummary::of_positions(
+            session.rest().faces(),
+            session.positions(),
+        ),
         "max_constraint_error": stats.max_constraint_error,
     });
     println!("{line}");

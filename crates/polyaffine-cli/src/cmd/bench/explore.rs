@@ -48,7 +48,7 @@ pub fn run(args: Args) -> Result<()> {
         let r = space.report();
         let line = serde_json::json!({
             "bench": "explore",
-            "file": name,
+            "mesh": name,
             "runs": args.runs.max(1),
             "vertices": mesh.num_vertices(),
             "faces": mesh.num_faces(),
@@ -63,8 +63,13 @@ pub fn run(args: Args) -> Result<()> {
             "dependent_constraints": r.dependent_constraints,
             "modes": r.eigenvalues.len(),
             "eigenvalues": r.eigenvalues,
-            "timings_ms": r.timings_ms,
-            "total_ms_median": total_ms,
+            "stages_ms": r.timings_ms,
+            "timings_ms": {
+                "setup": r.timings_ms.null_space + r.timings_ms.hessian,
+                "factorize": null,
+                "per_iteration": null,
+                "total": total_ms,
+            },
             "peak_rss_mb": peak_rss_mb(),
         });
         println!("{line}");

@@ -29,11 +29,12 @@ pub fn run(args: Args) -> Result<()> {
     });
     let report = serde_json::json!({
         "bench": "load",
-        "file": path.display().to_string(),
+        "mesh": path.display().to_string(),
         "runs": runs,
         "read_ms": read_ms,
         "topology_ms": topology_ms,
-        "total_ms": total_ms,
+        // Reading and the topology, timed as one unit.
+        "timings_ms": {"setup": total_ms, "factorize": null, "per_iteration": null, "total": total_ms},
         "vertices": loaded.mesh.num_vertices(),
         "faces": loaded.mesh.num_faces(),
         "corners": loaded.mesh.faces().num_corners(),

@@ -55,9 +55,14 @@ pub fn run(args: Args) -> polyaffine::Result<()> {
             "vertices": mesh.num_vertices(),
             "faces": mesh.num_faces(),
             "unknowns": planarizer.num_unknowns(),
-            "setup_ms": setup_ms,
+            "timings_ms": {
+                "setup": setup_ms,
+                // Refactored in every iteration: inside per_iteration.
+                "factorize": null,
+                "per_iteration": (r.iterations > 0).then(|| solve_ms / r.iterations as f64),
+                "total": setup_ms + solve_ms,
+            },
             "solve_ms": solve_ms,
-            "total_ms": setup_ms + solve_ms,
             "iterations": r.iterations,
             "converged": r.converged,
             "input_planarity": r.input_planarity,

@@ -38,7 +38,8 @@ pub fn run(args: Args) -> Result<()> {
         let (png_ms, png) = super::median_ms(args.runs, || picture.png());
         let report = serde_json::json!({
             "bench": "render",
-            "file": path.display().to_string(),
+            "mesh": path.display().to_string(),
+            "vertices": mesh.num_vertices(),
             "faces": mesh.num_faces(),
             "width": options.width,
             "height": options.height,
@@ -46,6 +47,12 @@ pub fn run(args: Args) -> Result<()> {
             "render_ms": render_ms,
             "png_ms": png_ms,
             "png_bytes": png?.len(),
+            "timings_ms": {
+                "setup": null,
+                "factorize": null,
+                "per_iteration": null,
+                "total": render_ms + png_ms,
+            },
         });
         let text = serde_json::to_string(&report)
             .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))?;
