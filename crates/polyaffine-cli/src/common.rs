@@ -54,11 +54,17 @@ fn ensure_writable_file(path: &Path) -> Result<()> {
         _ => Path::new("."),
     };
     if !parent.is_dir() {
-        return Err(Error::InvalidSetup(format!(
-            "cannot write {}: the directory {} does not exist",
-            path.display(),
-            parent.display()
-        )));
+        // Blame the missing directory, by name (the OS error would name neither).
+        return Err(Error::io(
+            parent,
+            std::io::Error::new(
+                std::io::ErrorKind::NotFound,
+                format!(
+                    "the directory does not exist (needed for the output {}; create it first)",
+                    path.display()
+                ),
+            ),
+        ));
     }
     Ok(())
 }
@@ -204,8 +210,8 @@ impl OwnedDir<'_> {
             let is_file = entry.file_type().is_ok_and(|t| t.is_file());
             if !(is_file && (self.owns)(&name)) {
                 return Err(Error::InvalidSetup(format!(
-                    "{} exists and holds {name}, which is not an earlier `{}` output; choose a \
-                     new or empty output directory ({} replaces its own earlier output whole)",
+                    "-o {}: exists and holds {name}, which is not an earlier `{}` output; choose \
+                     a new or empty output directory ({} replaces its own earlier output whole)",
                     self.dir.display(),
                     self.command,
                     self.command

@@ -93,10 +93,19 @@ fn main() {
     };
     if let Err(e) = result {
         // Messages may quote paths and file contents: never pass control bytes through.
-        eprintln!(
-            "error: {}",
-            polyaffine::error::escape_control(&e.to_string())
-        );
+        eprintln!("error: {}", polyaffine::error::escape_control(&blamed(&e)));
         std::process::exit(2);
+    }
+}
+
+/// The message of a failed command, blaming the right thing: an invalid option (the
+/// commands' option checks start their messages with the option, `--max-iters …`) is
+/// not an "invalid setup", whatever library variant carried it.
+fn blamed(e: &polyaffine::Error) -> String {
+    match e {
+        polyaffine::Error::InvalidSetup(msg) if msg.starts_with("--") || msg.starts_with("-o ") => {
+            msg.clone()
+        }
+        other => other.to_string(),
     }
 }

@@ -429,8 +429,8 @@ impl Interpolator {
         }
         if let Some((k, w)) = weights.iter().enumerate().find(|(_, w)| !w.is_finite()) {
             return Err(Error::InvalidSetup(format!(
-                "weight {} must be a finite number, got {w}",
-                k + 1
+                "weight {k} (0-based, like handles and targets) must be a finite number, \
+                 got {w}"
             )));
         }
         self.solve_weights(weights)
@@ -620,7 +620,8 @@ fn exact_normal_image(
 }
 
 fn check_same_connectivity(source: &PolyMesh, target: &PolyMesh, k: usize) -> Result<()> {
-    let which = format!("target {}", k + 1);
+    // 0-based, as handles, loops and vertices are everywhere.
+    let which = format!("target {k}");
     if target.num_vertices() != source.num_vertices() {
         return Err(Error::InvalidMesh(format!(
             "{which} has {} vertices, the source has {}; interpolation needs the same \

@@ -231,7 +231,16 @@ impl Setup {
             Error::parse(
                 Path::new("<setup>"),
                 crate::error::Location::Line(e.line()),
-                format!("invalid setup JSON: {e}"),
+                // The location is the error's own line: say it once, with the column.
+                format!(
+                    "invalid setup JSON: {} (column {})",
+                    e.to_string().trim_end_matches(&format!(
+                        " at line {} column {}",
+                        e.line(),
+                        e.column()
+                    )),
+                    e.column()
+                ),
             )
         })
     }

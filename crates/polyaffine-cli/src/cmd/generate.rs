@@ -188,6 +188,8 @@ struct PolygonMixArgs {
 }
 
 pub fn run(args: Args) -> Result<()> {
+    // The output path is checked before any work (a missing directory is named).
+    crate::common::check_outputs(&output_of(&args.kind).output, None, &[])?;
     let (name, mesh, out) = build(args.kind)?;
     let summary = PlanaritySummary::of_mesh(&mesh);
     let mut degrees = BTreeMap::new();
@@ -214,6 +216,17 @@ pub fn run(args: Args) -> Result<()> {
         planarity(&summary, crate::human::planarity_applies(&mesh))
     );
     Ok(())
+}
+
+fn output_of(kind: &Kind) -> &Output {
+    match kind {
+        Kind::Translational(a) => &a.out,
+        Kind::Revolution(a) => &a.out,
+        Kind::Torus(a) => &a.out,
+        Kind::PlanarHex(a) => &a.out,
+        Kind::Mixed(a) => &a.out,
+        Kind::PolygonMix(a) => &a.out,
+    }
 }
 
 fn build(kind: Kind) -> Result<(&'static str, PolyMesh, Output)> {

@@ -227,7 +227,8 @@ pub fn run(args: Args) -> Result<()> {
             EndpointsArg::Compatible => Endpoints::Compatible,
         },
     };
-    let mut interp = Interpolator::new(&source, &targets, &options)?;
+    let mut interp = Interpolator::new(&source, &targets, &options)
+        .map_err(|e| name_targets(e, &args.targets))?;
     let built_ms = crate::report::elapsed_ms();
 
     let mut meshes = Vec::with_capacity(count);
@@ -342,4 +343,22 @@ fn strip_png(meshes: &[(String, PolyMesh)], report: &Report) -> Result<Vec<u8>> 
         })
         .collect();
     crate::cmd::render::panels_png(&panels, panels.len(), [260, 300])
+}
+
+/// The library numbers targets from 0 (like handles); name the file too.
+fn name_targets(e: Error, paths: &[PathBuf]) -> Error {
+    let name = |msg: String| {
+        for (k, p) in paths.iter().enumerate() {
+            let which = format!("target {k} ");
+            if let Some(rest) = msg.strip_prefix(&which) {
+                return format!("target {k} ({}) {rest}", p.display());
+            }
+        }
+        msg
+    };
+    match e {
+        Error::InvalidMesh(m) => Error::InvalidMesh(name(m)),
+        Error::InvalidSetup(m) => Error::InvalidSetup(name(m)),
+        other => other,
+    }
 }

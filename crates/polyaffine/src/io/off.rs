@@ -144,11 +144,32 @@ pub fn parse(bytes: &[u8], path: &Path) -> Result<LoadedMesh> {
     // vertex needs at least 6 bytes, "0 0 0 ", a face at least 8, "3 0 1 2 ").
     let mut positions = Vec::new();
     super::try_reserve(&mut positions, nv.min(bytes.len() / 6 + 1), path)?;
+    let mut one_per_line = false;
     for v in 0..nv {
         let mut p = [0.0; 3];
+        let mut vertex_line = 0;
         for (k, c) in p.iter_mut().enumerate() {
-            let (x, line) =
-                r.number(|| format!("coordinate {} of vertex {v}", ["x", "y", "z"][k]))?;
+            let what = || format!("coordinate {} of vertex {v}", ["x", "y", "z"][k]);
+            let (x, line) = if k == 0 || !one_per_line {
+                r.number(what)?
+            } else {
+                // A file with one vertex per line: a short line is reported where it is,
+                // not as a confusing face error where the tokens ran out later.
+                let (tok, line) = r.t.next_on_line().ok_or_else(|| {
+                    r.err(
+                        vertex_line,
+                        format!(
+                            "vertex {v} has {k} coordinate{} on this line; x, y and z are needed",
+                            if k == 1 { "" } else { "s" }
+                        ),
+                    )
+                })?;
+                let x = parse_f64(tok).ok_or_else(|| {
+                    r.err(line, format!("expected {}, found '{}'", what(), show(tok)))
+                })?;
+                (x, line)
+            };
+            vertex_line = line;
             *c = x;
             if let Some(problem) = coordinate_problem(x) {
                 return Err(r.err(line, format!("vertex {v} has {problem}")));
@@ -160,6 +181,11 @@ pub fn parse(bytes: &[u8], path: &Path) -> Result<LoadedMesh> {
         }
         if header.colors {
             r.skip_rest_of_line(|| format!("colour of vertex {v}"))?;
+        }
+        if v == 0 {
+            // The layout is the first vertex's: alone on its line, or wrapped records
+            // (several vertices per line, or one spread over lines; both are valid OFF).
+            one_per_line = r.t.clone().next_on_line().is_none();
         }
         positions.push(Vec3::new(p[0], p[1], p[2]));
     }
