@@ -15,7 +15,7 @@ pub struct Args {
     #[arg(short, long)]
     pub output: PathBuf,
     /// Merge duplicate positions: snap coordinates to a grid of TOL × bounding-box diagonal
-    /// and merge vertices that coincide (e.g. 1e-7)
+    /// and merge vertices that coincide (e.g. 1e-7) [default: no welding]
     #[arg(long, value_name = "TOL")]
     pub weld: Option<f64>,
     /// Remove vertices that no face uses

@@ -523,9 +523,9 @@ pub fn run(args: Args) -> Result<()> {
             }
             let note = space.modes().is_empty().then(|| {
                 format!(
-                    "no non-trivial modes: the shape space has {} dimension(s) per coordinate \
-                     ({} in all) and the {} filtered trivial fields take all of it. {}",
-                    report.dimension,
+                    "no non-trivial modes: the shape space has {} per coordinate ({} in all) \
+                     and the {} filtered trivial fields take all of it. {}",
+                    crate::human::count(report.dimension, "dimension"),
                     3 * report.dimension,
                     report.trivial_modes,
                     what_to_try(report, &mesh)

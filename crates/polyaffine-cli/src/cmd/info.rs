@@ -14,7 +14,8 @@ pub struct Args {
     #[arg(long)]
     pub json: bool,
     /// Weld duplicate positions before the analysis: snap coordinates to a grid of
-    /// TOL × bounding-box diagonal and merge vertices that coincide (e.g. 1e-7)
+    /// TOL × bounding-box diagonal and merge vertices that coincide (e.g. 1e-7) [default: no
+    /// welding]
     #[arg(long, value_name = "TOL")]
     pub weld: Option<f64>,
 }

@@ -59,7 +59,7 @@ pub struct Args {
     /// returns its closest compatible mesh instead
     #[arg(long, value_enum, default_value = "exact")]
     pub endpoints: EndpointsArg,
-    /// Output format of the frames (default: the source's)
+    /// Output format of the frames [default: the source's format]
     #[arg(long, value_enum)]
     pub format: Option<FormatArg>,
     /// Output directory (created if missing)

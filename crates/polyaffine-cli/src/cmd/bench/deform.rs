@@ -24,15 +24,19 @@ pub struct Args {
     /// Bend angle of the far slab, degrees
     #[arg(long, default_value_t = 60.0)]
     pub degrees: f64,
+    /// Fairness energy of the local step (as `deform --energy`)
     #[arg(long, value_enum, default_value = "arap")]
     pub energy: EnergyArg,
     /// Comma-separated λ values (one run each)
     #[arg(long, value_delimiter = ',', default_value = "1")]
     pub lambda: Vec<f64>,
+    /// Face weights of the rigidity term (as `deform --weights`)
     #[arg(long, value_enum, default_value = "inverse-area")]
     pub weights: WeightArg,
+    /// Stop when the largest vertex move is below TOL × bounding-box diagonal
     #[arg(long, default_value_t = 1e-4)]
     pub tol: f64,
+    /// Iteration limit
     #[arg(long, default_value_t = 50)]
     pub max_iters: usize,
     /// Anderson depth (0 = plain local-global)
