@@ -6,6 +6,8 @@
 mod cmd;
 mod common;
 mod finite;
+mod human;
+mod report;
 
 use clap::{Parser, Subcommand};
 
@@ -68,6 +70,7 @@ fn install_signal_handling() {
 }
 
 fn main() {
+    report::start_clock();
     install_signal_handling();
     let cli = Cli::parse();
     let result = match cli.command {
@@ -90,10 +93,21 @@ fn main() {
     };
     if let Err(e) = result {
         // Messages may quote paths and file contents: never pass control bytes through.
-        eprintln!(
-            "error: {}",
-            polyaffine::error::escape_control(&e.to_string())
-        );
+        eprintln!("error: {}", polyaffine::error::escape_control(&blamed(&e)));
         std::process::exit(2);
+    }
+}
+
+/// The message of a failed command, blaming the right thing: an invalid option (the
+/// commands' option checks start their messages with the option, `--max-iters …`) is
+/// not an "invalid setup", whatever library variant carried it.
+fn blamed(e: &polyaffine::Error) -> String {
+    match e {
+        polyaffine::Error::InvalidSetup { message, .. }
+            if message.starts_with("--") || message.starts_with("-o ") =>
+        {
+            message.clone()
+        }
+        other => other.to_string(),
     }
 }

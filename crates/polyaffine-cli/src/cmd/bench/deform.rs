@@ -24,15 +24,19 @@ pub struct Args {
     /// Bend angle of the far slab, degrees
     #[arg(long, default_value_t = 60.0)]
     pub degrees: f64,
+    /// Fairness energy of the local step (as `deform --energy`)
     #[arg(long, value_enum, default_value = "arap")]
     pub energy: EnergyArg,
     /// Comma-separated λ values (one run each)
     #[arg(long, value_delimiter = ',', default_value = "1")]
     pub lambda: Vec<f64>,
+    /// Face weights of the rigidity term (as `deform --weights`)
     #[arg(long, value_enum, default_value = "inverse-area")]
     pub weights: WeightArg,
+    /// Stop when the largest vertex move is below TOL × bounding-box diagonal
     #[arg(long, default_value_t = 1e-4)]
     pub tol: f64,
+    /// Iteration limit
     #[arg(long, default_value_t = 50)]
     pub max_iters: usize,
     /// Anderson depth (0 = plain local-global)
@@ -97,7 +101,9 @@ pub fn run(args: Args) -> Result<()> {
                         / (mesh.positions[a] - mesh.positions[b]).norm()
                 })
                 .fold(0.0, f64::max);
+            let solve_ms = super::median(totals);
             let line = serde_json::json!({
+                "bench": "deform",
                 "mesh": name,
                 "vertices": mesh.num_vertices(),
                 "faces": mesh.num_faces(),
@@ -105,16 +111,19 @@ pub fn run(args: Args) -> Result<()> {
                 "anderson": args.anderson,
                 "unknowns": r.unknowns,
                 "constraints": r.constraints,
-                "setup_ms": r.timings_ms.setup,
-                "factorize_ms": r.timings_ms.factorize,
-                "per_iteration_ms": super::median(per_iter),
+                "timings_ms": {
+                    "setup": r.timings_ms.setup,
+                    "factorize": r.timings_ms.factorize,
+                    "per_iteration": super::median(per_iter),
+                    "total": r.timings_ms.setup + r.timings_ms.factorize + solve_ms,
+                },
                 "iterations": r.iterations,
                 "converged": r.converged,
                 "rigidity_error": r.rigidity_error,
                 "input_planarity": r.input_planarity,
                 "output_planarity": r.output_planarity,
                 "max_constraint_error": r.max_constraint_error,
-                "solve_ms": super::median(totals),
+                "solve_ms": solve_ms,
                 "max_edge_stretch": max_edge_stretch,
                 "step_ms": {
                     "local": step(|p| p.local_ms),
