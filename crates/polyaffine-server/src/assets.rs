@@ -2,6 +2,7 @@
 //! rebuilds it, and CI checks the committed build is up to date) and embedded here, so the
 //! binary serves the editor on a fresh clone with no npm step.
 
+/// The editor page (`web/dist/index.html`), served at `/`.
 pub const INDEX_HTML: &str = include_str!("../../../web/dist/index.html");
 const EDITOR_JS: &str = include_str!("../../../web/dist/assets/editor.js");
 const EDITOR_CSS: &str = include_str!("../../../web/dist/assets/editor.css");

@@ -3,6 +3,8 @@
 //! [`Session`] per browser connection. No maths lives here: every solve is the library's
 //! `Deformer`, `Interpolator`, `ShapeSpace` or `Planarizer`.
 
+#![warn(missing_docs)]
+
 pub mod assets;
 pub mod protocol;
 pub mod server;

@@ -14,32 +14,42 @@ use serde::{Deserialize, Serialize};
 pub enum ClientMsg {
     /// Region of interest: `null` for the whole mesh, else vertex indices.
     SetRoi {
+        /// Vertex indices of the ROI, or `null` for every vertex.
         vertices: Option<Vec<usize>>,
     },
     /// Handle groups (vertex indices). Their current positions become their base pose.
     SetHandles {
+        /// One vertex list per handle group.
         groups: Vec<Vec<usize>>,
     },
     /// Keep boundary loop `k` (numbered as `info` lists them) in a free plane, or none.
     SetPlanarLoop {
+        /// The loop's number, or `null` for none.
         boundary_loop: Option<usize>,
     },
     /// "arap" or "asap".
     SetEnergy {
+        /// `"arap"` or `"asap"`.
         energy: String,
     },
+    /// Set the Dirichlet weight λ (as `deform --lambda`).
     SetLambda {
+        /// λ ≥ 0.
         lambda: f64,
     },
     /// Move handle group `handle`: its targets are `matrix` (4×4, column-major, as
     /// three.js `Matrix4.elements`) applied to the group's base positions.
     Drag {
+        /// The handle group's index in `set_handles` order.
         handle: usize,
+        /// The group's transform, 4×4 column-major.
         matrix: [f64; 16],
     },
     /// The hand stopped: the drag is one undo step; the next drag starts from here.
     DragEnd,
+    /// Undo the last edit step.
     Undo,
+    /// Redo the last undone step.
     Redo,
     /// Back to the rest mesh (undoable).
     Reset,
@@ -48,22 +58,30 @@ pub enum ClientMsg {
     /// Show the interpolation (t ∈ [−1, 2]) between the rest mesh (t = 0) and the current
     /// deformation (t = 1). Display only: the edit is unchanged.
     Interpolate {
+        /// 0: the rest mesh, 1: the current edit; outside [0, 1] extrapolates.
         t: f64,
     },
     /// Compute the shape space of the current mesh with `modes` modes.
     ShapeSpace {
+        /// Number of non-trivial modes.
         modes: usize,
     },
     /// Show origin + u · mode_i + v · mode_j (display only).
     ShapeSpacePoint {
+        /// The two modes (indices into the computed modes).
         pair: [usize; 2],
+        /// Amplitude along the first mode.
         u: f64,
+        /// Amplitude along the second mode.
         v: f64,
     },
     /// Make that point the new expansion point and recompute the modes there (§5.1).
     Recentre {
+        /// The two modes (indices into the computed modes).
         pair: [usize; 2],
+        /// Amplitude along the first mode.
         u: f64,
+        /// Amplitude along the second mode.
         v: f64,
     },
     /// Load the server's current mesh (after an upload through `POST /api/mesh`).
@@ -75,6 +93,7 @@ pub enum ClientMsg {
 pub struct Stats {
     /// Planarity of the positions sent, percent (max, mean).
     pub planarity_max: f64,
+    /// Mean face planarity of the positions sent, percent.
     pub planarity_mean: f64,
     /// Local/global iterations of this update (0 for display-only updates).
     pub iterations: usize,
@@ -97,31 +116,46 @@ pub enum ServerMsg {
     /// A new mesh: connectivity (faces as index lists), boundary loops and the
     /// `info --json` summary. Positions follow in a binary frame.
     Mesh {
+        /// The mesh's name (its file name, or the default mesh's).
         name: String,
+        /// Faces as vertex index lists.
         faces: Vec<Vec<usize>>,
+        /// Boundary loops (vertex lists), numbered as `info` lists them.
         boundary_loops: Vec<Vec<usize>>,
+        /// The `info --json` summary of the mesh.
         info: serde_json::Value,
     },
     /// Follows every binary positions frame.
     Stats(Stats),
     /// Shape-space modes of the current expansion point.
     Modes {
+        /// Lowest non-trivial eigenvalues, ascending (one per mode).
         eigenvalues: Vec<f64>,
+        /// Dimension of the shape space per coordinate.
         dimension: usize,
     },
     /// The state of the undo stack and settings (after every change).
     State {
+        /// Whether there is a step to undo.
         can_undo: bool,
+        /// Whether there is a step to redo.
         can_redo: bool,
+        /// `"arap"` or `"asap"`.
         energy: String,
+        /// The Dirichlet weight λ.
         lambda: f64,
         /// Handle groups (vertex lists) and the ROI (`null`: all), as the session has them.
         handles: Vec<Vec<usize>>,
+        /// The ROI's vertices, `null` for all.
         roi: Option<Vec<usize>>,
+        /// The boundary loop kept planar, if any.
         planar_loop: Option<usize>,
     },
     /// A request failed; the session goes on unchanged.
-    Error { message: String },
+    Error {
+        /// What went wrong, for the page to show.
+        message: String,
+    },
 }
 
 /// Binary frame: `u32 nv, u32 nf` (little endian), then `3 nv` Float32 positions

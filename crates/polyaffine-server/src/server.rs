@@ -72,6 +72,7 @@ pub struct App {
 }
 
 impl App {
+    /// The server state for `config`, starting with `mesh` (named `name`) as the current mesh.
     pub fn new(config: Config, name: &str, mesh: PolyMesh) -> Arc<App> {
         Arc::new(App {
             config,
@@ -129,6 +130,7 @@ pub fn check_limits(config: &Config, name: &str, mesh: &PolyMesh) -> Result<(), 
     Ok(())
 }
 
+/// The HTTP and WebSocket routes of the editor (`/`, its assets, `/api/mesh…`, `/ws`).
 pub fn router(app: Arc<App>) -> Router {
     let upload_limit = app.config.max_upload_bytes;
     Router::new()

@@ -28,7 +28,9 @@ pub const FRAME_BUDGET_MS: f64 = 12.0;
 /// A reply to the page: JSON or a binary positions frame.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Reply {
+    /// A JSON message.
     Json(ServerMsg),
+    /// A positions frame ([`crate::protocol::encode_positions`]).
     Binary(Vec<u8>),
 }
 
@@ -52,6 +54,8 @@ struct Snapshot {
     targets: Vec<Vec<Vec3>>,
 }
 
+/// One editing session (one browser connection): the mesh, the handles and ROI, the factored
+/// deformer and the undo stack.
 pub struct Session {
     name: String,
     rest: PolyMesh,
@@ -81,6 +85,7 @@ pub struct Session {
 }
 
 impl Session {
+    /// A session on `mesh`, named `name`; fails if the mesh has no faces.
     pub fn new(name: &str, mesh: PolyMesh) -> Result<Session> {
         if mesh.num_faces() == 0 {
             return Err(Error::invalid_mesh(
@@ -113,12 +118,15 @@ impl Session {
         })
     }
 
+    /// Sets the solve time budget of one update (default [`FRAME_BUDGET_MS`]).
     pub fn set_budget(&mut self, budget: Duration) {
         self.budget = budget;
     }
+    /// The mesh's name.
     pub fn name(&self) -> &str {
         &self.name
     }
+    /// The rest mesh.
     pub fn rest(&self) -> &PolyMesh {
         &self.rest
     }
@@ -128,6 +136,7 @@ impl Session {
             .with_positions(self.positions.clone())
             .expect("positions always match the rest mesh")
     }
+    /// The current edit's positions.
     pub fn positions(&self) -> &[Vec3] {
         &self.positions
     }
@@ -135,6 +144,7 @@ impl Session {
     pub fn needs_refinement(&self) -> bool {
         self.dirty
     }
+    /// How many times the deformer was built and factored (a test of factorization reuse).
     pub fn factorizations(&self) -> usize {
         self.factorizations
     }
