@@ -255,6 +255,8 @@ fn triangle_meshes_work_as_face_based_arap() {
         "{rigidity:?}"
     );
     assert!(rigidity[0] < 0.1, "{rigidity:?}");
+    // The README quotes these (0.06 at λ = 0.1, 0.15 at λ = 1).
+    eprintln!("free triangle plate, 60° bend: rigidity error at λ = 0.1, 1, 10: {rigidity:?}");
 }
 
 #[test]
@@ -275,6 +277,13 @@ fn inconsistent_handles_on_a_closed_quad_mesh_give_finite_least_squares() {
         s.report.max_constraint_error
     );
     assert!(s.report.max_constraint_error.is_finite());
+    // The reported violation is the measured one (eq. 2, assembled here).
+    let measured = eq2_violation(&torus, &s);
+    assert!(
+        (measured - s.report.max_constraint_error).abs() <= 1e-9 * measured,
+        "measured {measured:e}, reported {:e}",
+        s.report.max_constraint_error
+    );
 }
 
 #[test]
@@ -477,19 +486,16 @@ fn fit(energy: Energy, a: &Matrix3<f64>) -> Matrix3<f64> {
     }
 }
 
-/// The stated energy (eq. 6 with the README's normalization), its gradient with respect to
-/// the maps, and the constraint Jacobian of eq. 2, all assembled here in the paper's own
-/// (q, A) parametrization (nine map entries per face) from the solution's maps and
-/// positions. Returns (energy, relative norm of the stationarity residual
-/// min_μ ‖∇E − Jᵀμ‖ / ‖∇E‖ over the free unknowns, max violation of eq. 2 / diagonal).
-fn first_order_check(
+/// The stated energy (eq. 6 with the README's normalization) of the solution's maps and its
+/// gradient with respect to the maps (nine entries per face), assembled here from the rest
+/// mesh: inverse-area face weights divided by their sum, Dirichlet weights
+/// λ · 0.01 · |e| / |e*| / total area, all on the unit-diagonal mesh.
+fn stated_energy(
     mesh: &PolyMesh,
-    s: &Solution,
+    maps: &[Matrix3<f64>],
     energy: Energy,
     lambda: f64,
-    held: &[usize],
-) -> (f64, f64, f64) {
-    use nalgebra::{DMatrix, DVector};
+) -> (f64, Vec<Matrix3<f64>>) {
     use polyaffine::quality::{face_centroid, face_vector_area};
     use std::collections::HashMap;
     let diag = bounding_box_diagonal(&mesh.positions);
@@ -509,7 +515,7 @@ fn first_order_check(
             edge_faces.entry((a.min(b), a.max(b))).or_default().push(f);
         }
     }
-    let a = &s.maps;
+    let a = maps;
     let t: Vec<Matrix3<f64>> = a.iter().map(|m| fit(energy, m)).collect();
     // Gradient with respect to A_f (by the envelope theorem, T fixed at its minimizer).
     let mut grad: Vec<Matrix3<f64>> = (0..nf).map(|f| (a[f] - t[f]) * (2.0 * w[f])).collect();
@@ -525,6 +531,48 @@ fn first_order_check(
             grad[g] -= d * (2.0 * wfg);
         }
     }
+    (e, grad)
+}
+
+/// Every halfedge (f, i → j) of the mesh.
+fn halfedges(mesh: &PolyMesh) -> Vec<(usize, usize, usize)> {
+    (0..mesh.num_faces())
+        .flat_map(|f| {
+            let fv = mesh.face(f).to_vec();
+            (0..fv.len()).map(move |k| (f, fv[k], fv[(k + 1) % fv.len()]))
+        })
+        .collect()
+}
+
+/// Largest violation of eq. 2, the length |(p_j − p_i) A_f − (q_j − q_i)| over every
+/// halfedge, divided by the diagonal.
+fn eq2_violation(mesh: &PolyMesh, s: &Solution) -> f64 {
+    let diag = bounding_box_diagonal(&mesh.positions);
+    let mut viol = 0.0f64;
+    for (f, i, j) in halfedges(mesh) {
+        let mapped = Vec3::from_fn(|c, _| {
+            (mesh.positions[j] - mesh.positions[i]).dot(&s.maps[f].column(c).into_owned())
+        });
+        viol = viol.max((mapped - (s.positions[j] - s.positions[i])).norm() / diag);
+    }
+    viol
+}
+
+/// The stated energy, its first-order conditions and eq. 2, all assembled here in the
+/// paper's own (q, A) parametrization (nine map entries per face) from the solution's maps
+/// and positions. Returns (energy, relative norm of the stationarity residual
+/// min_μ ‖∇E − Jᵀμ‖ / ‖∇E‖ over the free unknowns, max violation of eq. 2 / diagonal).
+fn first_order_check(
+    mesh: &PolyMesh,
+    s: &Solution,
+    energy: Energy,
+    lambda: f64,
+    held: &[usize],
+) -> (f64, f64, f64) {
+    use nalgebra::{DMatrix, DVector};
+    let diag = bounding_box_diagonal(&mesh.positions);
+    let nf = mesh.num_faces();
+    let (e, grad) = stated_energy(mesh, &s.maps, energy, lambda);
     // Unknowns per coordinate c: column c of every A_f (3 nf), then free q_v[c].
     let nv = mesh.num_vertices();
     let mut qi = vec![usize::MAX; nv];
@@ -535,13 +583,8 @@ fn first_order_check(
             n += 1;
         }
     }
-    let halfedges: Vec<(usize, usize, usize)> = (0..nf)
-        .flat_map(|f| {
-            let fv = mesh.face(f).to_vec();
-            (0..fv.len()).map(move |k| (f, fv[k], fv[(k + 1) % fv.len()]))
-        })
-        .collect();
-    let (mut num, mut den, mut viol) = (0.0, 0.0, 0.0f64);
+    let halfedges = halfedges(mesh);
+    let (mut num, mut den) = (0.0, 0.0);
     for c in 0..3 {
         // Row (f, i → j): (p_j − p_i) · A_f[:, c] − (q_j[c] − q_i[c]) = 0.
         let mut jt = DMatrix::<f64>::zeros(n, halfedges.len());
@@ -556,9 +599,6 @@ fn first_order_check(
             if qi[i] != usize::MAX {
                 jt[(qi[i], r)] += 1.0;
             }
-            let lhs = (mesh.positions[j] - mesh.positions[i]).dot(&a[f].column(c).into_owned());
-            let rhs = s.positions[j][c] - s.positions[i][c];
-            viol = viol.max((lhs - rhs).abs() / diag);
         }
         let mut g = DVector::<f64>::zeros(n);
         for f in 0..nf {
@@ -570,7 +610,7 @@ fn first_order_check(
         num += (&jt * mu - &g).norm_squared();
         den += g.norm_squared();
     }
-    (e, (num / den).sqrt(), viol)
+    (e, (num / den).sqrt(), eq2_violation(mesh, s))
 }
 
 #[test]
@@ -609,6 +649,8 @@ fn asap_and_arap_descend_monotonically_to_a_local_minimum_of_the_stated_energy()
         let s = d.solve(&d.targets_from_setup(&setup)).unwrap();
         let h = &s.report.energy_history;
         assert!(s.report.converged, "{energy:?}: {h:?}");
+        // Enough iterations for the monotonicity check below to mean something.
+        assert!(h.len() >= 5, "{energy:?}: {h:?}");
         assert!(
             s.report.energy > 1e-3,
             "{energy:?}: optimum {}",
@@ -679,11 +721,43 @@ fn near_planar_meshes_have_feasible_iterates_and_a_monotone_history() {
             let s = solve(&mesh, &setup, &opts);
             let h = &s.report.energy_history;
             assert_eq!(h.len(), s.report.iterations, "{name} {energy:?}");
+            assert!(h.len() >= 3, "{name} {energy:?}: {h:?}");
             assert_eq!(*h.last().unwrap(), s.report.energy);
             for w in h.windows(2) {
                 assert!(
                     w[1] <= w[0] + 1e-12 * w[0].abs(),
                     "{name} {energy:?}: {h:?}"
+                );
+            }
+            // Each entry is the stated energy of a feasible point: the solve stopped after k
+            // iterations returns iterate k, whose energy (assembled here from its maps) is
+            // history[k − 1] and which meets eq. 2 to round-off (measured here too).
+            for k in 1..h.len() {
+                let mut d = Deformer::new(
+                    &mesh,
+                    &setup,
+                    &DeformOptions {
+                        max_iters: k,
+                        ..opts.clone()
+                    },
+                )
+                .unwrap();
+                let sk = d.solve(&d.targets_from_setup(&setup)).unwrap();
+                assert_eq!(
+                    sk.report.energy_history[..],
+                    h[..k],
+                    "{name} {energy:?} {k}"
+                );
+                let (e, _) = stated_energy(&mesh, &sk.maps, energy, opts.lambda);
+                assert!(
+                    (e - h[k - 1]).abs() <= 1e-10 * e,
+                    "{name} {energy:?} iterate {k}: energy {e} here, {} reported",
+                    h[k - 1]
+                );
+                let viol = eq2_violation(&mesh, &sk);
+                assert!(
+                    viol <= 1e-12,
+                    "{name} {energy:?} iterate {k}: eq. 2 off by {viol:e}"
                 );
             }
             eprintln!(
