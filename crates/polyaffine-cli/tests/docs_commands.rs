@@ -4,7 +4,7 @@
 //!
 //! A command block is a fenced block tagged `sh`/`bash`/`shell`, or a group of lines of an
 //! indented block (groups are separated by blank lines) whose first line starts with a command (`cargo`, `target/release/polyaffine`, `polyaffine`,
-//! `python3`, `pip`, `echo`, `time`, `D=`, `#`). Synopses with placeholders belong in
+//! `python3`, `pip`, `echo`, `time`, `D=`, `./…`, `#`). Synopses with placeholders belong in
 //! `text` blocks. A block is skipped only if its first line says why:
 //! - `# needs ../shared/data …`: the project's shared meshes, not part of a clone;
 //! - `# needs PyPI …`: third-party Python packages (network);
@@ -111,7 +111,7 @@ fn command_blocks(markdown: &str) -> Vec<Block> {
                 }
                 let text = body[group_start..k].join("\n");
                 let first = text.split_whitespace().next().unwrap_or("");
-                if PROGRAMS.contains(&first) || first.starts_with("D=") {
+                if PROGRAMS.contains(&first) || first.starts_with("D=") || first.starts_with("./") {
                     blocks.push(Block {
                         line: start + group_start + 1,
                         text,
@@ -251,7 +251,7 @@ fn run_file(file: &str) -> (usize, usize) {
 fn the_extractor_finds_indented_and_fenced_blocks_but_not_prose() {
     let md = "Text\n\n    cargo build\n    target/release/polyaffine info x.obj\n\n    # c\n    echo 2\n\nMore\n\n    \
               Cargo.toml   not a command\n\n- item\n\n    continued item text\n\n```sh\necho hi\n```\n\n\
-              ```text\npolyaffine MESH [--x]\n```\n";
+              ```text\npolyaffine MESH [--x]\n```\n\nLast\n\n    ./run.sh\n";
     let blocks = command_blocks(md);
     let texts: Vec<&str> = blocks.iter().map(|b| b.text.as_str()).collect();
     assert_eq!(
@@ -259,12 +259,14 @@ fn the_extractor_finds_indented_and_fenced_blocks_but_not_prose() {
         [
             "cargo build\ntarget/release/polyaffine info x.obj",
             "# c\necho 2",
-            "echo hi"
+            "echo hi",
+            "./run.sh"
         ]
     );
     assert_eq!(blocks[0].line, 3);
     assert_eq!(blocks[1].line, 6);
     assert_eq!(blocks[2].line, 18);
+    assert_eq!(blocks[3].line, 27);
     assert_eq!(outputs("a -o x.obj b\nc -o dir"), ["x.obj", "dir"]);
 }
 
