@@ -55,7 +55,17 @@ fn bench_drag_prints_one_json_line_and_stays_planar_inside_the_affine_space() {
         "{}",
         String::from_utf8_lossy(&generated.stderr)
     );
-    let out = run(&["bench", "drag", mesh.to_str().unwrap(), "--updates", "10"]);
+    // A generous frame budget: whether the last update converged must not depend on how
+    // loaded the machine is (the default budget is a frame time, 16 ms).
+    let out = run(&[
+        "bench",
+        "drag",
+        mesh.to_str().unwrap(),
+        "--updates",
+        "10",
+        "--frame-budget-ms",
+        "10000",
+    ]);
     assert!(
         out.status.success(),
         "{}",
