@@ -54,7 +54,7 @@ fn compare_writes_three_meshes_a_picture_and_the_planarity_table() {
     let report: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("compare.json")).unwrap()).unwrap();
     let max = |k: &str| report[k]["planarity"]["max"].as_f64().unwrap();
-    assert!(max("polyaffine") <= 1e-6, "(a) {} %", max("polyaffine"));
+    assert!(max("polyaffine") <= 1e-8, "(a) {} %", max("polyaffine"));
     assert!(max("vertex_arap") > 0.5, "(b) {} %", max("vertex_arap"));
     assert!(max("first_order") > 0.5, "(c) {} %", max("first_order"));
     for k in ["polyaffine", "vertex_arap", "first_order"] {
@@ -64,7 +64,14 @@ fn compare_writes_three_meshes_a_picture_and_the_planarity_table() {
             "{k} misses a handle"
         );
         let file = report[k]["file"].as_str().unwrap();
-        assert!(out.join(file).exists(), "{file}");
+        // The table is the planarity of the written mesh, measured here.
+        let mesh = polyaffine::io::read_mesh(&out.join(file)).unwrap().mesh;
+        let measured = polyaffine::quality::PlanaritySummary::of_mesh(&mesh).max;
+        assert!(
+            (measured - max(k)).abs() <= 1e-9 * max(k).max(1e-12),
+            "{k}: {measured} measured, {} reported",
+            max(k)
+        );
     }
     let png = std::fs::read(out.join("compare.png")).unwrap();
     assert_eq!(&png[1..4], b"PNG");

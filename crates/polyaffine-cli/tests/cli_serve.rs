@@ -71,5 +71,5 @@ fn bench_drag_prints_one_json_line_and_stays_planar_inside_the_affine_space() {
     assert_eq!(v["converged"], true);
     let pmax = v["planarity"]["max"].as_f64().unwrap();
     assert!(v["planarity"]["mean"].as_f64().unwrap() <= pmax);
-    assert!(pmax < 1e-6, "{v}");
+    assert!(pmax <= 1e-8, "{v}");
 }
