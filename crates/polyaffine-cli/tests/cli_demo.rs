@@ -29,8 +29,23 @@ fn demo_runs_and_is_exact() {
             .unwrap()
             <= 1e-8
     );
+    // The README: the bent hexagons can only be met in least squares (about 2 %), the
+    // interpolated and extrapolated vases stay planar.
+    let bent = s["hex_deform"]["output_planarity"]["max"].as_f64().unwrap();
+    assert!(bent > 1.0, "{bent}");
+    let frames = s["interpolate"].as_array().unwrap();
+    assert_eq!(frames.len(), 2);
+    for f in frames {
+        assert!(
+            f["output_planarity"]["max"].as_f64().unwrap() <= 1e-8,
+            "{f}"
+        );
+    }
     for f in ["vase.obj", "vase-deformed.obj", "hex-bent-planarized.obj"] {
-        assert!(out.join(f).is_file(), "{f}");
+        // Measured on the written mesh, not taken from the summary.
+        let mesh = polyaffine::io::read_mesh(&out.join(f)).unwrap().mesh;
+        let max = polyaffine::quality::PlanaritySummary::of_mesh(&mesh).max;
+        assert!(max <= 1e-8, "{f}: {max} %");
     }
     // A re-run replaces its own output.
     assert!(demo(&out).status.success());
