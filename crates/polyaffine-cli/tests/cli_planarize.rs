@@ -193,3 +193,48 @@ fn least_movement_reports_stationarity_and_moves_less() {
         "{m_least:.6e} > {m_plain:.6e}"
     );
 }
+
+/// docs/planarize.md: with `--fixed SETUP`, the handles and the vertices outside the ROI stay
+/// put bit for bit, a transformed handle first moves to its target, and every other face
+/// is planarized. Checked on the written mesh.
+#[test]
+fn fixed_setup_keeps_held_vertices_bit_for_bit_and_moves_handles_to_their_targets() {
+    let dir = temp_dir("fixed-setup");
+    let mesh = bumpy_grid(&dir);
+    // ROI: the left three columns (x ≤ 2); vertex 4 held as it is, vertex 1 lifted by 0.1.
+    let fixed = dir.join("fixed.json");
+    std::fs::write(
+        &fixed,
+        r#"{"roi":{"box":{"min":[0,0,-1],"max":[2,3,1]}},
+            "handles":[{"vertices":[4]},{"vertices":[1],"translate":[0,0,0.1]}]}"#,
+    )
+    .unwrap();
+    let (out, rep) = (dir.join("out.obj"), dir.join("r.json"));
+    let o = run(&[
+        p("planarize"),
+        &mesh,
+        p("--fixed"),
+        &fixed,
+        p("-o"),
+        &out,
+        p("--report"),
+        &rep,
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(report(&rep)["converged"].as_bool().unwrap());
+    let input = polyaffine::io::read_mesh(&mesh).unwrap().mesh;
+    let output = polyaffine::io::read_mesh(&out).unwrap().mesh;
+    let outside: Vec<usize> = (0..16).filter(|&v| v % 4 == 3).collect();
+    for &v in outside.iter().chain(&[4]) {
+        assert_eq!(output.positions[v], input.positions[v], "vertex {v} moved");
+    }
+    let lifted = input.positions[1] + polyaffine::Vec3::new(0.0, 0.0, 0.1);
+    assert!(
+        (output.positions[1] - lifted).norm() <= 1e-15,
+        "handle 1 not at its target"
+    );
+    // The free vertices did move, and every face is planar in the written file.
+    assert!((0..16).any(|v| (output.positions[v] - input.positions[v]).norm() > 1e-3));
+    let max = polyaffine::quality::PlanaritySummary::of_mesh(&output).max;
+    assert!(max <= 1e-8, "{max} %");
+}
