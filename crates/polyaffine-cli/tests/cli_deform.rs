@@ -93,7 +93,41 @@ fn report_contract_and_planarize() {
     assert!(r["output_planarity"]["max"].as_f64().unwrap() > 1e-3);
     assert!(r["planarize"]["converged"].as_bool().unwrap());
     assert!(r["planarize"]["output_planarity"]["max"].as_f64().unwrap() <= 1e-8);
-    assert!(out_mesh.exists());
+    // README: the planarize step keeps the handles where the edit put them. Compared with
+    // the same edit without --planarize, on the written meshes (PLY keeps doubles exactly).
+    let plain_mesh = dir.join("plain.ply");
+    let plain = run(&[
+        p("deform"),
+        &hex,
+        p("--setup"),
+        &setup,
+        p("-o"),
+        &plain_mesh,
+    ]);
+    assert!(plain.status.success());
+    let rest = polyaffine::io::read_mesh(&hex).unwrap().mesh;
+    let edited = polyaffine::io::read_mesh(&plain_mesh).unwrap().mesh;
+    let planarized = polyaffine::io::read_mesh(&out_mesh).unwrap().mesh;
+    let (lo, hi) = polyaffine::quality::bounding_box(&rest.positions);
+    let fx = |v: usize| (rest.positions[v].x - lo.x) / (hi.x - lo.x);
+    let handles: Vec<usize> = (0..rest.num_vertices())
+        .filter(|&v| fx(v) <= 0.2 || fx(v) >= 0.8)
+        .collect();
+    assert!(handles.len() > 10);
+    for &v in &handles {
+        assert_eq!(
+            planarized.positions[v], edited.positions[v],
+            "handle vertex {v}"
+        );
+    }
+    // The held slab is where it was, to the round-off of deform's unit-diagonal scaling.
+    let diag = (hi - lo).norm();
+    for v in (0..rest.num_vertices()).filter(|&v| fx(v) <= 0.2) {
+        let moved = (planarized.positions[v] - rest.positions[v]).norm();
+        assert!(moved <= 1e-15 * diag, "held vertex {v} moved by {moved:e}");
+    }
+    let measured = polyaffine::quality::PlanaritySummary::of_mesh(&planarized).max;
+    assert!(measured <= 1e-8, "{measured} %");
 }
 
 #[test]
