@@ -63,10 +63,22 @@ fn modes_json_and_mode_meshes() {
     for k in ["null_space", "hessian", "eigen", "total"] {
         assert!(json["timings_ms"][k].as_f64().unwrap() >= 0.0);
     }
+    // docs/shape_space.md: amplitudes are relative to the bbox diagonal (a mode's largest
+    // vertex displacement is amplitude × diagonal; the default amplitude is 0.05).
+    let rest = polyaffine::io::read_mesh(&mesh).unwrap().mesh;
+    let diag = polyaffine::quality::bounding_box_diagonal(&rest.positions);
     for i in 0..4 {
         for s in ["minus", "plus"] {
             let p = out.join(format!("mode_{i}_{s}.obj"));
             assert!(max_planarity(&p) < 1e-8);
+            let m = polyaffine::io::read_mesh(&p).unwrap().mesh;
+            let moved = m
+                .positions
+                .iter()
+                .zip(&rest.positions)
+                .map(|(a, b)| (a - b).norm())
+                .fold(0.0, f64::max);
+            assert!((moved / diag - 0.05).abs() <= 1e-9, "mode {i} {s}: {moved}");
         }
     }
 }
@@ -112,15 +124,33 @@ fn grid_of_a_plane() {
         "{}",
         String::from_utf8_lossy(&st.stderr)
     );
-    let mut n = 0;
     for r in 0..5 {
         for c in 0..5 {
             assert!(max_planarity(&out.join(format!("grid_{r}_{c}.obj"))) < 1e-8);
-            n += 1;
         }
     }
-    assert_eq!(n, 25);
     assert!(out.join("grid.json").exists());
+    // The grid spans the plane: its centre is the mesh itself, its corners are not.
+    let read = |name: &str| polyaffine::io::read_mesh(&out.join(name)).unwrap().mesh;
+    let rest = polyaffine::io::read_mesh(&mesh).unwrap().mesh;
+    let diag = polyaffine::quality::bounding_box_diagonal(&rest.positions);
+    let dist = |a: &polyaffine::PolyMesh| {
+        a.positions
+            .iter()
+            .zip(&rest.positions)
+            .map(|(p, q)| (p - q).norm())
+            .fold(0.0, f64::max)
+            / diag
+    };
+    assert!(dist(&read("grid_2_2.obj")) <= 1e-12);
+    for corner in [
+        "grid_0_0.obj",
+        "grid_0_4.obj",
+        "grid_4_0.obj",
+        "grid_4_4.obj",
+    ] {
+        assert!(dist(&read(corner)) > 1e-2, "{corner}");
+    }
 }
 
 #[test]
