@@ -821,3 +821,43 @@ fn near_planar_quad_mesh_bend_is_a_minimum_that_amplifies_non_planarity() {
         r.output_planarity.max, r.rigidity_error
     );
 }
+
+/// README ("Local step and stopping"): iterations stop at the first iterate whose largest
+/// vertex move is below `tol` × the diagonal. The iterates are reproduced by stopping the
+/// solve after k iterations; their moves are measured here.
+#[test]
+fn stops_at_the_first_iterate_that_moves_less_than_tol() {
+    for name in ["six_planarized.obj", "quadmesh_planar.obj"] {
+        let mesh = shipped(name);
+        let diag = bounding_box_diagonal(&mesh.positions);
+        let setup = resolve(
+            &mesh,
+            &serde_json::to_string(&Setup::slab_bend(&mesh, 60.0)).unwrap(),
+        );
+        let opts = DeformOptions::default();
+        let full = solve(&mesh, &setup, &opts);
+        assert!(full.report.converged, "{name}");
+        let n = full.report.iterations;
+        assert!(n >= 3, "{name}: {n}");
+        let iterate = |k: usize| {
+            solve(
+                &mesh,
+                &setup,
+                &DeformOptions {
+                    max_iters: k,
+                    ..opts.clone()
+                },
+            )
+        };
+        let (a, b) = (iterate(n - 2), iterate(n - 1));
+        assert!(
+            !b.report.converged,
+            "{name}: converged before iteration {n}"
+        );
+        assert_eq!(b.report.iterations, n - 1);
+        let last_move = max_dist(&full.positions, &b.positions) / diag;
+        let previous_move = max_dist(&b.positions, &a.positions) / diag;
+        assert!(last_move < opts.tol, "{name}: {last_move:e}");
+        assert!(previous_move >= opts.tol, "{name}: {previous_move:e}");
+    }
+}
