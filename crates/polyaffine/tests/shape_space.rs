@@ -258,6 +258,15 @@ fn near_planar_real_mesh_has_its_appendix_b_dimension_at_a_clear_gap() {
     assert_eq!(r.sigma_below_gap.len(), 3);
     assert_eq!(r.sigma_above_gap.len(), 3);
     assert_eq!(r.sigma_above_gap[0], r.sigma_dropped_min.unwrap());
+    // Ascending, and the kept side ends at sigma_kept_max.
+    let both: Vec<f64> = r
+        .sigma_below_gap
+        .iter()
+        .chain(&r.sigma_above_gap)
+        .copied()
+        .collect();
+    assert!(both.windows(2).all(|w| w[0] <= w[1]), "{both:?}");
+    assert_eq!(r.sigma_below_gap[2], r.sigma_kept_max);
     let (k, dense_gap) = check_against_dense(&space);
     assert_eq!(k, 64);
     assert!(dense_gap >= 1e3);
@@ -526,6 +535,12 @@ fn dense_and_sparse_solvers_agree() {
         // five modes: otherwise the comparison below would be vacuous.
         assert_eq!(sparse.report().solver, "sparse");
         assert!(sparse.report().solver_note.is_none());
+        // The sparse solver computes no rank: its dimension is the App. B count, and the
+        // report must not call it exact (the ShapeSpaceReport docs).
+        let r = sparse.report();
+        assert!(r.constraint_rows > 0);
+        assert_eq!(r.dimension as i64, r.appendix_b_bound.max(0));
+        assert!(!r.dimension_exact, "{r:?}");
         let (a, b) = (&dense.report().eigenvalues, &sparse.report().eigenvalues);
         assert_eq!(a.len(), 5);
         assert_eq!(b.len(), 5);
