@@ -324,6 +324,11 @@ fn impossible_fixed_set_is_reported_without_nan() {
             "{r:?}"
         );
         assert!(r.output_planarity.max.is_finite() && r.max_displacement.is_finite());
+        // `converged` is false exactly because a face stays above the tolerance, and the
+        // reported planarity is that of the returned positions.
+        let measured = max_planarity(&mesh, &res.positions);
+        assert!(measured > TOL, "{measured}");
+        assert_eq!(r.output_planarity.max, measured);
         for &v in &face {
             assert_eq!(res.positions[v], mesh.positions[v]);
         }
