@@ -728,3 +728,27 @@ fn least_movement_moves_less_than_the_default() {
         }
     }
 }
+
+/// Issue 12 §6: a run that stops names its reason, and blames fixed vertices only when there
+/// are some. Here the iteration limit stops it, with and without fixed vertices.
+#[test]
+fn an_unconverged_run_names_the_iteration_limit_and_blames_no_vertex() {
+    let mesh = hex_paraboloid(6, 6);
+    for fixed in [vec![], vec![0, 1]] {
+        let options = PlanarizeOptions {
+            max_iterations: 1,
+            fixed: fixed.clone(),
+            ..Default::default()
+        };
+        let res = planarize(&mesh, &options);
+        let r = &res.report;
+        assert!(!r.converged, "{r:?}");
+        assert!(max_planarity(&mesh, &res.positions) > TOL);
+        let m = r.message.as_deref().unwrap_or("");
+        assert!(
+            m.contains("within 1 iterations") && m.contains("--max-iters"),
+            "{m}"
+        );
+        assert!(!m.contains("fixed"), "fixed {fixed:?}: {m}");
+    }
+}
