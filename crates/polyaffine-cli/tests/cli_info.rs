@@ -270,3 +270,35 @@ fn info_lists_the_boundary_loops() {
     // No vertex lists in the text output.
     assert!(text.len() < 2000, "{text}");
 }
+
+/// Issue 12 §6 acceptance, end to end: the planar hexagon whose window (0,0) (1,0) (2,1)
+/// (3,1) has parallel diagonals reads 0 % in `info`, and `planarize` leaves it untouched.
+#[test]
+fn the_planar_hexagon_with_parallel_window_diagonals_reads_zero() {
+    let dir = temp_dir("hexagon");
+    let path = dir.join("hexagon.obj");
+    std::fs::write(
+        &path,
+        "v 0 0 0\nv 1 0 0\nv 2 1 0\nv 3 1 0\nv 2 3 0\nv -1 2 0\nf 1 2 3 4 5 6\n",
+    )
+    .unwrap();
+    let out = run(&["info".as_ref(), path.as_os_str(), "--json".as_ref()]);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["planarity"]["max"], 0.0, "{}", v["planarity"]);
+    let (planar, report) = (dir.join("planar.obj"), dir.join("r.json"));
+    let out = run(&[
+        "planarize".as_ref(),
+        path.as_os_str(),
+        "-o".as_ref(),
+        planar.as_os_str(),
+        "--report".as_ref(),
+        report.as_os_str(),
+    ]);
+    assert!(out.status.success());
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    assert_eq!(r["iterations"], 0, "{r}");
+    assert_eq!(r["input_planarity"]["max"], 0.0);
+    assert_eq!(r["converged"], true);
+}
