@@ -752,3 +752,23 @@ fn an_unconverged_run_names_the_iteration_limit_and_blames_no_vertex() {
         assert!(!m.contains("fixed"), "fixed {fixed:?}: {m}");
     }
 }
+
+/// docs/planarize.md: without the optimality phase, the snap result on hex_mesh.obj leaves
+/// about half of the displacement force unexplained by the constraints (not a KKT point),
+/// which the default report's `stationarity_residual` says. It also shows that the
+/// independent check above can fail.
+#[test]
+fn default_result_on_hex_mesh_is_not_first_order_optimal() {
+    let mesh = data_mesh("hex_mesh.obj");
+    let options = PlanarizeOptions::default();
+    let res = planarize(&mesh, &options);
+    assert!(res.report.converged);
+    let r = stationarity_residual(&mesh, &mesh.positions, &res.positions, &options);
+    let reported = res.report.stationarity_residual.unwrap();
+    eprintln!("hex_mesh.obj default: independent {r:.3}, reported {reported:.3}");
+    assert!((0.3..0.7).contains(&r), "{r}");
+    assert!(
+        reported <= 2.0 * r && r <= 2.0 * reported,
+        "{reported} vs {r}"
+    );
+}
