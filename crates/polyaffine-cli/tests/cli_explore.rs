@@ -61,7 +61,7 @@ fn modes_json_and_mode_meshes() {
     assert_eq!(json["trivial_modes"], 12);
     assert_eq!(json["eigenvalues"].as_array().unwrap().len(), 4);
     for k in ["null_space", "hessian", "eigen", "total"] {
-        assert!(json["timings_ms"][k].as_f64().unwrap() >= 0.0);
+        assert!(json["stages_ms"][k].as_f64().unwrap() >= 0.0);
     }
     // docs/shape_space.md: amplitudes are relative to the bbox diagonal (a mode's largest
     // vertex displacement is amplitude × diagonal; the default amplitude is 0.05).

@@ -27,7 +27,7 @@
 //!    T_f(1) is the exact map (see `exact_normal_image`).
 //! 4. **One solve.** The global step of §3.3 for the targets T_f(t), with the Dirichlet
 //!    term applied to the *deviation* from the targets, Σ w_fg ‖(A_f − T_f) − (A_g − T_g)‖²
-//!    ([`Problem::deviation_dirichlet`]). With the paper's plain ‖A_f − A_g‖² term, t = 1
+//!    (`Problem::deviation_dirichlet`). With the paper's plain ‖A_f − A_g‖² term, t = 1
 //!    would not return Q: the term pulls neighbouring maps together even when the T_f are
 //!    already compatible. With the deviation form, compatible targets are the exact
 //!    minimizer (both energy terms vanish there), so t = 0 returns P and t = 1 returns Q
@@ -50,7 +50,7 @@
 //!    is free. We pin the rest-area-weighted centroid of each component (Σ_f a_f c_f / Σ a_f,
 //!    with c_f the vertex mean of face f and a_f its rest area) to its linear interpolation
 //!    (1 − t) c(P) + t c(Q), a hard linear condition of the KKT system
-//!    ([`Problem::vertex_rows`]). It is linear in the positions, so the endpoints satisfy it
+//!    (`Problem::vertex_rows`). It is linear in the positions, so the endpoints satisfy it
 //!    exactly, and for a rigid motion it is the motion of the area centroid, which makes
 //!    a rigid interpolation a rigid motion about the component's centre.
 //!
@@ -62,7 +62,7 @@
 //! weights (1, 0, …) reproduce Q_1. Weights need not sum to one (extrapolation).
 //!
 //! # Large rotations
-//! The paper notes (§4, after [FB11]) that taking each face's shortest rotation fails for
+//! The paper notes (§4, after \[FB11\]) that taking each face's shortest rotation fails for
 //! large rotations: a face rotated by 200° is read as −160°, so its neighbours (at 170°)
 //! and it would interpolate in opposite directions and the frame tears. A rotation vector
 //! ω is only defined up to ω + 2πk ω̂ (k ∈ ℤ; k = −1 is the "other way round", with the
@@ -93,7 +93,7 @@ use crate::affine::CompatibilitySystem;
 use crate::deform::global::{Accuracy, GlobalSystem, Problem};
 use crate::deform::local::closest_rotation;
 use crate::deform::{FaceWeighting, FairnessWeights};
-use crate::error::{Error, Result};
+use crate::error::{Element, Error, Result};
 use crate::mesh::{PolyMesh, Topology, Vec3};
 use crate::quality::{self, PlanarityStats};
 use nalgebra::Matrix3;
@@ -119,10 +119,12 @@ pub enum Endpoints {
     Compatible,
 }
 
+/// Options of an [`Interpolator`].
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct InterpOptions {
     /// Weight of the (deviation) Dirichlet term; the same normalization as in `deform`.
     pub lambda: f64,
+    /// Face weights of the rigidity term, as in `deform`.
     pub weighting: FaceWeighting,
     /// Exact endpoints (default) or the compatible projection.
     #[serde(default)]
@@ -199,14 +201,14 @@ impl Interpolator {
     pub fn new(source: &PolyMesh, targets: &[PolyMesh], options: &InterpOptions) -> Result<Self> {
         let t0 = Instant::now();
         if !(options.lambda.is_finite() && options.lambda >= 0.0) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "lambda must be a non-negative number, got {}",
                 options.lambda
             )));
         }
         if targets.is_empty() {
-            return Err(Error::InvalidSetup(
-                "interpolation needs at least one target mesh".into(),
+            return Err(Error::invalid_setup(
+                "interpolation needs at least one target mesh",
             ));
         }
         for (k, q) in targets.iter().enumerate() {
@@ -215,20 +217,27 @@ impl Interpolator {
         let nv = source.num_vertices();
         let nf = source.num_faces();
         if nf == 0 {
-            return Err(Error::InvalidMesh("the source mesh has no faces".into()));
+            return Err(Error::invalid_mesh(
+                Element::Mesh,
+                "the source mesh has no faces",
+            ));
         }
         let topo = Topology::new(source.faces(), nv);
         if let Some(&e) = topo.non_manifold_edges.first() {
             let [a, b] = topo.edges[e].vertices;
-            return Err(Error::InvalidMesh(format!(
-                "edge {a}-{b} is shared by more than two faces (non-manifold)"
-            )));
+            return Err(Error::invalid_mesh(
+                Element::Edge(a, b),
+                format!("edge {a}-{b} is shared by more than two faces (non-manifold)"),
+            ));
         }
         let (lo, hi) = quality::bounding_box(&source.positions);
         let centre = (lo + hi) * 0.5;
         let scale = (hi - lo).norm();
         if !(scale > 0.0) {
-            return Err(Error::InvalidMesh("the source mesh has zero extent".into()));
+            return Err(Error::invalid_mesh(
+                Element::Mesh,
+                "the source mesh has zero extent",
+            ));
         }
         let to_internal = |p: &Vec3| (p - centre) / scale;
         let rest_n: Vec<Vec3> = source.positions.iter().map(to_internal).collect();
@@ -362,6 +371,7 @@ impl Interpolator {
         Ok(interp)
     }
 
+    /// Number of target poses.
     pub fn num_targets(&self) -> usize {
         self.targets.len()
     }
@@ -403,14 +413,14 @@ impl Interpolator {
     /// t, outside [0, 1] it extrapolates.
     pub fn frame(&mut self, t: f64) -> Result<Frame> {
         if self.targets.len() != 1 {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "a frame at t needs exactly one target, this interpolator has {}; \
                  use blend with one weight per target",
                 self.targets.len()
             )));
         }
         if !t.is_finite() {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "t must be a finite number, got {t}"
             )));
         }
@@ -421,16 +431,16 @@ impl Interpolator {
     /// (1, 0, …) give target 1, all zeros the source.
     pub fn blend(&mut self, weights: &[f64]) -> Result<Frame> {
         if weights.len() != self.targets.len() {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "expected {} weights (one per target), got {}",
                 self.targets.len(),
                 weights.len()
             )));
         }
         if let Some((k, w)) = weights.iter().enumerate().find(|(_, w)| !w.is_finite()) {
-            return Err(Error::InvalidSetup(format!(
-                "weight {} must be a finite number, got {w}",
-                k + 1
+            return Err(Error::invalid_setup(format!(
+                "weight {k} (0-based, like handles and targets) must be a finite number, \
+                 got {w}"
             )));
         }
         self.solve_weights(weights)
@@ -620,30 +630,40 @@ fn exact_normal_image(
 }
 
 fn check_same_connectivity(source: &PolyMesh, target: &PolyMesh, k: usize) -> Result<()> {
-    let which = format!("target {}", k + 1);
+    // 0-based, as handles, loops and vertices are everywhere.
+    let which = format!("target {k}");
     if target.num_vertices() != source.num_vertices() {
-        return Err(Error::InvalidMesh(format!(
-            "{which} has {} vertices, the source has {}; interpolation needs the same \
+        return Err(Error::invalid_mesh(
+            Element::Mesh,
+            format!(
+                "{which} has {} vertices, the source has {}; interpolation needs the same \
              connectivity",
-            target.num_vertices(),
-            source.num_vertices()
-        )));
+                target.num_vertices(),
+                source.num_vertices()
+            ),
+        ));
     }
     if target.num_faces() != source.num_faces() {
-        return Err(Error::InvalidMesh(format!(
-            "{which} has {} faces, the source has {}; interpolation needs the same \
+        return Err(Error::invalid_mesh(
+            Element::Mesh,
+            format!(
+                "{which} has {} faces, the source has {}; interpolation needs the same \
              connectivity",
-            target.num_faces(),
-            source.num_faces()
-        )));
+                target.num_faces(),
+                source.num_faces()
+            ),
+        ));
     }
     if let Some(f) = (0..source.num_faces()).find(|&f| source.face(f) != target.face(f)) {
-        return Err(Error::InvalidMesh(format!(
-            "{which}: face {f} is {:?} in the source but {:?} in the target; interpolation \
+        return Err(Error::invalid_mesh(
+            Element::Face(f),
+            format!(
+                "{which}: face {f} is {:?} in the source but {:?} in the target; interpolation \
              needs the same connectivity",
-            source.face(f),
-            target.face(f)
-        )));
+                source.face(f),
+                target.face(f)
+            ),
+        ));
     }
     Ok(())
 }
@@ -686,7 +706,7 @@ pub fn log_rotation(r: &Matrix3<f64>) -> Vec3 {
     a * theta
 }
 
-/// The rotation matrix exp([ω]×) (Rodrigues), for any angle |ω|.
+/// The rotation matrix exp(\[ω\]×) (Rodrigues), for any angle |ω|.
 pub fn exp_rotation(w: Vec3) -> Matrix3<f64> {
     let th2 = w.norm_squared();
     let k = w.cross_matrix();

@@ -30,7 +30,7 @@ pub struct Args {
 
 pub fn run(args: Args) -> Result<()> {
     if !(args.frame_budget_ms.is_finite() && args.frame_budget_ms > 0.0) {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "--frame-budget-ms must be a positive number, got {}",
             args.frame_budget_ms
         )));
@@ -55,7 +55,7 @@ pub fn run(args: Args) -> Result<()> {
     };
     let open = args.open;
     polyaffine_server::run(config, &name, mesh, args.port, |url| {
-        println!("polyaffine editor: {url}  (Ctrl-C stops it)");
+        eprintln!("polyaffine editor: {url}  (Ctrl-C stops it)");
         if open
             && std::process::Command::new("xdg-open")
                 .arg(url)

@@ -28,7 +28,7 @@ pub fn translational_net(c: &[Vec3], d: &[Vec3]) -> Result<PolyMesh> {
     checked_faces(&[m, n])?;
     for (name, curve) in [("first", c), ("second", d)] {
         if let Some(k) = curve.iter().position(|p| !p.iter().all(|x| x.is_finite())) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "point {k} of the {name} curve has a non-finite coordinate"
             )));
         }
@@ -37,7 +37,7 @@ pub fn translational_net(c: &[Vec3], d: &[Vec3]) -> Result<PolyMesh> {
     let dd: Vec<Vec3> = d.windows(2).map(|w| w[1] - w[0]).collect();
     for (name, segs) in [("first", &dc), ("second", &dd)] {
         if let Some(k) = segs.iter().position(|s| s.norm() == 0.0) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "segment {k} of the {name} curve has zero length"
             )));
         }
@@ -47,7 +47,7 @@ pub fn translational_net(c: &[Vec3], d: &[Vec3]) -> Result<PolyMesh> {
     for (i, a) in dc.iter().enumerate() {
         for (j, b) in dd.iter().enumerate() {
             if a.cross(b).norm() <= 1e-12 * a.norm() * b.norm() {
-                return Err(Error::InvalidSetup(format!(
+                return Err(Error::invalid_setup(format!(
                     "segment {i} of the first curve is parallel to segment {j} of the \
                      second, so quad ({i}, {j}) would have zero area"
                 )));
@@ -91,7 +91,9 @@ pub struct TranslationalParams {
     pub nx: usize,
     /// Quads along y (>= 1).
     pub ny: usize,
+    /// Extent along x (> 0).
     pub size_x: f64,
+    /// Extent along y (> 0).
     pub size_y: f64,
     /// f(x) = a x².
     pub a: f64,
@@ -118,9 +120,11 @@ impl Default for TranslationalParams {
 }
 
 impl TranslationalParams {
+    /// Faces the parameters give (nx · ny).
     pub fn num_faces(&self) -> usize {
         self.nx.saturating_mul(self.ny)
     }
+    /// Vertices the parameters give ((nx + 1)(ny + 1)).
     pub fn num_vertices(&self) -> usize {
         (self.nx.saturating_add(1)).saturating_mul(self.ny.saturating_add(1))
     }
@@ -134,6 +138,7 @@ impl TranslationalParams {
         }
     }
 
+    /// The mesh; an error names the parameter that is out of range.
     pub fn build(&self) -> Result<PolyMesh> {
         check_count("nx", self.nx, 1)?;
         check_count("ny", self.ny, 1)?;
@@ -144,7 +149,7 @@ impl TranslationalParams {
         check_finite("b", self.b)?;
         check_finite("grading", self.grading)?;
         if self.grading.abs() > 20.0 {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "grading must be in [-20, 20], got {}",
                 self.grading
             )));

@@ -94,7 +94,7 @@
 //! on the least-squares compromise. It then stops for lack of progress and reports
 //! `converged: false` with an explanation, never NaN.
 
-use crate::error::{Error, Result};
+use crate::error::{Element, Error, Result};
 use crate::linalg::{SparseLdlt, SymmetricPattern};
 use crate::mesh::{FaceList, PolyMesh, Topology, Vec3};
 use crate::quality::{bounding_box, polygon_planarity};
@@ -179,17 +179,21 @@ pub use crate::quality::PlanarityStats;
 /// What one [`Planarizer::solve`] did. The JSON key names are a contract.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PlanarizeReport {
+    /// Outer iterations run.
     pub iterations: usize,
     /// True iff every face's planarity is ≤ `tolerance`.
     pub converged: bool,
     /// Tolerance used (percent).
     pub tolerance: f64,
+    /// Planarity of the input.
     pub input_planarity: PlanarityStats,
+    /// Planarity of the result.
     pub output_planarity: PlanarityStats,
     /// Largest vertex displacement divided by the bounding-box diagonal.
     pub max_displacement: f64,
     /// Mean displacement over used vertices, divided by the bounding-box diagonal.
     pub mean_displacement: f64,
+    /// Wall-clock time of the solve, milliseconds.
     pub time_ms: f64,
     /// Why the tolerance was not reached (None when converged).
     pub message: Option<String>,
@@ -206,7 +210,9 @@ pub struct PlanarizeReport {
 /// Planarized positions and the report.
 #[derive(Debug, Clone)]
 pub struct PlanarizeResult {
+    /// Planarized positions, one per mesh vertex.
     pub positions: Vec<Vec3>,
+    /// What the solve did.
     pub report: PlanarizeReport,
 }
 
@@ -278,6 +284,7 @@ pub struct Planarizer {
 }
 
 impl Planarizer {
+    /// The options the planarizer was built with.
     pub fn options(&self) -> &PlanarizeOptions {
         &self.options
     }
@@ -304,31 +311,35 @@ impl Planarizer {
         let start = Instant::now();
         let nv = self.num_vertices;
         if positions.len() != nv {
-            return Err(Error::InvalidMesh(format!(
-                "planarize: expected {nv} positions, got {}",
-                positions.len()
-            )));
+            return Err(Error::invalid_mesh(
+                Element::Mesh,
+                format!(
+                    "planarize: expected {nv} positions, got {}",
+                    positions.len()
+                ),
+            ));
         }
         if let Some(v) = positions
             .iter()
             .position(|p| !p.iter().all(|c| c.is_finite()))
         {
-            return Err(Error::InvalidMesh(format!(
-                "planarize: vertex {v} has a non-finite coordinate"
-            )));
+            return Err(Error::invalid_mesh(
+                Element::Vertex(v),
+                format!("planarize: vertex {v} has a non-finite coordinate"),
+            ));
         }
         let mut x0 = positions.to_vec();
         if let Some(t) = fixed_targets {
             if t.len() != self.options.fixed.len() {
-                return Err(Error::InvalidSetup(format!(
+                return Err(Error::invalid_setup(format!(
                     "planarize: {} fixed targets for {} fixed vertices",
                     t.len(),
                     self.options.fixed.len()
                 )));
             }
             if t.iter().any(|p| !p.iter().all(|c| c.is_finite())) {
-                return Err(Error::InvalidSetup(
-                    "planarize: a fixed target has a non-finite coordinate".into(),
+                return Err(Error::invalid_setup(
+                    "planarize: a fixed target has a non-finite coordinate",
                 ));
             }
             for (&v, &p) in self.options.fixed.iter().zip(t) {

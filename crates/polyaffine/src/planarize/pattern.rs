@@ -12,19 +12,19 @@ impl Planarizer {
     pub fn new(mesh: &PolyMesh, options: &PlanarizeOptions) -> Result<Planarizer> {
         let o = options;
         if !(o.tolerance.is_finite() && o.tolerance > 0.0) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "planarize: tolerance must be a positive number of percent, got {}",
                 o.tolerance
             )));
         }
         if !(o.closeness.is_finite() && o.closeness > 0.0) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "planarize: closeness weight must be positive and finite, got {}",
                 o.closeness
             )));
         }
         if !(o.fairness.is_finite() && o.fairness >= 0.0) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "planarize: fairness weight must be non-negative and finite, got {}",
                 o.fairness
             )));
@@ -34,11 +34,14 @@ impl Planarizer {
         let topo = Topology::new(&faces, nv);
         if let Some(&e) = topo.non_manifold_edges.first() {
             let [a, b] = topo.edges[e].vertices;
-            return Err(Error::InvalidMesh(format!(
-                "planarize needs a manifold mesh: edge ({a}, {b}) and {} more edges have more \
+            return Err(Error::invalid_mesh(
+                Element::Edge(a, b),
+                format!(
+                    "planarize needs a manifold mesh: edge ({a}, {b}) and {} more edges have more \
                  than two faces",
-                topo.non_manifold_edges.len() - 1
-            )));
+                    topo.non_manifold_edges.len() - 1
+                ),
+            ));
         }
         for (f, face) in faces.iter().enumerate() {
             if face
@@ -46,16 +49,19 @@ impl Planarizer {
                 .enumerate()
                 .any(|(i, v)| face[i + 1..].contains(v))
             {
-                return Err(Error::InvalidMesh(format!(
-                    "face {f} repeats a vertex ({face:?}); planarize needs simple polygons"
-                )));
+                return Err(Error::invalid_mesh(
+                    Element::Face(f),
+                    format!(
+                        "face {f} repeats a vertex ({face:?}); planarize needs simple polygons"
+                    ),
+                ));
             }
         }
         let used = mesh.used_vertices();
         let mut is_fixed = vec![false; nv];
         for &v in &o.fixed {
             if v >= nv {
-                return Err(Error::InvalidSetup(format!(
+                return Err(Error::invalid_setup(format!(
                     "planarize: fixed vertex {v} does not exist (the mesh has {nv} vertices)"
                 )));
             }

@@ -67,7 +67,7 @@ use options::check_options;
 use trivial::trivial_fields;
 
 use crate::affine::{CompatibilitySystem, fairness_weights};
-use crate::error::{Error, Result};
+use crate::error::{Element, Error, Result};
 use crate::mesh::{PolyMesh, Topology, Vec3};
 use crate::quality;
 use faer::linalg::matmul::matmul;
@@ -105,12 +105,13 @@ pub struct ShapeSpace {
 }
 
 impl ShapeSpace {
+    /// Computes the null space, the intrinsic Hessian and the lowest modes of `mesh`.
     pub fn new(mesh: &PolyMesh, options: &ShapeSpaceOptions) -> Result<ShapeSpace> {
         let t0 = Instant::now();
         check_options(options)?;
         let nv = mesh.num_vertices();
         if mesh.num_faces() == 0 {
-            return Err(Error::InvalidMesh("the mesh has no faces".into()));
+            return Err(Error::invalid_mesh(Element::Mesh, "the mesh has no faces"));
         }
         null_space::check_problem_size(mesh.faces())?;
         let topo = Topology::new(mesh.faces(), nv);
@@ -118,7 +119,10 @@ impl ShapeSpace {
         let centre = (lo + hi) * 0.5;
         let scale = (hi - lo).norm();
         if !(scale > 0.0) {
-            return Err(Error::InvalidMesh("the mesh has zero extent".into()));
+            return Err(Error::invalid_mesh(
+                Element::Mesh,
+                "the mesh has zero extent",
+            ));
         }
         let rest_n = mesh.with_positions(
             mesh.positions
@@ -294,12 +298,15 @@ impl ShapeSpace {
         Ok(space)
     }
 
+    /// What the precomputation found.
     pub fn report(&self) -> &ShapeSpaceReport {
         &self.report
     }
+    /// The non-trivial modes, lowest eigenvalue first.
     pub fn modes(&self) -> &[Mode] {
         &self.modes
     }
+    /// The options the space was built with.
     pub fn options(&self) -> &ShapeSpaceOptions {
         &self.options
     }
@@ -348,12 +355,12 @@ impl ShapeSpace {
         let nv = self.rest.num_vertices();
         let k = self.basis_dim();
         if matches!(self.basis, Basis::Implicit) {
-            return Err(Error::InvalidSetup(
-                "the sparse solver does not materialize a basis; navigate along modes".into(),
+            return Err(Error::invalid_setup(
+                "the sparse solver does not materialize a basis; navigate along modes",
             ));
         }
         if u.len() != 3 * k {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "expected {} basis coordinates (3 × {k}), got {}",
                 3 * k,
                 u.len()
@@ -397,13 +404,13 @@ impl ShapeSpace {
         let mut x = self.origin_q.clone();
         for &(i, a) in amplitudes {
             let mode = self.modes.get(i).ok_or_else(|| {
-                Error::InvalidSetup(format!(
+                Error::invalid_setup(format!(
                     "mode {i} does not exist ({} modes were computed)",
                     self.modes.len()
                 ))
             })?;
             if !a.is_finite() {
-                return Err(Error::InvalidSetup(format!(
+                return Err(Error::invalid_setup(format!(
                     "amplitude {a} of mode {i} is not finite"
                 )));
             }
@@ -436,7 +443,7 @@ impl ShapeSpace {
         let t0 = Instant::now();
         let nv = self.rest.num_vertices();
         if positions.len() != nv {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "the new origin has {} vertices, the mesh {nv}",
                 positions.len()
             )));
@@ -445,7 +452,7 @@ impl ShapeSpace {
             .iter()
             .position(|p| !p.iter().all(|c| c.is_finite()))
         {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "the new origin has a non-finite position at vertex {v}"
             )));
         }
@@ -482,8 +489,8 @@ impl ShapeSpace {
                 (0..3 * nv).map(|i| px[(i % nv, i / nv)]).collect()
             }
             Basis::Implicit => {
-                return Err(Error::InvalidSetup(
-                    "recentring at a given mesh needs the null basis: use the dense solver".into(),
+                return Err(Error::invalid_setup(
+                    "recentring at a given mesh needs the null basis: use the dense solver",
                 ));
             }
         };
@@ -578,7 +585,7 @@ fn in_range(p: Vec<Vec3>) -> Result<Vec<Vec3>> {
             .find_map(|&c| crate::mesh::coordinate_problem(c))
             .map(|m| (v, m))
     }) {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "the amplitudes move vertex {v} too far: it would have {problem}"
         )));
     }
@@ -613,7 +620,7 @@ fn dense_basis(
 
 fn check_finite(u: &[f64]) -> Result<()> {
     if let Some(i) = u.iter().position(|x| !x.is_finite()) {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "coordinate {i} ({}) is not finite",
             u[i]
         )));

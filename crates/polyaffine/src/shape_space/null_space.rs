@@ -17,7 +17,7 @@
 //! # The method
 //! We need the right singular vectors of C with σ ≤ τ: few of them, of a large sparse
 //! matrix. Block inverse (subspace) iteration on K = CᵀC + μI with one sparse LDLᵀ
-//! ([`crate::linalg::SparseLdlt`]) amplifies the directions with σ² ≪ μ... by
+//! (`crate::linalg::SparseLdlt`) amplifies the directions with σ² ≪ μ... by
 //! (σ_{b+1}² + μ)/(σ_i² + μ) per step, so with μ ≪ τ² the wanted block converges in two or
 //! three steps. Each step orthonormalizes the block and performs the Rayleigh–Ritz step with
 //! a thin SVD of C X (not XᵀKX, whose eigenvalues σ² would lose everything below
@@ -41,7 +41,7 @@
 //!
 //! The dimension is called exact only when that ratio is at least [`EXACT_GAP`] = 1e3.
 
-use crate::error::{Error, Result};
+use crate::error::{Element, Error, Result};
 use crate::linalg::{SparseLdlt, SymmetricPattern};
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatRef, Par};
@@ -49,16 +49,22 @@ use faer::{Accum, Mat, MatRef, Par};
 /// The q part of the compatibility rows, in compressed rows over vertex columns.
 #[derive(Debug, Clone)]
 pub struct ConstraintMatrix {
+    /// Number of columns (vertices).
     pub num_cols: usize,
+    /// CSR row offsets into `cols`/`vals`.
     pub offsets: Vec<usize>,
+    /// Column (vertex) of each entry.
     pub cols: Vec<usize>,
+    /// Value of each entry.
     pub vals: Vec<f64>,
 }
 
 impl ConstraintMatrix {
+    /// Number of rows.
     pub fn num_rows(&self) -> usize {
         self.offsets.len() - 1
     }
+    /// The (column, value) entries of row i.
     pub fn row(&self, i: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
         let r = self.offsets[i]..self.offsets[i + 1];
         self.cols[r.clone()]
@@ -124,7 +130,9 @@ pub struct NullBasis {
     pub gap: Option<f64>,
     /// The round-off level σ_floor used for `gap`.
     pub sigma_floor: f64,
+    /// Subspace iterations run.
     pub iterations: usize,
+    /// Block size of the last iteration.
     pub block_size: usize,
 }
 
@@ -169,11 +177,14 @@ pub(crate) fn random_block(n: usize, k: usize, seed: u64) -> Mat<f64> {
 pub const MAX_PRODUCT_WORK: f64 = 1.1e9;
 
 fn too_large(work: f64, widest: usize) -> Error {
-    Error::InvalidMesh(format!(
-        "the shape space's constraint system is too large to form: CᵀC needs {work:.2e} \
+    Error::invalid_mesh(
+        Element::Mesh,
+        format!(
+            "the shape space's constraint system is too large to form: CᵀC needs {work:.2e} \
          products (limit {MAX_PRODUCT_WORK:.1e}); its widest row couples {widest} vertices \
          (one face with that many corners); split very large faces first"
-    ))
+        ),
+    )
 }
 
 /// The same bound, checked on the faces before any work (face f gives n_f − 3 rows over
@@ -198,7 +209,10 @@ pub(crate) fn check_problem_size(faces: &crate::mesh::FaceList) -> Result<()> {
 pub fn null_basis(c: &ConstraintMatrix, rule: RankRule, expected: usize) -> Result<NullBasis> {
     let n = c.num_cols;
     if n == 0 {
-        return Err(Error::InvalidMesh("the mesh has no vertices".into()));
+        return Err(Error::invalid_mesh(
+            Element::Mesh,
+            "the mesh has no vertices",
+        ));
     }
     // K = CᵀC + μI, lower triangle, each entry summed once: the n − 3 rows of an n-gon are
     // dense over its n corners, so storing every row's outer product separately would keep

@@ -29,18 +29,19 @@ pub fn run(args: Args) -> Result<()> {
     });
     let report = serde_json::json!({
         "bench": "load",
-        "file": path.display().to_string(),
+        "mesh": path.display().to_string(),
         "runs": runs,
         "read_ms": read_ms,
         "topology_ms": topology_ms,
-        "total_ms": total_ms,
+        // Reading and the topology, timed as one unit.
+        "timings_ms": {"setup": total_ms, "factorize": null, "per_iteration": null, "total": total_ms},
         "vertices": loaded.mesh.num_vertices(),
         "faces": loaded.mesh.num_faces(),
         "corners": loaded.mesh.faces().num_corners(),
         "edges": topo.num_edges(),
     });
     let text = serde_json::to_string(&report)
-        .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))?;
+        .map_err(|e| Error::invalid_setup(format!("cannot encode the report: {e}")))?;
     println!("{text}");
     Ok(())
 }
