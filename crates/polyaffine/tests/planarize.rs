@@ -324,6 +324,11 @@ fn impossible_fixed_set_is_reported_without_nan() {
             "{r:?}"
         );
         assert!(r.output_planarity.max.is_finite() && r.max_displacement.is_finite());
+        // `converged` is false exactly because a face stays above the tolerance, and the
+        // reported planarity is that of the returned positions.
+        let measured = max_planarity(&mesh, &res.positions);
+        assert!(measured > TOL, "{measured}");
+        assert_eq!(r.output_planarity.max, measured);
         for &v in &face {
             assert_eq!(res.positions[v], mesh.positions[v]);
         }
@@ -722,4 +727,48 @@ fn least_movement_moves_less_than_the_default() {
             assert!((opt - 8.66e-3).abs() <= 0.01e-3, "{opt:e}");
         }
     }
+}
+
+/// Issue 12 §6: a run that stops names its reason, and blames fixed vertices only when there
+/// are some. Here the iteration limit stops it, with and without fixed vertices.
+#[test]
+fn an_unconverged_run_names_the_iteration_limit_and_blames_no_vertex() {
+    let mesh = hex_paraboloid(6, 6);
+    for fixed in [vec![], vec![0, 1]] {
+        let options = PlanarizeOptions {
+            max_iterations: 1,
+            fixed: fixed.clone(),
+            ..Default::default()
+        };
+        let res = planarize(&mesh, &options);
+        let r = &res.report;
+        assert!(!r.converged, "{r:?}");
+        assert!(max_planarity(&mesh, &res.positions) > TOL);
+        let m = r.message.as_deref().unwrap_or("");
+        assert!(
+            m.contains("within 1 iterations") && m.contains("--max-iters"),
+            "{m}"
+        );
+        assert!(!m.contains("fixed"), "fixed {fixed:?}: {m}");
+    }
+}
+
+/// docs/planarize.md: without the optimality phase, the snap result on hex_mesh.obj leaves
+/// about half of the displacement force unexplained by the constraints (not a KKT point),
+/// which the default report's `stationarity_residual` says. It also shows that the
+/// independent check above can fail.
+#[test]
+fn default_result_on_hex_mesh_is_not_first_order_optimal() {
+    let mesh = data_mesh("hex_mesh.obj");
+    let options = PlanarizeOptions::default();
+    let res = planarize(&mesh, &options);
+    assert!(res.report.converged);
+    let r = stationarity_residual(&mesh, &mesh.positions, &res.positions, &options);
+    let reported = res.report.stationarity_residual.unwrap();
+    eprintln!("hex_mesh.obj default: independent {r:.3}, reported {reported:.3}");
+    assert!((0.3..0.7).contains(&r), "{r}");
+    assert!(
+        reported <= 2.0 * r && r <= 2.0 * reported,
+        "{reported} vs {r}"
+    );
 }
