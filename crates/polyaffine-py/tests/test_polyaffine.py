@@ -35,9 +35,14 @@ def assert_close(A, B, V, tol=1e-12):
     assert err <= tol, f"max difference {err:.3e} × diagonal"
 
 
+# Keys only a command's report has (docs/reports.md): the input path and deform's
+# planar-curve residuals, which the CLI adds to the library's report.
+CLI_ONLY = ("mesh", "planar_curve_residual", "planar_curves")
+
+
 def without_timings(report):
     r = dict(report)
-    for k in ("timings_ms", "time_ms", "solve_ms"):
+    for k in ("timings_ms", "time_ms", "solve_ms") + CLI_ONLY:
         r.pop(k, None)
     if "planarize" in r:
         r["planarize"] = without_timings(r["planarize"])
@@ -64,7 +69,7 @@ def test_read_write_round_trip_is_bit_exact(tmp_path):
 
 def test_info_equals_cli_info_json(cli, generated):
     for path in [TEST_DATA / "quadmesh.obj", TEST_DATA / "chamfer-cube.off", generated["hex"]]:
-        expected = json.loads(cli("info", "--json", path))
+        expected = without_timings(json.loads(cli("info", "--json", path)))
         assert pa.info(path) == expected
         V, F = pa.read_mesh(path)
         from_arrays = pa.info(V, F)
@@ -277,7 +282,7 @@ def test_shape_space_equals_cli(cli, tmp_path, generated):
 )
 def test_shared_info_equals_cli(cli, name):
     path = shared(name)
-    assert pa.info(path) == json.loads(cli("info", "--json", path))
+    assert pa.info(path) == without_timings(json.loads(cli("info", "--json", path)))
 
 
 def test_shared_planarize_six_equals_cli(cli, tmp_path):
