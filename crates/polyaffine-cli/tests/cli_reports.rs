@@ -303,6 +303,23 @@ fn every_command_report_matches_the_documented_keys() {
             "--json",
         ])),
     );
+    let cmp = d.join("compare");
+    let v = json(&ok(&[
+        "compare",
+        s(&f.grid),
+        "--setup",
+        s(&f.setup),
+        "-o",
+        s(&cmp),
+        "--size",
+        "320x240",
+        "--json",
+    ]));
+    check_report(&schema, "compare", &v);
+    assert_eq!(
+        v,
+        json(&std::fs::read_to_string(cmp.join("compare.json")).unwrap())
+    );
     let at = d.join("at.obj");
     check_report(
         &schema,
@@ -395,6 +412,24 @@ fn without_json_stdout_is_empty_and_the_human_line_is_on_stderr() {
             "2".into(),
             "-o".into(),
             s(&d.join("modes")).into(),
+        ],
+        vec![
+            "compare".into(),
+            g.into(),
+            "--setup".into(),
+            s(&f.setup).into(),
+            "--size".into(),
+            "320x240".into(),
+            "-o".into(),
+            s(&d.join("compare")).into(),
+        ],
+        vec![
+            "render".into(),
+            g.into(),
+            "--size".into(),
+            "320x240".into(),
+            "-o".into(),
+            s(&d.join("g.png")).into(),
         ],
     ];
     for args in cases {

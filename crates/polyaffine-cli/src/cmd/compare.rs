@@ -43,6 +43,9 @@ pub struct Args {
     pub energy: EnergyArg,
     #[command(flatten)]
     pub picture: PictureArgs,
+    /// Also print the report (compare.json) on stdout
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// The three results as they appear in compare.json.
@@ -180,8 +183,10 @@ pub fn run(args: Args) -> Result<()> {
         vertex_arap: b,
         first_order: c,
     };
-    let text = serde_json::to_string_pretty(&report)
-        .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))?;
+    let json = crate::report::Report::default()
+        .merge(&report)?
+        .timings(crate::report::Timings::command(None, None, None))?;
+    let text = json.text()?;
 
     let inputs = [args.mesh.as_path(), args.setup.as_path()];
     let outputs: Vec<(PathBuf, &PolyMesh)> =
@@ -202,6 +207,7 @@ pub fn run(args: Args) -> Result<()> {
     }
     polyaffine::io::write_atomic(&args.output.join("compare.png"), &png)?;
     write_json(&args.output.join("compare.json"), &text)?;
+    json.print_if(args.json)?;
     use crate::human::percent;
     eprintln!(
         "compare: wrote {}: planarity max (a) {}, (b) {}, (c) {}",
