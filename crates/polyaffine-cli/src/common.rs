@@ -7,6 +7,15 @@
 //! target).
 
 use polyaffine::{Error, Result};
+
+/// Marks an error about the command line (an option, an output path), so that `main` does
+/// not present it as an "invalid setup": the library has no variant for it.
+pub const USAGE: &str = "\u{1}usage\u{1}";
+
+/// An error about the command's arguments (see [`USAGE`]).
+pub fn usage_error(message: String) -> Error {
+    Error::InvalidSetup(format!("{USAGE}{message}"))
+}
 use std::path::{Path, PathBuf};
 
 /// What `path` names as a file: the canonical path if it exists, else the canonical parent
@@ -31,7 +40,7 @@ pub fn ensure_not_input(output: &Path, inputs: &[&Path]) -> Result<()> {
     let out = file_key(output);
     for input in inputs {
         if file_key(input) == out {
-            return Err(Error::InvalidSetup(format!(
+            return Err(usage_error(format!(
                 "refusing to overwrite the input {} with the output {} (choose another output path)",
                 input.display(),
                 output.display()
@@ -44,7 +53,7 @@ pub fn ensure_not_input(output: &Path, inputs: &[&Path]) -> Result<()> {
 /// A file output must go into an existing directory and must not be a directory itself.
 fn ensure_writable_file(path: &Path) -> Result<()> {
     if path.is_dir() {
-        return Err(Error::InvalidSetup(format!(
+        return Err(usage_error(format!(
             "the output {} is a directory, not a file",
             path.display()
         )));
@@ -78,7 +87,7 @@ pub fn check_files(outputs: &[&Path], inputs: &[&Path]) -> Result<()> {
         ensure_not_input(out, inputs)?;
         let key = file_key(out);
         if let Some((_, other)) = keys.iter().find(|(k, _)| *k == key) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(usage_error(format!(
                 "two outputs are the same file: {} and {}",
                 other.display(),
                 out.display()
@@ -103,7 +112,7 @@ pub fn check_outputs(output: &Path, report: Option<&Path>, inputs: &[&Path]) -> 
 /// existing file, and none of the files it will hold is an input or an existing directory.
 pub fn check_dir_outputs(dir: &Path, names: &[String], inputs: &[&Path]) -> Result<()> {
     if dir.exists() && !dir.is_dir() {
-        return Err(Error::InvalidSetup(format!(
+        return Err(usage_error(format!(
             "{} exists and is not a directory",
             dir.display()
         )));
@@ -112,7 +121,7 @@ pub fn check_dir_outputs(dir: &Path, names: &[String], inputs: &[&Path]) -> Resu
     for name in names {
         let path = dir.join(name);
         if path.is_dir() {
-            return Err(Error::InvalidSetup(format!(
+            return Err(usage_error(format!(
                 "the output {} is a directory, not a file",
                 path.display()
             )));
@@ -195,7 +204,7 @@ impl OwnedDir<'_> {
         }
         let key = file_key(self.dir);
         if let Some(input) = inputs.iter().find(|i| file_key(i).starts_with(&key)) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(usage_error(format!(
                 "the output directory {} holds the input {}: {} replaces the directory whole, \
                  choose another output directory",
                 self.dir.display(),
@@ -209,7 +218,7 @@ impl OwnedDir<'_> {
             let name = entry.file_name().to_string_lossy().into_owned();
             let is_file = entry.file_type().is_ok_and(|t| t.is_file());
             if !(is_file && (self.owns)(&name)) {
-                return Err(Error::InvalidSetup(format!(
+                return Err(usage_error(format!(
                     "-o {}: exists and holds {name}, which is not an earlier `{}` output; choose \
                      a new or empty output directory ({} replaces its own earlier output whole)",
                     self.dir.display(),
@@ -280,12 +289,12 @@ pub fn check_format_agrees(format: Option<&str>, output: &Path, output_is_dir: b
         .as_deref()
         .filter(|e| matches!(*e, "obj" | "off" | "ply"));
     match (output_is_dir, format, mesh_ext) {
-        (true, _, Some(e)) => Err(Error::InvalidSetup(format!(
+        (true, _, Some(e)) => Err(usage_error(format!(
             "-o {} names the output directory, but ends in .{e} like a mesh file; give a \
              directory name (the meshes' format is --format)",
             output.display()
         ))),
-        (false, Some(f), Some(e)) if f != e => Err(Error::InvalidSetup(format!(
+        (false, Some(f), Some(e)) if f != e => Err(usage_error(format!(
             "--format {f} disagrees with -o {}: a mesh file's format is its extension; drop \
              --format or name the file .{f}",
             output.display()

@@ -98,11 +98,14 @@ fn main() {
     }
 }
 
-/// The message of a failed command, blaming the right thing: an invalid option (the
-/// commands' option checks start their messages with the option, `--max-iters …`) is
-/// not an "invalid setup", whatever library variant carried it.
+/// The message of a failed command, blaming the right thing: an invalid option or output
+/// path (marked with `common::USAGE`, or a message that starts with the option,
+/// `--max-iters …`) is not an "invalid setup", whatever library variant carried it.
 fn blamed(e: &polyaffine::Error) -> String {
     match e {
+        polyaffine::Error::InvalidSetup(msg) if msg.starts_with(common::USAGE) => {
+            msg[common::USAGE.len()..].to_string()
+        }
         polyaffine::Error::InvalidSetup(msg) if msg.starts_with("--") || msg.starts_with("-o ") => {
             msg.clone()
         }

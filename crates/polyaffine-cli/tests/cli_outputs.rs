@@ -35,6 +35,10 @@ fn fails(args: &[&str], needle: &str) -> String {
         stderr.contains(needle),
         "{args:?}: expected '{needle}' in {stderr}"
     );
+    // Only a setup file's own problem is an "invalid setup"; options and outputs are not.
+    if !needle.contains("setup") {
+        assert!(!stderr.contains("invalid setup"), "{args:?}: {stderr}");
+    }
     assert!(o.stdout.is_empty());
     stderr
 }

@@ -30,7 +30,7 @@ pub fn run(args: Args) -> Result<()> {
         let empty = entries.next().is_none();
         if !empty && !dir.join("summary.json").is_file() {
             return Err(Error::InvalidSetup(format!(
-                "{} exists, is not empty and is not an earlier demo output; choose another --out",
+                "--out {}: exists, is not empty and is not an earlier demo output; choose another --out",
                 dir.display()
             )));
         }

@@ -328,7 +328,7 @@ pub fn run(args: Args) -> Result<()> {
         }
         (Some(_), Some(_), Some(_)) => {
             return Err(Error::InvalidSetup(
-                "give either --at or --grid, not both".into(),
+                "--at and --grid: give one of them, not both".into(),
             ));
         }
         (Some(_), None, None) => {

@@ -259,7 +259,7 @@ fn build(kind: Kind) -> Result<(&'static str, PolyMesh, Output)> {
                     let segments = match (a.out.faces, a.segments) {
                         (Some(_), Some(_)) => {
                             return Err(Error::InvalidSetup(
-                                "give either --faces or --segments, not both".into(),
+                                "--faces and --segments: give one of them, not both".into(),
                             ));
                         }
                         (Some(n), None) => positive_target(n)?.div_ceil(spans.max(1)).max(3),
@@ -286,7 +286,7 @@ fn build(kind: Kind) -> Result<(&'static str, PolyMesh, Output)> {
                     if let Some(n) = a.out.faces {
                         if a.segments.is_some() {
                             return Err(Error::InvalidSetup(
-                                "give either --faces or --segments, not both".into(),
+                                "--faces and --segments: give one of them, not both".into(),
                             ));
                         }
                         p = p.with_target_faces(positive_target(n)?);

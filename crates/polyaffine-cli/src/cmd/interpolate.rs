@@ -133,10 +133,11 @@ fn plan(args: &Args) -> Result<Plan> {
     let k = args.targets.len();
     match (&args.t, args.weights.is_empty()) {
         (Some(_), false) => Err(Error::InvalidSetup(
-            "give either --t or --weights, not both".into(),
+            "--t and --weights: give one of them, not both".into(),
         )),
         (None, true) => Err(Error::InvalidSetup(
-            "give the frames to compute: --t LIST (one target) or --weights SETS".into(),
+            "--t or --weights: give the frames to compute, --t LIST (one target) or --weights SETS"
+                .into(),
         )),
         (Some(t), true) => {
             if k != 1 {

@@ -119,7 +119,7 @@ pub fn check_png_output(output: &Path, inputs: &[&Path]) -> Result<()> {
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("png"));
     if !is_png {
-        return Err(Error::InvalidSetup(format!(
+        return Err(crate::common::usage_error(format!(
             "{}: a picture is written as PNG, give a .png file name",
             output.display()
         )));

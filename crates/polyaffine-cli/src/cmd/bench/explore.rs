@@ -39,7 +39,7 @@ pub fn run(args: Args) -> Result<()> {
     }
     if inputs.is_empty() {
         return Err(Error::InvalidSetup(
-            "give at least one mesh or --generated N".into(),
+            "--generated: give at least one mesh or --generated N".into(),
         ));
     }
     for (name, mesh) in &inputs {
