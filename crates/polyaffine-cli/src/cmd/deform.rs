@@ -235,11 +235,15 @@ fn summary(
 ) -> Vec<String> {
     use crate::human::{converged, count, duration_ms, number, percent, planarity};
     let mut lines = vec![format!(
-        "deform: {} ({}), {} (input max {}), constraint error {} of the diagonal, rigidity error {}, {}",
+        "deform: {} ({}), {}{}, constraint error {} of the diagonal, rigidity error {}, {}",
         count(r.iterations, "iteration"),
         converged(r.converged),
         planarity(&r.output_planarity, planarity_applies),
-        percent(r.input_planarity.max),
+        if planarity_applies {
+            format!(" (input max {})", percent(r.input_planarity.max))
+        } else {
+            String::new()
+        },
         number(r.max_constraint_error),
         number(r.rigidity_error),
         duration_ms(crate::report::elapsed_ms())

@@ -91,14 +91,15 @@ pub fn run(args: Args) -> Result<()> {
             ("planarity max / mean (%)", stats(&r.output_planarity)),
             (
                 "constraint error",
-                format!("{:.1e}", r.max_constraint_error),
+                crate::human::number(r.max_constraint_error),
             ),
             ("iterations", r.iterations.to_string()),
             (
                 "factor / per iteration (ms)",
                 format!(
-                    "{:.1} / {:.2}",
-                    r.timings_ms.factorize, r.timings_ms.per_iteration
+                    "{} / {}",
+                    crate::human::number(r.timings_ms.factorize),
+                    crate::human::number(r.timings_ms.per_iteration)
                 ),
             ),
         ],
@@ -131,7 +132,11 @@ pub fn run(args: Args) -> Result<()> {
             } else {
                 "t = 1.5: planarity max / mean (%), solve ms"
             },
-            format!("{}, {:.2}", stats(&f.output_planarity), f.solve_ms),
+            format!(
+                "{}, {}",
+                stats(&f.output_planarity),
+                crate::human::number(f.solve_ms)
+            ),
         ));
         let name = format!("vase-t{t}.obj");
         save(dir, &name, &vase.with_positions(f.positions.clone())?)?;
@@ -218,7 +223,7 @@ pub fn run(args: Args) -> Result<()> {
             ),
             (
                 "bent: constraint error",
-                format!("{:.1e}", hsol.report.max_constraint_error),
+                crate::human::number(hsol.report.max_constraint_error),
             ),
             (
                 "planarized: planarity max / mean (%)",
@@ -267,7 +272,11 @@ pub fn run(args: Args) -> Result<()> {
         );
         rows.push((
             name,
-            format!("{} ({:.1} ms)", stats(&rep.planarity), rep.ms),
+            format!(
+                "{} ({})",
+                stats(&rep.planarity),
+                crate::human::duration_ms(rep.ms)
+            ),
         ));
         panels.push((
             m,

@@ -143,9 +143,10 @@ fn what_to_try(report: &ShapeSpaceReport, mesh: &PolyMesh) -> String {
     let planarity = PlanaritySummary::of_mesh(mesh).max;
     if report.dimension < 4 && planarity > 1e-6 {
         format!(
-            "The input is {planarity:.3} % non-planar, so not even its affine maps are in the \
+            "The input is {} non-planar, so not even its affine maps are in the \
              space (only directions with a clear gap in the compatibility spectrum are kept): \
-             planarize it first (polyaffine planarize MESH -o PLANAR) and explore that."
+             planarize it first (polyaffine planarize MESH -o PLANAR) and explore that.",
+            crate::human::percent(planarity)
         )
     } else if report.trivial_modes > 7 {
         "This mesh moves only by global affine maps (App. B: pure hexagon and closed meshes \
@@ -470,7 +471,13 @@ pub fn run(args: Args) -> Result<()> {
             }
             let captions: Vec<String> = points
                 .iter()
-                .map(|p| format!("u {:.3}, v {:.3}", p.u, p.v))
+                .map(|p| {
+                    format!(
+                        "u {}, v {}",
+                        crate::human::number(p.u),
+                        crate::human::number(p.v)
+                    )
+                })
                 .collect();
             let json = space_report(&args.mesh, report)?.merge(&GridJson {
                 pair: [pair.0, pair.1],
