@@ -70,7 +70,8 @@ pub fn run(args: Args) -> Result<()> {
         let diag = bounding_box_diagonal(&mesh.positions);
         let (mut solve, mut frame_total) = (Vec::new(), Vec::new());
         let (mut planarity, mut constraint): (f64, f64) = (0.0, 0.0);
-        let (mut err0, mut err1) = (f64::NAN, f64::NAN);
+        // None (JSON null) when --t has no 0 or no 1.
+        let (mut err0, mut err1) = (None, None);
         for _ in 0..args.runs.max(1) {
             for &t in &args.t {
                 let s = Instant::now();
@@ -80,10 +81,10 @@ pub fn run(args: Args) -> Result<()> {
                 planarity = planarity.max(f.output_planarity.max);
                 constraint = constraint.max(f.max_constraint_error);
                 if t == 0.0 {
-                    err0 = max_dist(&f.positions, &mesh.positions) / diag;
+                    err0 = Some(max_dist(&f.positions, &mesh.positions) / diag);
                 }
                 if t == 1.0 {
-                    err1 = max_dist(&f.positions, &target.positions) / diag;
+                    err1 = Some(max_dist(&f.positions, &target.positions) / diag);
                 }
             }
         }
