@@ -88,7 +88,9 @@ pub fn face_planarity(mesh: &PolyMesh) -> Vec<f64> {
 /// that can be non-planar (degree >= 4); all zero when there are none (a triangle mesh).
 #[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PlanaritySummary {
+    /// Largest face planarity.
     pub max: f64,
+    /// Mean face planarity.
     pub mean: f64,
     /// Nearest-rank 95th percentile.
     #[serde(default)]
@@ -102,6 +104,7 @@ pub struct PlanaritySummary {
 pub type PlanarityStats = PlanaritySummary;
 
 impl PlanaritySummary {
+    /// The summary of every face of `mesh`.
     pub fn of_mesh(mesh: &PolyMesh) -> Self {
         Self::of_positions(mesh.faces(), &mesh.positions)
     }
@@ -124,6 +127,7 @@ impl PlanaritySummary {
         }
         Self::of_values_unordered(&mut values)
     }
+    /// The summary of given per-face planarities (percent).
     pub fn of_values(values: &[f64]) -> Self {
         Self::of_values_unordered(&mut values.to_vec())
     }
