@@ -113,7 +113,7 @@ def main():
         d_igl = np.linalg.norm(W - V, axis=1) / diag
         ours = run_ours(args.binary, path)
         rows.append((name, len(F), p_in.max(), t_igl, p_igl.max(), p_igl.mean(), d_igl.max(),
-                     ours["total_ms"], ours["iterations"], ours["output_planarity"]["max"],
+                     ours["timings_ms"]["total"], ours["iterations"], ours["output_planarity"]["max"],
                      ours["output_planarity"]["mean"], ours["max_displacement"]))
         print(f"done {name}", file=sys.stderr)
 

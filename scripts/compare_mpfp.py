@@ -93,7 +93,9 @@ def main():
         move = lambda X: float(np.sum(np.linalg.norm((X - V)[used], axis=1) ** 2) / diag ** 2)
         pm, po = planarity(W, faces), planarity(Q, faces)
         rows.append((name, len(faces), planarity(V, faces)[0], t_mpfp, pm[0], move(W),
-                     report["time_ms"], po[0], move(Q), report.get("stationarity_residual")))
+                     # The solve alone (timings_ms.total would add reading the mesh).
+                     (report["timings_ms"]["per_iteration"] or 0.0) * report["iterations"],
+                     po[0], move(Q), report.get("stationarity_residual")))
         print(f"done {name}", file=sys.stderr)
 
     print("| mesh | faces | input max % | mpfp ms | mpfp max % | mpfp Σ|d|² | polyaffine ms |"
