@@ -104,7 +104,7 @@ test('editor: handle drag, planarity, interpolation, shape space, broken upload'
     await page.waitForFunction(() => window.editor.stats.source === 'shape_space');
     const spaced = await page.evaluate(() => Array.from(window.editor.positions));
     assert.ok(spaced.some((x, i) => Math.abs(x - half[i]) > 1e-3), 'the pad moves the mesh');
-    const shapeMax = await page.evaluate(() => window.editor.stats.planarity_max);
+    const shapeMax = await page.evaluate(() => window.editor.stats.planarity.max);
     assert.ok(shapeMax < 1e-6, `shape-space point planar (${shapeMax} %)`);
     const modesBefore = await page.evaluate(() => window.editor.modesReceived);
     await page.click('#recentre');

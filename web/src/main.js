@@ -195,8 +195,8 @@ function fmt(x) {
 }
 function showStats(s) {
   editor.stats = s;
-  $('pl-max').textContent = fmt(s.planarity_max);
-  $('pl-mean').textContent = fmt(s.planarity_mean);
+  $('pl-max').textContent = fmt(s.planarity.max);
+  $('pl-mean').textContent = fmt(s.planarity.mean);
   $('iters').textContent = s.iterations;
   $('solve-ms').textContent = s.solve_ms.toFixed(1);
   $('converged').textContent = s.converged ? '(converged)' : '(refining…)';

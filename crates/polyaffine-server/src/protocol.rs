@@ -73,9 +73,9 @@ pub enum ClientMsg {
 /// The readout after an update.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct Stats {
-    /// Planarity of the positions sent, percent (max, mean).
-    pub planarity_max: f64,
-    pub planarity_mean: f64,
+    /// Planarity of the positions sent, percent: `{max, mean, p95, over_1_percent}`, the
+    /// summary every polyaffine report carries (docs/reports.md).
+    pub planarity: polyaffine::quality::PlanaritySummary,
     /// Local/global iterations of this update (0 for display-only updates).
     pub iterations: usize,
     /// Wall time of the update: solve plus encoding, ms.

@@ -185,8 +185,7 @@ impl Session {
         vec![
             Reply::Binary(encode_positions(positions, &per_face)),
             Reply::Json(ServerMsg::Stats(Stats {
-                planarity_max: stats.max,
-                planarity_mean: stats.mean,
+                planarity: stats,
                 iterations,
                 solve_ms,
                 converged,

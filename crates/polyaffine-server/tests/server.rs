@@ -104,7 +104,7 @@ async fn session_lives_with_its_connection_and_streams_planar_drags() {
     let (rest, planarity) = decode_positions(&bin.expect("positions before stats")).unwrap();
     assert_eq!(rest.len(), 17 * 17);
     assert_eq!(planarity.len(), 256);
-    assert!(stats["planarity_max"].as_f64().unwrap() < 1e-10);
+    assert!(stats["planarity"]["max"].as_f64().unwrap() < 1e-10);
     let (hello_state, _) = until(&mut ws, "state").await;
     assert_eq!(hello_state["handles"], serde_json::json!([]));
     assert_eq!(app.active_sessions(), 1);
@@ -135,7 +135,10 @@ async fn session_lives_with_its_connection_and_streams_planar_drags() {
         assert_eq!(positions[CORNER][c], rest[CORNER][c]);
     }
     // Inside the affine space of a translational net: exactly planar.
-    assert!(stats["planarity_max"].as_f64().unwrap() < 1e-6, "{stats}");
+    assert!(
+        stats["planarity"]["max"].as_f64().unwrap() < 1e-6,
+        "{stats}"
+    );
     assert!(stats["iterations"].as_u64().unwrap() >= 1);
 
     ws.close(None).await.unwrap();
@@ -443,7 +446,7 @@ fn undo_redo_reset_and_interpolation_endpoints() {
         (p2[CENTRE][2] as f64 - rest[CENTRE].z) > 0.4,
         "t = 2 extrapolates"
     );
-    assert!(stats_of(&r2)[0].planarity_max < 1e-6);
+    assert!(stats_of(&r2)[0].planarity.max < 1e-6);
     assert_eq!(
         s.positions(),
         &edited[..],
@@ -495,7 +498,7 @@ fn planarize_makes_faces_planar_and_keeps_handles_fixed() {
     let r = process_batch(&mut s, vec![ClientMsg::Planarize]);
     assert!(errors_of(&r).is_empty(), "{:?}", errors_of(&r));
     let st = &stats_of(&r)[0];
-    assert!(st.planarity_max < 1e-6, "{}", st.planarity_max);
+    assert!(st.planarity.max < 1e-6, "{}", st.planarity.max);
     let out = s.current_mesh();
     assert!(PlanarityStats::of_mesh(&out).max < 1e-6);
     assert_eq!(out.positions[CORNER], mesh.positions[CORNER]);
@@ -524,7 +527,7 @@ fn shape_space_pad_and_recentre() {
     };
     let (origin, _) = at(&mut s, 0.0, 0.0);
     let (p, st) = at(&mut s, 0.05, -0.03);
-    assert!(st.planarity_max < 1e-6, "a shape-space point is planar");
+    assert!(st.planarity.max < 1e-6, "a shape-space point is planar");
     assert!(
         origin
             .iter()

@@ -133,10 +133,7 @@ pub fn run(args: Args) -> Result<()> {
         "refine_ms": refine_ms,
         "refine_updates": refine_updates,
         "converged": stats.converged,
-        "planarity": polyaffine::quality::PlanaritySummary::of_positions(
-            session.rest().faces(),
-            session.positions(),
-        ),
+        "planarity": stats.planarity,
         "max_constraint_error": stats.max_constraint_error,
     });
     println!("{line}");
