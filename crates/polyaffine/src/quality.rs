@@ -384,4 +384,31 @@ mod tests {
         let d = distance_from_plane(&square, None);
         assert!((d - h / 4.0).abs() < 1e-3 * h, "{d}");
     }
+
+    #[test]
+    fn planarity_summary_is_the_nearest_rank_percentile_of_a_sort() {
+        // 1, 2, …, 20 shuffled: the 95th percentile by nearest rank is the 19th value.
+        let values: Vec<f64> = (0..20).map(|k| ((k * 7) % 20 + 1) as f64).collect();
+        let s = PlanaritySummary::of_values(&values);
+        assert_eq!(
+            (s.max, s.mean, s.p95, s.over_1_percent),
+            (20.0, 10.5, 19.0, 19)
+        );
+        // Against a sort, on uneven counts (where the rank rounds up).
+        for n in [1usize, 2, 3, 19, 21, 101] {
+            let v: Vec<f64> = (0..n).map(|k| ((k * 37 + 11) % 97) as f64 * 0.03).collect();
+            let mut sorted = v.clone();
+            sorted.sort_by(f64::total_cmp);
+            let rank = (0.95 * n as f64).ceil() as usize;
+            assert_eq!(
+                PlanaritySummary::of_values(&v).p95,
+                sorted[rank - 1],
+                "n = {n}"
+            );
+        }
+        assert_eq!(
+            PlanaritySummary::of_values(&[]),
+            PlanaritySummary::default()
+        );
+    }
 }
