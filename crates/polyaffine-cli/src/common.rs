@@ -8,13 +8,13 @@
 
 use polyaffine::{Error, Result};
 
-/// Marks an error about the command line (an option, an output path), so that `main` does
-/// not present it as an "invalid setup": the library has no variant for it.
-pub const USAGE: &str = "\u{1}usage\u{1}";
+/// The setup "key" of an error about the command line (an option, an output path), so
+/// that `main` does not present it as an "invalid setup".
+pub const USAGE: &str = "command line";
 
 /// An error about the command's arguments (see [`USAGE`]).
 pub fn usage_error(message: String) -> Error {
-    Error::InvalidSetup(format!("{USAGE}{message}"))
+    Error::invalid_setup_key(USAGE, message)
 }
 use std::path::{Path, PathBuf};
 

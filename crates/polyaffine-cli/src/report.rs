@@ -66,7 +66,7 @@ pub fn to_value<R: Serialize + ?Sized>(value: &R) -> Result<Value> {
         ))
     })?;
     serde_json::to_value(value)
-        .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))
+        .map_err(|e| Error::invalid_setup(format!("cannot encode the report: {e}")))
 }
 
 impl Report {
@@ -81,7 +81,7 @@ impl Report {
         match to_value(fields)? {
             Value::Object(map) => self.0.extend(map),
             other => {
-                return Err(Error::InvalidSetup(format!(
+                return Err(Error::invalid_setup(format!(
                     "cannot merge a non-object into a report: {other}"
                 )));
             }
@@ -112,7 +112,7 @@ impl Report {
     /// Pretty JSON with a final newline.
     pub fn text(&self) -> Result<String> {
         let mut text = serde_json::to_string_pretty(&self.0)
-            .map_err(|e| Error::InvalidSetup(format!("cannot encode the report: {e}")))?;
+            .map_err(|e| Error::invalid_setup(format!("cannot encode the report: {e}")))?;
         text.push('\n');
         Ok(text)
     }

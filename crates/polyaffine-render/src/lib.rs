@@ -17,12 +17,14 @@
 //! The camera is orthographic, z up: azimuth turns about the z axis (0° looks along +y, at
 //! the xz plane), elevation lifts the eye above the xy plane.
 
+#![warn(missing_docs)]
+
 pub mod colormap;
 pub mod raster;
 pub mod text;
 
 use colormap::{PLANARITY_SCALE_MAX_PERCENT, VIRIDIS_STOPS, planarity_color};
-use polyaffine::{Error, PolyMesh, Result, Vec3};
+use polyaffine::{Element, Error, PolyMesh, Result, Vec3};
 use raster::{NO_FACE, SUPERSAMPLING, SampleBuffer};
 use rayon::prelude::*;
 use std::path::Path;
@@ -32,7 +34,9 @@ use tiny_skia::{Paint, PathBuilder, Pixmap, Rect, Stroke, Transform};
 /// Viewing direction in degrees (see the crate docs for the convention).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct View {
+    /// Turn about the z axis, degrees (0: looking along +y).
     pub azimuth_deg: f64,
+    /// Height of the eye above the xy plane, degrees.
     pub elevation_deg: f64,
 }
 
@@ -57,6 +61,7 @@ pub enum ColorMode {
 
 /// One mesh on the canvas.
 pub struct Panel<'a> {
+    /// The mesh to draw.
     pub mesh: &'a PolyMesh,
     /// Drawn above the mesh; may be empty.
     pub caption: String,
@@ -66,6 +71,7 @@ pub struct Panel<'a> {
 }
 
 impl<'a> Panel<'a> {
+    /// A panel of `mesh` with `caption`, coloured by its planarity.
     pub fn new(mesh: &'a PolyMesh, caption: impl Into<String>) -> Self {
         Panel {
             mesh,
@@ -75,11 +81,16 @@ impl<'a> Panel<'a> {
     }
 }
 
+/// Canvas size, camera and colouring of a picture.
 #[derive(Clone, Debug)]
 pub struct RenderOptions {
+    /// Canvas width, pixels.
     pub width: u32,
+    /// Canvas height, pixels.
     pub height: u32,
+    /// The camera direction, shared by every panel.
     pub view: View,
+    /// How faces are coloured.
     pub color: ColorMode,
     /// Draw the planarity legend bar (only with [`ColorMode::Planarity`]).
     pub legend: bool,
@@ -116,14 +127,17 @@ pub struct PanelFrame {
 /// A rendered canvas.
 pub struct Picture {
     pixmap: Pixmap,
+    /// Where each panel landed, in panel order.
     pub panels: Vec<PanelFrame>,
     camera: Camera,
 }
 
 impl Picture {
+    /// Width in pixels.
     pub fn width(&self) -> u32 {
         self.pixmap.width()
     }
+    /// Height in pixels.
     pub fn height(&self) -> u32 {
         self.pixmap.height()
     }
@@ -224,9 +238,7 @@ impl Camera {
 /// Renders `panels` side by side on one canvas.
 pub fn render(panels: &[Panel], options: &RenderOptions) -> Result<Picture> {
     if panels.is_empty() {
-        return Err(Error::InvalidSetup(
-            "nothing to render: no mesh given".into(),
-        ));
+        return Err(Error::invalid_setup("nothing to render: no mesh given"));
     }
     if options.width < 16
         || options.height < 16
@@ -234,7 +246,7 @@ pub fn render(panels: &[Panel], options: &RenderOptions) -> Result<Picture> {
         || options.height > 16384
         || options.width as u64 * options.height as u64 > MAX_PIXELS
     {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "picture size {}x{}: each side must be 16 to 16384 pixels and the whole at most {} \
              megapixels",
             options.width,
@@ -246,7 +258,7 @@ pub fn render(panels: &[Panel], options: &RenderOptions) -> Result<Picture> {
         if let Some(v) = &p.face_values
             && v.len() != p.mesh.num_faces()
         {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "panel {i}: {} face values for {} faces",
                 v.len(),
                 p.mesh.num_faces()
@@ -257,10 +269,10 @@ pub fn render(panels: &[Panel], options: &RenderOptions) -> Result<Picture> {
             .iter()
             .any(|q| !q.iter().all(|c| c.is_finite()))
         {
-            return Err(Error::InvalidMesh(format!(
-                "panel {i} ({}): a vertex position is not finite",
-                p.caption
-            )));
+            return Err(Error::invalid_mesh(
+                Element::Mesh,
+                format!("panel {i} ({}): a vertex position is not finite", p.caption),
+            ));
         }
     }
     let camera = Camera::new(options.view);
@@ -321,7 +333,7 @@ pub fn render(panels: &[Panel], options: &RenderOptions) -> Result<Picture> {
     };
     let (pw, ph, scale) = layout(cols);
     if scale.is_nan() || scale <= 0.0 || pw <= 2 * MARGIN || ph <= caption_h + 2 * MARGIN {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "picture size {}x{} is too small for {n} panels",
             options.width, options.height
         )));

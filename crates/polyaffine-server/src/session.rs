@@ -14,7 +14,7 @@ use polyaffine::planarize::{PlanarizeOptions, Planarizer};
 use polyaffine::quality::{self, PlanarityStats};
 use polyaffine::setup::{CurveSpec, HandleSpec, RoiSpec, Selection, Setup};
 use polyaffine::shape_space::{ShapeSpace, ShapeSpaceOptions};
-use polyaffine::{Error, PolyMesh, Result, Topology, Vec3};
+use polyaffine::{Element, Error, PolyMesh, Result, Topology, Vec3};
 use std::time::{Duration, Instant};
 
 /// Local/global iterations per `Deformer::solve` call. The frame budget is spent in calls
@@ -28,7 +28,9 @@ pub const FRAME_BUDGET_MS: f64 = 12.0;
 /// A reply to the page: JSON or a binary positions frame.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Reply {
+    /// A JSON message.
     Json(ServerMsg),
+    /// A positions frame ([`crate::protocol::encode_positions`]).
     Binary(Vec<u8>),
 }
 
@@ -52,6 +54,8 @@ struct Snapshot {
     targets: Vec<Vec<Vec3>>,
 }
 
+/// One editing session (one browser connection): the mesh, the handles and ROI, the factored
+/// deformer and the undo stack.
 pub struct Session {
     name: String,
     rest: PolyMesh,
@@ -81,9 +85,13 @@ pub struct Session {
 }
 
 impl Session {
+    /// A session on `mesh`, named `name`; fails if the mesh has no faces.
     pub fn new(name: &str, mesh: PolyMesh) -> Result<Session> {
         if mesh.num_faces() == 0 {
-            return Err(Error::InvalidMesh(format!("{name}: the mesh has no faces")));
+            return Err(Error::invalid_mesh(
+                Element::Mesh,
+                format!("{name}: the mesh has no faces"),
+            ));
         }
         let topo = Topology::new(mesh.faces(), mesh.num_vertices());
         Ok(Session {
@@ -110,12 +118,15 @@ impl Session {
         })
     }
 
+    /// Sets the solve time budget of one update (default [`FRAME_BUDGET_MS`]).
     pub fn set_budget(&mut self, budget: Duration) {
         self.budget = budget;
     }
+    /// The mesh's name.
     pub fn name(&self) -> &str {
         &self.name
     }
+    /// The rest mesh.
     pub fn rest(&self) -> &PolyMesh {
         &self.rest
     }
@@ -125,6 +136,7 @@ impl Session {
             .with_positions(self.positions.clone())
             .expect("positions always match the rest mesh")
     }
+    /// The current edit's positions.
     pub fn positions(&self) -> &[Vec3] {
         &self.positions
     }
@@ -132,6 +144,7 @@ impl Session {
     pub fn needs_refinement(&self) -> bool {
         self.dirty
     }
+    /// How many times the deformer was built and factored (a test of factorization reuse).
     pub fn factorizations(&self) -> usize {
         self.factorizations
     }
@@ -252,7 +265,7 @@ impl Session {
     fn check_vertices(&self, what: &str, vs: &[usize]) -> Result<()> {
         let nv = self.rest.num_vertices();
         if let Some(&v) = vs.iter().find(|&&v| v >= nv) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "{what}: vertex {v} does not exist (the mesh has {nv} vertices)"
             )));
         }
@@ -322,7 +335,7 @@ impl Session {
                 if let Some(v) = &vertices {
                     self.check_vertices("ROI", v)?;
                     if v.is_empty() {
-                        return Err(Error::InvalidSetup("ROI: no vertices selected".into()));
+                        return Err(Error::invalid_setup("ROI: no vertices selected"));
                     }
                 }
                 self.push_undo();
@@ -334,7 +347,7 @@ impl Session {
                 for (k, g) in groups.iter().enumerate() {
                     self.check_vertices(&format!("handle {k}"), g)?;
                     if g.is_empty() {
-                        return Err(Error::InvalidSetup(format!("handle {k} has no vertices")));
+                        return Err(Error::invalid_setup(format!("handle {k} has no vertices")));
                     }
                 }
                 self.push_undo();
@@ -350,7 +363,7 @@ impl Session {
             ClientMsg::SetPlanarLoop { boundary_loop } => {
                 if boundary_loop.is_some_and(|k| k >= self.topo.boundary_loops.len()) {
                     let k = boundary_loop.unwrap_or_default();
-                    return Err(Error::InvalidSetup(format!(
+                    return Err(Error::invalid_setup(format!(
                         "boundary loop {k} does not exist (the mesh has {})",
                         self.topo.boundary_loops.len()
                     )));
@@ -365,7 +378,7 @@ impl Session {
                     "arap" => Energy::Arap,
                     "asap" => Energy::Asap,
                     other => {
-                        return Err(Error::InvalidSetup(format!(
+                        return Err(Error::invalid_setup(format!(
                             "energy must be \"arap\" or \"asap\", got \"{other}\""
                         )));
                     }
@@ -376,7 +389,7 @@ impl Session {
             }
             ClientMsg::SetLambda { lambda } => {
                 if !(lambda.is_finite() && lambda >= 0.0) {
-                    return Err(Error::InvalidSetup(format!(
+                    return Err(Error::invalid_setup(format!(
                         "lambda must be a non-negative number, got {lambda}"
                     )));
                 }
@@ -387,14 +400,14 @@ impl Session {
             }
             ClientMsg::Drag { handle, matrix } => {
                 if handle >= self.handles.len() {
-                    return Err(Error::InvalidSetup(format!(
+                    return Err(Error::invalid_setup(format!(
                         "drag: handle {handle} does not exist ({} handle groups)",
                         self.handles.len()
                     )));
                 }
                 if !matrix.iter().all(|x| x.is_finite()) {
-                    return Err(Error::InvalidSetup(
-                        "drag: the transform has a non-finite entry".into(),
+                    return Err(Error::invalid_setup(
+                        "drag: the transform has a non-finite entry",
                     ));
                 }
                 if !self.dragging {
@@ -420,7 +433,7 @@ impl Session {
                 let s = self
                     .undo
                     .pop()
-                    .ok_or_else(|| Error::InvalidSetup("nothing to undo".into()))?;
+                    .ok_or_else(|| Error::invalid_setup("nothing to undo"))?;
                 self.redo.push(self.snapshot());
                 self.restore(s)?;
                 self.after_jump("undo")
@@ -429,7 +442,7 @@ impl Session {
                 let s = self
                     .redo
                     .pop()
-                    .ok_or_else(|| Error::InvalidSetup("nothing to redo".into()))?;
+                    .ok_or_else(|| Error::invalid_setup("nothing to redo"))?;
                 self.undo.push(self.snapshot());
                 self.restore(s)?;
                 self.after_jump("redo")
@@ -479,7 +492,7 @@ impl Session {
             }
             ClientMsg::Interpolate { t } => {
                 if !(t.is_finite() && (-1.0..=2.0).contains(&t)) {
-                    return Err(Error::InvalidSetup(format!(
+                    return Err(Error::invalid_setup(format!(
                         "interpolation t must be in [-1, 2], got {t}"
                     )));
                 }
@@ -527,7 +540,7 @@ impl Session {
                 let space = self
                     .shape_space
                     .as_mut()
-                    .ok_or_else(|| Error::InvalidSetup("compute the shape space first".into()))?;
+                    .ok_or_else(|| Error::invalid_setup("compute the shape space first"))?;
                 space.recenter(&[(pair[0], u), (pair[1], v)])?;
                 let positions = space.origin();
                 let reply = modes_msg(space);
@@ -536,8 +549,8 @@ impl Session {
                 out.extend(self.frame(&positions, 0, ms, true, 0.0, "shape_space"));
                 Ok(out)
             }
-            ClientMsg::Reload => Err(Error::InvalidSetup(
-                "reload is handled by the server, not the session".into(),
+            ClientMsg::Reload => Err(Error::invalid_setup(
+                "reload is handled by the server, not the session",
             )),
         }
     }
@@ -545,7 +558,7 @@ impl Session {
     fn space(&self) -> Result<&ShapeSpace> {
         self.shape_space
             .as_ref()
-            .ok_or_else(|| Error::InvalidSetup("compute the shape space first".into()))
+            .ok_or_else(|| Error::invalid_setup("compute the shape space first"))
     }
 
     fn after_jump(&mut self, source: &str) -> Result<Vec<Reply>> {

@@ -136,7 +136,7 @@ async fn session_lives_with_its_connection_and_streams_planar_drags() {
     }
     // Inside the affine space of a translational net: exactly planar.
     assert!(
-        stats["planarity"]["max"].as_f64().unwrap() < 1e-6,
+        stats["planarity"]["max"].as_f64().unwrap() < 1e-8,
         "{stats}"
     );
     assert!(stats["iterations"].as_u64().unwrap() >= 1);
@@ -366,6 +366,29 @@ fn a_burst_of_drags_is_solved_once_for_the_newest_pose_with_one_factorization() 
         }],
     );
     assert_eq!(s.factorizations(), 3);
+    // ... and so do λ, the ROI and the planar loop (README), each once; drags in between
+    // reuse the factorization.
+    let rest = default_mesh().positions;
+    // Everything but the x = −1 column, except the handle corner on it.
+    let roi: Vec<usize> = (0..rest.len())
+        .filter(|&v| rest[v].x > -0.9 || v == CORNER)
+        .collect();
+    let changes = [
+        ClientMsg::SetLambda { lambda: 3.0 },
+        ClientMsg::SetRoi {
+            vertices: Some(roi),
+        },
+        ClientMsg::SetPlanarLoop {
+            boundary_loop: Some(0),
+        },
+    ];
+    for (k, change) in changes.into_iter().enumerate() {
+        let r = process_batch(&mut s, vec![change.clone(), drag(1, [0.0, 0.0, 0.2])]);
+        assert!(errors_of(&r).is_empty(), "{change:?}: {:?}", errors_of(&r));
+        assert_eq!(s.factorizations(), 4 + k, "{change:?}");
+        process_batch(&mut s, vec![drag(1, [0.0, 0.05, 0.2])]);
+        assert_eq!(s.factorizations(), 4 + k, "a drag after {change:?}");
+    }
 }
 
 #[test]
@@ -446,7 +469,7 @@ fn undo_redo_reset_and_interpolation_endpoints() {
         (p2[CENTRE][2] as f64 - rest[CENTRE].z) > 0.4,
         "t = 2 extrapolates"
     );
-    assert!(stats_of(&r2)[0].planarity.max < 1e-6);
+    assert!(stats_of(&r2)[0].planarity.max < 1e-8);
     assert_eq!(
         s.positions(),
         &edited[..],
@@ -498,9 +521,9 @@ fn planarize_makes_faces_planar_and_keeps_handles_fixed() {
     let r = process_batch(&mut s, vec![ClientMsg::Planarize]);
     assert!(errors_of(&r).is_empty(), "{:?}", errors_of(&r));
     let st = &stats_of(&r)[0];
-    assert!(st.planarity.max < 1e-6, "{}", st.planarity.max);
+    assert!(st.planarity.max <= 1e-8, "{}", st.planarity.max);
     let out = s.current_mesh();
-    assert!(PlanarityStats::of_mesh(&out).max < 1e-6);
+    assert!(PlanarityStats::of_mesh(&out).max <= 1e-8);
     assert_eq!(out.positions[CORNER], mesh.positions[CORNER]);
     assert_eq!(out.positions[CENTRE], mesh.positions[CENTRE]);
     process_batch(&mut s, vec![ClientMsg::Undo]);
@@ -527,7 +550,7 @@ fn shape_space_pad_and_recentre() {
     };
     let (origin, _) = at(&mut s, 0.0, 0.0);
     let (p, st) = at(&mut s, 0.05, -0.03);
-    assert!(st.planarity.max < 1e-6, "a shape-space point is planar");
+    assert!(st.planarity.max < 1e-8, "a shape-space point is planar");
     assert!(
         origin
             .iter()
@@ -719,7 +742,7 @@ async fn export_has_the_latest_edit_and_reload_picks_up_an_upload() {
         .mesh;
     let rest = default_mesh().positions;
     assert!((out.positions[CENTRE].z - rest[CENTRE].z - 0.25).abs() < 1e-9);
-    assert!(PlanarityStats::of_mesh(&out).max < 1e-6);
+    assert!(PlanarityStats::of_mesh(&out).max <= 1e-8);
 
     let small = polyaffine::generate::TranslationalParams {
         nx: 3,

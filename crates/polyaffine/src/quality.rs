@@ -88,9 +88,9 @@ pub fn face_planarity(mesh: &PolyMesh) -> Vec<f64> {
 /// that can be non-planar (degree >= 4); all zero when there are none (a triangle mesh).
 #[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PlanaritySummary {
-    /// Largest face planarity.
+    /// Largest face planarity, percent.
     pub max: f64,
-    /// Mean face planarity.
+    /// Mean face planarity, percent.
     pub mean: f64,
     /// Nearest-rank 95th percentile.
     #[serde(default)]
@@ -104,7 +104,7 @@ pub struct PlanaritySummary {
 pub type PlanarityStats = PlanaritySummary;
 
 impl PlanaritySummary {
-    /// The summary of every face of `mesh`.
+    /// Planarity of `mesh` at its own positions.
     pub fn of_mesh(mesh: &PolyMesh) -> Self {
         Self::of_positions(mesh.faces(), &mesh.positions)
     }
@@ -127,7 +127,7 @@ impl PlanaritySummary {
         }
         Self::of_values_unordered(&mut values)
     }
-    /// The summary of given per-face planarities (percent).
+    /// The summary of any list of planarity values (zeros when empty).
     pub fn of_values(values: &[f64]) -> Self {
         Self::of_values_unordered(&mut values.to_vec())
     }
@@ -173,14 +173,17 @@ pub fn face_normal(mesh: &PolyMesh, f: usize) -> Vec3 {
     if n > 0.0 { a / n } else { Vec3::zeros() }
 }
 
+/// Area of face `f` (the norm of its Newell vector area).
 pub fn face_area(mesh: &PolyMesh, f: usize) -> f64 {
     face_vector_area(mesh, f).norm()
 }
 
+/// Area of every face.
 pub fn face_areas(mesh: &PolyMesh) -> Vec<f64> {
     (0..mesh.num_faces()).map(|f| face_area(mesh, f)).collect()
 }
 
+/// Mean of the vertex positions of face `f`.
 pub fn face_centroid(mesh: &PolyMesh, f: usize) -> Vec3 {
     let face = mesh.face(f);
     face.iter().map(|&v| mesh.positions[v]).sum::<Vec3>() / face.len() as f64
@@ -200,6 +203,7 @@ pub fn bounding_box(points: &[Vec3]) -> (Vec3, Vec3) {
     (lo, hi)
 }
 
+/// Length of the diagonal of [`bounding_box`] (0 for an empty set).
 pub fn bounding_box_diagonal(points: &[Vec3]) -> f64 {
     let (lo, hi) = bounding_box(points);
     (hi - lo).norm()

@@ -334,7 +334,10 @@ fn summary(
 /// An invalid option (checked before the setup is read) is named as the option.
 fn as_option_error(e: Error) -> Error {
     match e {
-        Error::InvalidSetup(msg) => Error::InvalidSetup(format!("--{msg}")),
+        Error::InvalidSetup { key, message } => Error::InvalidSetup {
+            key,
+            message: format!("--{message}"),
+        },
         other => other,
     }
 }
@@ -342,7 +345,10 @@ fn as_option_error(e: Error) -> Error {
 /// Setup problems are reported against the setup file.
 fn in_file(path: &std::path::Path, e: Error) -> Error {
     match e {
-        Error::InvalidSetup(msg) => Error::InvalidSetup(format!("{}: {msg}", path.display())),
+        Error::InvalidSetup { key, message } => Error::InvalidSetup {
+            key,
+            message: format!("{}: {message}", path.display()),
+        },
         other => other,
     }
 }

@@ -23,6 +23,7 @@
 
 mod anderson;
 pub(crate) mod global;
+mod handles;
 pub mod local;
 pub mod weights;
 
@@ -31,7 +32,7 @@ pub use weights::{FaceWeighting, FairnessWeights};
 pub use local::Energy;
 
 use crate::affine::CompatibilitySystem;
-use crate::error::{Error, Result};
+use crate::error::{Element, Error, Result};
 use crate::mesh::{PolyMesh, Topology, Vec3};
 use crate::quality::{self, PlanarityStats};
 use crate::setup::ResolvedSetup;
@@ -41,14 +42,19 @@ use nalgebra::{Matrix3, Rotation3, Unit};
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
 
+/// Options of a [`Deformer`]; the defaults are the CLI's (ARAP, λ = 1, inverse-area weights,
+/// tol 1e-4, 50 iterations, Anderson depth 5).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct DeformOptions {
+    /// The rigidity target T_f of each face: closest rotation (ARAP) or similarity (ASAP).
     pub energy: Energy,
     /// Weight of the Dirichlet (bending) regularization, eq. 6.
     pub lambda: f64,
+    /// Face weights w_f of the rigidity term (eq. 4).
     pub weighting: FaceWeighting,
     /// Stop when the largest vertex move in an iteration is below `tol` × bbox diagonal.
     pub tol: f64,
+    /// Largest number of local/global iterations.
     pub max_iters: usize,
     /// Anderson acceleration history depth (0 disables it).
     pub anderson_depth: usize,
@@ -67,11 +73,16 @@ impl Default for DeformOptions {
     }
 }
 
+/// Wall-clock times of a solve, milliseconds (`timings_ms` in the report).
 #[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
 pub struct Timings {
+    /// [`Deformer::new`] without the factorization.
     pub setup: f64,
+    /// Numeric factorization of the global matrix (in [`Deformer::new`]).
     pub factorize: f64,
+    /// Mean time per local/global iteration of this solve.
     pub per_iteration: f64,
+    /// The whole solve.
     pub total: f64,
 }
 
@@ -98,22 +109,32 @@ pub struct StepProfile {
 /// The report of one solve; its JSON keys are a contract (`deform --report`).
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
 pub struct DeformReport {
+    /// Local/global iterations run.
     pub iterations: usize,
+    /// Whether the largest vertex move fell below `tol` × diagonal before `max_iters`.
     pub converged: bool,
+    /// The objective (eq. 6) at the result, on the mesh scaled to unit diagonal.
     pub energy: f64,
     /// Area-weighted RMS of ‖A_f − T_f‖_F over the faces in the ROI, T_f from the energy.
     pub rigidity_error: f64,
+    /// Planarity of the rest mesh.
     pub input_planarity: PlanarityStats,
+    /// Planarity of the result.
     pub output_planarity: PlanarityStats,
     /// Largest |(p_i − p_j) A_f − (q_i − q_j)| over all halfedges / bbox diagonal.
     pub max_constraint_error: f64,
+    /// Largest distance of a handle vertex from its target / bbox diagonal.
     pub max_handle_error: f64,
+    /// Where the time went.
     pub timings_ms: Timings,
     /// Energy after each iteration (non-increasing); the last entry is the result's.
     pub energy_history: Vec<f64>,
     /// Iterations whose Anderson-accelerated step was accepted.
     pub accelerated_iterations: usize,
+    /// Unknowns of the global step (free vertex positions and face normal images), summed
+    /// over its systems.
     pub unknowns: usize,
+    /// Compatibility rows of the global step, summed over its systems.
     pub constraints: usize,
     /// Per-iteration cost breakdown (`bench deform` prints its medians).
     pub profile: StepProfile,
@@ -122,9 +143,11 @@ pub struct DeformReport {
 /// The result of [`Deformer::solve`].
 #[derive(Debug, Clone)]
 pub struct Solution {
+    /// Deformed positions, one per mesh vertex, in the mesh's own units.
     pub positions: Vec<Vec3>,
     /// Per-face affine maps (row convention, q = p A_f + t_f), in the mesh's own units.
     pub maps: Vec<Matrix3<f64>>,
+    /// Iterations, errors, planarity and timings of the solve.
     pub report: DeformReport,
 }
 
@@ -146,6 +169,10 @@ pub struct Deformer {
     dirichlet: Vec<(usize, usize, f64)>,
     systems: Vec<GlobalSystem>,
     handle_vertices: Vec<usize>,
+    /// Per handle: its range in `handle_vertices`, and the current targets of all handle
+    /// vertices (mesh units) for [`Deformer::set_handle_transform`] (see `handles.rs`).
+    handle_ranges: Vec<std::ops::Range<usize>>,
+    handle_targets: Vec<Vec3>,
     /// Held coordinates from prescribed curve planes: (vertex, internal z).
     plane_held: Vec<(usize, f64)>,
     input_planarity: PlanarityStats,
@@ -165,7 +192,7 @@ impl Deformer {
         check_options(options)?;
         let nv = mesh.num_vertices();
         if setup.in_roi.len() != nv {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "setup was resolved for {} vertices, the mesh has {nv}",
                 setup.in_roi.len()
             )));
@@ -173,9 +200,10 @@ impl Deformer {
         let topo = Topology::new(mesh.faces(), nv);
         if let Some(&e) = topo.non_manifold_edges.first() {
             let [a, b] = topo.edges[e].vertices;
-            return Err(Error::InvalidMesh(format!(
-                "edge {a}-{b} is shared by more than two faces (non-manifold)"
-            )));
+            return Err(Error::invalid_mesh(
+                Element::Edge(a, b),
+                format!("edge {a}-{b} is shared by more than two faces (non-manifold)"),
+            ));
         }
 
         // Prescribed curve planes must share one normal: we rotate the problem so that it
@@ -188,7 +216,7 @@ impl Deformer {
                         None => n = Some(pn),
                         Some(n0) if n0.cross(&pn).norm() < 1e-9 => {}
                         Some(_) => {
-                            return Err(Error::InvalidSetup(format!(
+                            return Err(Error::invalid_setup(format!(
                                 "planar curve {k}: all prescribed planes must be parallel \
                                  (omit \"plane\" to keep a curve planar in a free plane)"
                             )));
@@ -208,7 +236,10 @@ impl Deformer {
         let centre = (lo + hi) * 0.5;
         let diag = (hi - lo).norm();
         if !(diag > 0.0) {
-            return Err(Error::InvalidMesh("the mesh has zero extent".into()));
+            return Err(Error::invalid_mesh(
+                Element::Mesh,
+                "the mesh has zero extent",
+            ));
         }
         let scale = diag;
         let to_internal = |p: Vec3| frame * ((p - centre) / scale);
@@ -221,14 +252,14 @@ impl Deformer {
             .map(|f| mesh.face(f).iter().any(|&v| setup.in_roi[v]))
             .collect();
         if !active.iter().any(|&a| a) {
-            return Err(Error::InvalidSetup(
-                "the region of interest touches no face".into(),
+            return Err(Error::invalid_setup(
+                "the region of interest touches no face",
             ));
         }
         let mut compat =
             CompatibilitySystem::build(&rest_internal, Some(&active)).map_err(|(f, why)| {
                 // Faces outside the ROI keep the identity map and may be degenerate.
-                Error::InvalidSetup(format!(
+                Error::invalid_setup(format!(
                     "face {f} inside the region of interest is degenerate: {why}"
                 ))
             })?;
@@ -256,7 +287,7 @@ impl Deformer {
                     }
                     compat
                         .push_polygon(&pts, va, c.closed)
-                        .map_err(|why| Error::InvalidSetup(format!("planar curve {k}: {why}")))?;
+                        .map_err(|why| Error::invalid_setup(format!("planar curve {k}: {why}")))?;
                     polygon_vertices.push(c.vertices.clone());
                     active.push(c.vertices.iter().any(|&v| setup.in_roi[v]));
                 }
@@ -278,12 +309,16 @@ impl Deformer {
         // plane values.
         let mut held = vec![false; nv];
         let mut handle_vertices = Vec::new();
+        let mut handle_ranges = Vec::with_capacity(setup.handles.len());
         for h in &setup.handles {
+            let start = handle_vertices.len();
             for &v in &h.vertices {
                 held[v] = true;
                 handle_vertices.push(v);
             }
+            handle_ranges.push(start..handle_vertices.len());
         }
+        let handle_targets = handles::setup_targets(setup, &mesh.positions)?;
         for v in 0..nv {
             if !setup.in_roi[v] {
                 held[v] = true;
@@ -299,7 +334,7 @@ impl Deformer {
             comp_held[c] |= mesh.face(f).iter().any(|&v| held[v]);
         }
         if let Some(c) = (0..topo.num_components).find(|&c| comp_active[c] && !comp_held[c]) {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "connected component {c} has no handle and no vertex outside the region of \
                  interest, so its position is undetermined"
             )));
@@ -368,6 +403,8 @@ impl Deformer {
             dirichlet,
             systems,
             handle_vertices,
+            handle_ranges,
+            handle_targets,
             plane_held,
             warm: None,
             setup_ms,
@@ -391,6 +428,7 @@ impl Deformer {
             .collect()
     }
 
+    /// The options the deformer was built with.
     pub fn options(&self) -> &DeformOptions {
         &self.options
     }
@@ -419,7 +457,7 @@ impl Deformer {
     /// Starts the next solve from these positions (e.g. a known solution), mesh units.
     pub fn set_initial_positions(&mut self, positions: &[Vec3]) -> Result<()> {
         if positions.len() != self.rest.num_vertices() {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "initial positions: expected {}, got {}",
                 self.rest.num_vertices(),
                 positions.len()
@@ -458,7 +496,7 @@ impl Deformer {
     ) -> Result<Solution> {
         let t0 = Instant::now();
         if targets.len() != self.handle_vertices.len() {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "expected {} handle targets, got {}",
                 self.handle_vertices.len(),
                 targets.len()
@@ -468,7 +506,7 @@ impl Deformer {
             .iter()
             .position(|t| !t.iter().all(|c| c.is_finite()))
         {
-            return Err(Error::InvalidSetup(format!(
+            return Err(Error::invalid_setup(format!(
                 "handle target {k} (vertex {}) is not finite",
                 self.handle_vertices[k]
             )));
@@ -768,19 +806,19 @@ impl Deformer {
 /// caller can report option errors as such.
 pub fn check_options(o: &DeformOptions) -> Result<()> {
     if !(o.lambda.is_finite() && o.lambda >= 0.0) {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "lambda must be a non-negative number, got {}",
             o.lambda
         )));
     }
     if !(o.tol.is_finite() && o.tol > 0.0) {
-        return Err(Error::InvalidSetup(format!(
+        return Err(Error::invalid_setup(format!(
             "tol must be positive, got {}",
             o.tol
         )));
     }
     if o.max_iters == 0 {
-        return Err(Error::InvalidSetup("max-iters must be at least 1".into()));
+        return Err(Error::invalid_setup("max-iters must be at least 1"));
     }
     Ok(())
 }

@@ -10,9 +10,10 @@ mod topology;
 pub use repair::{OrientReport, WeldReport};
 pub use topology::{Edge, Topology};
 
-use crate::error::{Error, Result};
+use crate::error::{Element, Error, Result};
 use nalgebra::Vector3;
 
+/// A 3-D point or vector (f64).
 pub type Vec3 = Vector3<f64>;
 
 /// Faces of any degree >= 3 in compressed-row (CSR) storage: the vertices of face `f` are
@@ -26,12 +27,14 @@ pub struct FaceList {
 }
 
 impl FaceList {
+    /// No faces.
     pub fn new() -> Self {
         FaceList {
             offsets: vec![0],
             indices: Vec::new(),
         }
     }
+    /// No faces, with room for `faces` faces of `corners` corners in total.
     pub fn with_capacity(faces: usize, corners: usize) -> Self {
         let mut offsets = Vec::with_capacity(faces + 1);
         offsets.push(0);
@@ -45,9 +48,11 @@ impl FaceList {
         self.indices.extend_from_slice(face);
         self.offsets.push(self.indices.len());
     }
+    /// Number of faces.
     pub fn len(&self) -> usize {
         self.offsets.len() - 1
     }
+    /// True when there are no faces.
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }
@@ -55,12 +60,15 @@ impl FaceList {
     pub fn num_corners(&self) -> usize {
         self.indices.len()
     }
+    /// The vertex indices of face `f`, in order.
     pub fn face(&self, f: usize) -> &[usize] {
         &self.indices[self.offsets[f]..self.offsets[f + 1]]
     }
+    /// The vertex indices of face `f`, writable (e.g. to reorient it).
     pub fn face_mut(&mut self, f: usize) -> &mut [usize] {
         &mut self.indices[self.offsets[f]..self.offsets[f + 1]]
     }
+    /// The number of vertices of face `f`.
     pub fn degree(&self, f: usize) -> usize {
         self.offsets[f + 1] - self.offsets[f]
     }
@@ -76,15 +84,19 @@ impl FaceList {
             h + 1
         }
     }
+    /// Every face's vertex indices, in face order.
     pub fn iter(&self) -> impl ExactSizeIterator<Item = &[usize]> + '_ {
         self.offsets.windows(2).map(|w| &self.indices[w[0]..w[1]])
     }
+    /// CSR offsets: face f is `indices()[offsets()[f]..offsets()[f + 1]]`.
     pub fn offsets(&self) -> &[usize] {
         &self.offsets
     }
+    /// All faces' vertex indices, concatenated.
     pub fn indices(&self) -> &[usize] {
         &self.indices
     }
+    /// All faces' vertex indices, writable (the face sizes stay).
     pub fn indices_mut(&mut self) -> &mut [usize] {
         &mut self.indices
     }
@@ -128,32 +140,38 @@ pub fn coordinate_problem(c: f64) -> Option<String> {
 /// [`PolyMesh::degenerate_faces`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct PolyMesh {
+    /// Vertex positions; a face refers to them by index.
     pub positions: Vec<Vec3>,
     faces: FaceList,
 }
 
 impl PolyMesh {
+    /// A mesh from positions and faces; checks the invariants above.
     pub fn new(positions: Vec<Vec3>, faces: FaceList) -> Result<Self> {
         for (v, p) in positions.iter().enumerate() {
             if let Some(problem) = p.iter().find_map(|&c| coordinate_problem(c)) {
-                return Err(Error::InvalidMesh(format!(
-                    "vertex {v} has {problem}: ({}, {}, {})",
-                    p.x, p.y, p.z
-                )));
+                return Err(Error::invalid_mesh(
+                    Element::Vertex(v),
+                    format!("vertex {v} has {problem}: ({}, {}, {})", p.x, p.y, p.z),
+                ));
             }
         }
         let n = positions.len();
         for (f, face) in faces.iter().enumerate() {
             if face.len() < 3 {
-                return Err(Error::InvalidMesh(format!(
-                    "face {f} has {} vertices; a face needs at least 3",
-                    face.len()
-                )));
+                return Err(Error::invalid_mesh(
+                    Element::Face(f),
+                    format!(
+                        "face {f} has {} vertices; a face needs at least 3",
+                        face.len()
+                    ),
+                ));
             }
             if let Some(&v) = face.iter().find(|&&v| v >= n) {
-                return Err(Error::InvalidMesh(format!(
-                    "face {f} refers to vertex {v}, but the mesh has {n} vertices"
-                )));
+                return Err(Error::invalid_mesh(
+                    Element::Face(f),
+                    format!("face {f} refers to vertex {v}, but the mesh has {n} vertices"),
+                ));
             }
         }
         Ok(PolyMesh { positions, faces })
@@ -164,15 +182,19 @@ impl PolyMesh {
         PolyMesh::new(positions, faces.iter().map(|f| f.as_slice()).collect())
     }
 
+    /// The faces.
     pub fn faces(&self) -> &FaceList {
         &self.faces
     }
+    /// Number of vertices (used or not).
     pub fn num_vertices(&self) -> usize {
         self.positions.len()
     }
+    /// Number of faces.
     pub fn num_faces(&self) -> usize {
         self.faces.len()
     }
+    /// The vertex indices of face `f`, in order.
     pub fn face(&self, f: usize) -> &[usize] {
         self.faces.face(f)
     }
@@ -184,11 +206,14 @@ impl PolyMesh {
     /// Same connectivity, new positions (e.g. a deformation result).
     pub fn with_positions(&self, positions: Vec<Vec3>) -> Result<Self> {
         if positions.len() != self.positions.len() {
-            return Err(Error::InvalidMesh(format!(
-                "expected {} positions, got {}",
-                self.positions.len(),
-                positions.len()
-            )));
+            return Err(Error::invalid_mesh(
+                Element::Mesh,
+                format!(
+                    "expected {} positions, got {}",
+                    self.positions.len(),
+                    positions.len()
+                ),
+            ));
         }
         PolyMesh::new(positions, self.faces.clone())
     }
@@ -207,6 +232,7 @@ impl PolyMesh {
         used
     }
 
+    /// Indices of the vertices no face uses, ascending.
     pub fn unused_vertices(&self) -> Vec<usize> {
         self.used_vertices()
             .iter()
