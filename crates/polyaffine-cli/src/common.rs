@@ -236,23 +236,23 @@ impl OwnedDir<'_> {
         if !self.dir.exists() {
             return polyaffine::io::write_dir_atomic(self.dir, files);
         }
-        let name = self
-            .dir
+        // The canonical path: `-o .` or `-o out/` still has a name and a parent.
+        let dir = file_key(self.dir);
+        let name = dir
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_else(|| "out".into());
         let sibling = |what: &str| {
-            self.dir
-                .with_file_name(format!(".{name}.polyaffine-{what}-{}", std::process::id()))
+            dir.with_file_name(format!(".{name}.polyaffine-{what}-{}", std::process::id()))
         };
         let (new, old) = (sibling("new"), sibling("old"));
         polyaffine::io::write_dir_atomic(&new, files)?;
-        std::fs::rename(self.dir, &old).map_err(|e| {
+        std::fs::rename(&dir, &old).map_err(|e| {
             let _ = std::fs::remove_dir_all(&new);
             Error::io(self.dir, e)
         })?;
-        if let Err(e) = std::fs::rename(&new, self.dir) {
-            let _ = std::fs::rename(&old, self.dir);
+        if let Err(e) = std::fs::rename(&new, &dir) {
+            let _ = std::fs::rename(&old, &dir);
             let _ = std::fs::remove_dir_all(&new);
             return Err(Error::io(self.dir, e));
         }

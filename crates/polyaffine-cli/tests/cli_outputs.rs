@@ -73,6 +73,34 @@ fn rerunning_interpolate_replaces_its_output_whole_and_refuses_foreign_directori
     ok("0.5");
     // The earlier run's frame_001/002 are gone: the directory is exactly this run's.
     assert_eq!(names(&frames), ["frame_000.obj", "report.json"]);
+    // Named with a trailing slash: the same directory, replaced in place, no staging
+    // directory left beside it.
+    let slash = format!("{}/", s(&frames));
+    let o = run(&[
+        "interpolate",
+        s(&vase),
+        s(&vase),
+        "--t",
+        "0,1",
+        "-o",
+        &slash,
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(
+        names(&frames),
+        ["frame_000.obj", "frame_001.obj", "report.json"]
+    );
+    assert_eq!(names(&dir), ["frames", "vase.obj"]);
+    let o = run(&[
+        "interpolate",
+        s(&vase),
+        s(&vase),
+        "--t",
+        "0.5",
+        "-o",
+        s(&frames),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 
     // Someone else's file in the directory: refused, nothing touched.
     std::fs::write(frames.join("notes.txt"), "mine").unwrap();
