@@ -72,6 +72,28 @@ fn an_edit_outside_the_affine_space_is_called_so_with_what_helps() {
 }
 
 #[test]
+fn an_unconverged_solve_says_which_option_continues_it() {
+    let dir = temp_dir("cli_guidance", "unconverged");
+    let mesh = vase(&dir);
+    let stretch = r#"{"roi": "all", "handles": [{"boundary_loop": 0},
+        {"boundary_loop": 1, "translate": [0, 0, 3]}]}"#;
+    let (r, stderr) = deform(
+        &mesh,
+        stretch,
+        &dir,
+        &["--max-iters", "1", "--anderson", "0"],
+    );
+    assert_eq!(r["converged"], false, "{r}");
+    assert!(
+        stderr.contains("stopped at the iteration limit (1)") && stderr.contains("--max-iters"),
+        "{stderr}"
+    );
+    let (r, stderr) = deform(&mesh, stretch, &dir, &[]);
+    assert_eq!(r["converged"], true, "{r}");
+    assert!(!stderr.contains("iteration limit"), "{stderr}");
+}
+
+#[test]
 fn a_large_rigidity_error_is_explained_and_a_rigid_motion_is_not() {
     let dir = temp_dir("cli_guidance", "rigidity");
     let mesh = vase(&dir);

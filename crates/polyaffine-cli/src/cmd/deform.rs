@@ -262,6 +262,13 @@ fn summary(
                 .unwrap_or_default()
         ));
     }
+    if !r.converged {
+        lines.push(format!(
+            "note: stopped at the iteration limit ({}) while vertices still moved more than \
+             --tol × the diagonal; a larger --max-iters continues, a larger --tol stops sooner",
+            r.iterations
+        ));
+    }
     // After --planarize the output is planar whatever the affine solve met.
     let left_space = planarized.is_none() && r.max_constraint_error > EXACT;
     // "Well above": ten times the input's worst face and above 1e-6 %.
