@@ -98,13 +98,15 @@ fn main() {
     }
 }
 
-/// The message of a failed command, blaming the right thing: an invalid option (the
-/// commands' option checks start their messages with the option, `--max-iters …`) is
-/// not an "invalid setup", whatever library variant carried it.
+/// The message of a failed command, blaming the right thing: an invalid option or output
+/// path (the key `common::USAGE`, or a message that starts with the option,
+/// `--max-iters …`) is not an "invalid setup", whatever library variant carried it.
 fn blamed(e: &polyaffine::Error) -> String {
     match e {
-        polyaffine::Error::InvalidSetup { message, .. }
-            if message.starts_with("--") || message.starts_with("-o ") =>
+        polyaffine::Error::InvalidSetup { key, message }
+            if key.as_deref() == Some(common::USAGE)
+                || message.starts_with("--")
+                || message.starts_with("-o ") =>
         {
             message.clone()
         }

@@ -235,11 +235,15 @@ fn summary(
 ) -> Vec<String> {
     use crate::human::{converged, count, duration_ms, number, percent, planarity};
     let mut lines = vec![format!(
-        "deform: {} ({}), {} (input max {}), constraint error {} of the diagonal, rigidity error {}, {}",
+        "deform: {} ({}), {}{}, constraint error {} of the diagonal, rigidity error {}, {}",
         count(r.iterations, "iteration"),
         converged(r.converged),
         planarity(&r.output_planarity, planarity_applies),
-        percent(r.input_planarity.max),
+        if planarity_applies {
+            format!(" (input max {})", percent(r.input_planarity.max))
+        } else {
+            String::new()
+        },
         number(r.max_constraint_error),
         number(r.rigidity_error),
         duration_ms(crate::report::elapsed_ms())
@@ -256,6 +260,13 @@ fn summary(
                 .as_deref()
                 .map(|m| format!(" ({m})"))
                 .unwrap_or_default()
+        ));
+    }
+    if !r.converged {
+        lines.push(format!(
+            "note: stopped at the iteration limit ({}) while vertices still moved more than \
+             --tol × the diagonal; a larger --max-iters continues, a larger --tol stops sooner",
+            r.iterations
         ));
     }
     // After --planarize the output is planar whatever the affine solve met.

@@ -133,10 +133,10 @@ fn plan(args: &Args) -> Result<Plan> {
     let k = args.targets.len();
     match (&args.t, args.weights.is_empty()) {
         (Some(_), false) => Err(Error::invalid_setup(
-            "give either --t or --weights, not both",
+            "--t and --weights: give one of them, not both",
         )),
         (None, true) => Err(Error::invalid_setup(
-            "give the frames to compute: --t LIST (one target) or --weights SETS",
+            "--t or --weights: give the frames to compute, --t LIST (one target) or --weights SETS",
         )),
         (Some(t), true) => {
             if k != 1 {

@@ -39,7 +39,7 @@ pub fn run(args: Args) -> Result<()> {
     }
     if inputs.is_empty() {
         return Err(Error::invalid_setup(
-            "give at least one mesh or --generated N",
+            "--generated: give at least one mesh or --generated N",
         ));
     }
     for (name, mesh) in &inputs {
