@@ -533,7 +533,13 @@ impl GlobalSystem {
     fn refine(&mut self, accuracy: Accuracy) -> f64 {
         let (target, steps) = match accuracy {
             Accuracy::Iterate => (1e-10, 1),
-            Accuracy::Exact => (1e-15, 30),
+            // 1e-14 is the round-off floor of the residual (2.7e-15 to 8e-15 relative on
+            // the meshes of `bench deform`): a lower target was never met, so every solve
+            // ended with one more step that only detected the stall (refinement steps per
+            // iteration at 1e-15 → 1e-14: dragon_quad.off 4.86 → 3.71, YasIsland.off
+            // 3.67 → 2.67, six.off 5.17 → 4.50, identical iteration counts and rigidity
+            // errors to 9 digits; see docs/performance.md).
+            Accuracy::Exact => (1e-14, 30),
         };
         let (n, k) = (self.nx + self.ny, self.coords.len());
         let rhs_norm = self.rhs.norm_l2().max(f64::MIN_POSITIVE);
@@ -586,38 +592,57 @@ impl GlobalSystem {
     /// resid = rhs − K₀ sol (scaled system), with K₀ the unregularized KKT matrix.
     fn residual(&self, resid: &mut Mat<f64>) {
         resid.copy_from(&self.rhs);
+        match self.coords.len() {
+            1 => self.subtract_kkt_product::<1>(resid),
+            2 => self.subtract_kkt_product::<2>(resid),
+            3 => self.subtract_kkt_product::<3>(resid),
+            k => unreachable!("{k} coordinates"),
+        }
+    }
+
+    /// resid −= K₀ sol for the K columns at once, so the stored lower triangle is read once
+    /// per product rather than once per coordinate.
+    fn subtract_kkt_product<const K: usize>(&self, resid: &mut Mat<f64>) {
         let a = self.kkt.as_ref();
         let col_ptr = a.symbolic().col_ptr();
         let row_idx = a.symbolic().row_idx();
         let val = a.val();
         let n = a.ncols();
-        for kk in 0..self.coords.len() {
-            let x = self
-                .sol
-                .col(kk)
+        let x: [&[f64]; K] = std::array::from_fn(|c| {
+            self.sol
+                .col(c)
                 .try_as_col_major()
                 .expect("contiguous")
-                .as_slice();
-            let r = resid
-                .col_mut(kk)
+                .as_slice()
+        });
+        let mut cols = resid.col_iter_mut();
+        let r: [&mut [f64]; K] = std::array::from_fn(|_| {
+            cols.next()
+                .expect("one column per coordinate")
                 .try_as_col_major_mut()
                 .expect("contiguous")
-                .as_slice_mut();
-            for j in 0..n {
-                let xj = x[j];
-                let mut acc = 0.0;
-                for p in col_ptr[j]..col_ptr[j + 1] {
-                    let i = row_idx[p];
-                    let v = val[p];
-                    r[i] -= v * xj;
-                    acc += v * x[i];
+                .as_slice_mut()
+        });
+        for j in 0..n {
+            let xj: [f64; K] = std::array::from_fn(|c| x[c][j]);
+            let mut acc = [0.0; K];
+            for p in col_ptr[j]..col_ptr[j + 1] {
+                let (i, v) = (row_idx[p], val[p]);
+                for c in 0..K {
+                    r[c][i] -= v * xj[c];
+                    acc[c] += v * x[c][i];
                 }
-                // The diagonal entry was counted twice above.
-                r[j] -= acc - diag_of(col_ptr, row_idx, val, j) * xj;
             }
-            // Undo the −δ regularization on the multiplier block.
+            // The diagonal entry was counted twice above.
+            let d = diag_of(col_ptr, row_idx, val, j);
+            for c in 0..K {
+                r[c][j] -= acc[c] - d * xj[c];
+            }
+        }
+        // Undo the −δ regularization on the multiplier block.
+        for c in 0..K {
             for i in self.nx..n {
-                r[i] -= self.delta * x[i];
+                r[c][i] -= self.delta * x[c][i];
             }
         }
     }
