@@ -24,11 +24,13 @@
 mod anderson;
 pub(crate) mod global;
 pub mod local;
+pub mod planar_space;
 pub mod weights;
 
 pub use weights::{FaceWeighting, FairnessWeights};
 
 pub use local::Energy;
+pub use planar_space::{PlanarSpaceDeformer, PlanarSpaceOptions, Space, SpaceReport};
 
 use crate::affine::CompatibilitySystem;
 use crate::error::{Error, Result};

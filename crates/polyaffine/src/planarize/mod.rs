@@ -210,6 +210,29 @@ pub struct PlanarizeResult {
     pub report: PlanarizeReport,
 }
 
+/// Work buffers of [`Planarizer::al_iteration`].
+pub(super) struct AlWork {
+    rhs: Vec<f64>,
+    sol: Vec<f64>,
+    /// The last full step (positions).
+    pub(super) step: Vec<Vec3>,
+    trial: Vec<Vec3>,
+    trial_planes: Vec<Plane>,
+}
+
+impl AlWork {
+    pub(super) fn new(p: &Planarizer, x: &[Vec3]) -> Self {
+        let n = 3 * p.free_vertices.len();
+        AlWork {
+            rhs: vec![0.0; n],
+            sol: vec![0.0; n],
+            step: vec![Vec3::zeros(); p.num_vertices],
+            trial: x.to_vec(),
+            trial_planes: p.planes.clone(),
+        }
+    }
+}
+
 /// A face's plane n·x = d (|n| = 1).
 #[derive(Debug, Clone, Copy, Default)]
 struct Plane {
@@ -275,6 +298,22 @@ pub struct Planarizer {
     corner_m: Vec<Matrix3<f64>>,
     lin_residual: Vec<f64>,
     grad: Vec<Vec3>,
+    /// Edge springs (i, j, w) of the objective, ½ w |x_i − x_j − r|², and their targets r
+    /// (empty for the plain planarizer; see [`Planarizer::with_springs`]).
+    springs: Vec<(usize, usize, f64)>,
+    spring_targets: Vec<Vec3>,
+    /// Start of the springs' constant matrix values in `values`, and those values.
+    spring_offset: usize,
+    spring_values: Vec<f64>,
+    /// Weight of the closeness term in the objective (`options.closeness`).
+    closeness_weight: f64,
+    /// Scale of the objective's Hessian: w_c, or the mean spring stiffness when the
+    /// closeness weight is 0. Sets the proximal shifts, the penalty and the retraction's
+    /// closeness weight. Equal to w_c for the plain planarizer.
+    scale: f64,
+    /// While retracting onto the planar set (`project`), the objective is closeness
+    /// (weight `scale`) anchored at the current iterate plus fairness, without springs.
+    projecting: bool,
 }
 
 impl Planarizer {
@@ -349,15 +388,10 @@ impl Planarizer {
         let (centre, scale) = normalization(&x0);
         let xn0: Vec<Vec3> = x0.iter().map(|p| (p - centre) / scale).collect();
         let mut x = xn0.clone();
-        let mut trial = xn0.clone();
         self.lambda.iter_mut().for_each(|l| *l = 0.0);
         // Start from the best-fit planes.
         self.fit_planes(&x)?;
-        let nf = self.free_vertices.len();
-        let mut rhs = vec![0.0; 3 * nf];
-        let mut sol = vec![0.0; 3 * nf];
-        let mut step = vec![Vec3::zeros(); nv];
-        let mut trial_planes = self.planes.clone();
+        let mut work = AlWork::new(self, &xn0);
         let mut iterations = 0;
         let mut stalled = 0;
         let mut last_level: usize = 0;
@@ -381,103 +415,17 @@ impl Planarizer {
                 self.lambda.iter_mut().for_each(|l| *l = 0.0);
             }
             let xn0 = &anchor;
-            let merit = self.merit(&x, xn0, &self.planes);
-            // Levels 0..LEVELS-1: the SQP (Lagrangian-curvature) matrix plus a proximal shift
-            // μ I on the positions (0, then growing); the last level is Gauss–Newton, whose
-            // matrix is positive definite by construction. A level fails if the factorization
-            // breaks down (an indefinite matrix), the solve is inaccurate, the direction is
-            // not a descent direction, or the line search finds no decrease; the next
-            // iteration starts one level below the last successful one, as in
-            // Levenberg–Marquardt. Shifts change the path, never the fixed point.
-            let mut accepted = None;
-            let mut level = last_level.saturating_sub(1);
-            while level < LEVELS {
-                let newton = level + 1 < LEVELS;
-                let shift = if newton && level > 0 {
-                    self.options.closeness * 10f64.powi(level as i32 - 1)
-                } else {
-                    0.0
-                };
-                self.linearize(&x, xn0, newton, &mut rhs)?;
-                for v in &mut self.values[self.closeness_offset..self.closeness_offset + 3 * nf] {
-                    *v = self.options.closeness + shift;
-                }
-                let matrix = self.pattern.matrix(&self.values)?;
-                let factored = self.ldlt.factorize(&matrix);
-                self.factorizations += 1;
-                if let Err(e) = factored {
-                    if newton {
-                        level += 1;
-                        continue;
-                    }
-                    return Err(e);
-                }
-                sol.copy_from_slice(&rhs);
-                self.ldlt
-                    .solve_in_place(faer::MatMut::from_column_major_slice_mut(
-                        &mut sol,
-                        3 * nf,
-                        1,
-                    ));
-                // A silently regularized (indefinite) factorization shows up as a large
-                // residual; a non-descent direction means the same.
-                let res = residual_norm(&matrix, &sol, &rhs);
-                let descent: f64 = sol.iter().zip(&rhs).map(|(a, b)| a * b).sum();
-                let rhs_norm = rhs.iter().map(|v| v * v).sum::<f64>().sqrt();
-                let finite = sol.iter().all(|v| v.is_finite());
-                let ok = finite && res <= 1e-6 * rhs_norm && descent > 0.0;
-                if !ok {
-                    if trace {
-                        eprintln!(
-                            "  level {level} rejected: residual {res:.2e}, rhs {rhs_norm:.2e}, descent {descent:.2e}"
-                        );
-                    }
-                    if newton {
-                        level += 1;
-                        continue;
-                    }
-                    if rhs_norm == 0.0 || !finite {
-                        break;
-                    }
-                }
-                for (k, &v) in self.free_vertices.iter().enumerate() {
-                    step[v] = Vec3::new(sol[3 * k], sol[3 * k + 1], sol[3 * k + 2]);
-                }
-                self.back_substitute(&step);
-                // Backtracking on the augmented-Lagrangian merit (multipliers held fixed).
-                let mut alpha = 1.0;
-                for _ in 0..40 {
-                    for &v in &self.free_vertices {
-                        trial[v] = x[v] + step[v] * alpha;
-                    }
-                    self.trial_planes(alpha, &mut trial_planes);
-                    let m = self.merit(&trial, xn0, &trial_planes);
-                    if m.is_finite() && m < merit {
-                        accepted = Some(alpha);
-                        break;
-                    }
-                    alpha *= 0.5;
-                }
-                if accepted.is_some() {
-                    break;
-                }
-                if trace {
-                    eprintln!("  level {level}: line search failed");
-                }
-                level += 1;
-            }
-            last_level = level;
-            let Some(alpha) = accepted else {
-                // No decrease even for a tiny step: round-off level or an impossible set.
+            // (For the trace only: `al_iteration` evaluates its own.)
+            let merit = if trace {
+                self.merit(&x, xn0, &self.planes)
+            } else {
+                f64::NAN
+            };
+            let Some(alpha) = self.al_iteration(&mut x, xn0, &mut last_level, &mut work, trace)?
+            else {
                 break;
             };
-            std::mem::swap(&mut x, &mut trial);
-            std::mem::swap(&mut self.planes, &mut trial_planes);
-            // Proximal multiplier update with the linearized constraint r + J Δz.
-            let rho = self.penalty;
-            for h in 0..self.lambda.len() {
-                self.lambda[h] += alpha * rho * self.lin_residual[h];
-            }
+            let step = &work.step;
             // Progress is judged on the faces that can change: a face whose vertices are
             // all fixed keeps its planarity, and must not stall the others.
             let stats = self.movable_planarity(&x);
@@ -547,6 +495,125 @@ impl Planarizer {
         let mut result = self.finish(positions, out, iterations, input_planarity, message, start);
         result.report.stationarity_residual = stationarity.is_finite().then_some(stationarity);
         Ok(result)
+    }
+
+    /// One iteration of the augmented-Lagrangian SQP (the optimize and snap phases of
+    /// `solve`, and the planar-space deformer): the regularised Newton system at (x, planes,
+    /// λ) with the level fallback below, a backtracking line search on the merit Φ
+    /// (closeness anchored at `xn0`), and the proximal multiplier update. On success x and
+    /// the planes hold the new iterate, `work.step` the full step, and the step length α is
+    /// returned; None if no level gave a decrease.
+    pub(super) fn al_iteration(
+        &mut self,
+        x: &mut Vec<Vec3>,
+        xn0: &[Vec3],
+        last_level: &mut usize,
+        work: &mut AlWork,
+        trace: bool,
+    ) -> Result<Option<f64>> {
+        let merit = self.merit(x, xn0, &self.planes);
+        // Levels 0..LEVELS-1: the SQP (Lagrangian-curvature) matrix plus a proximal shift
+        // μ I on the positions (0, then growing); the last level is Gauss–Newton, whose
+        // matrix is positive definite by construction. A level fails if the factorization
+        // breaks down (an indefinite matrix), the solve is inaccurate, the direction is
+        // not a descent direction, or the line search finds no decrease; the next
+        // iteration starts one level below the last successful one, as in
+        // Levenberg–Marquardt. Shifts change the path, never the fixed point.
+        let mut accepted = None;
+        let mut level = last_level.saturating_sub(1);
+        let AlWork {
+            rhs,
+            sol,
+            step,
+            trial,
+            trial_planes,
+        } = work;
+        let nf = self.free_vertices.len();
+        while level < LEVELS {
+            let newton = level + 1 < LEVELS;
+            let shift = if newton && level > 0 {
+                self.scale * 10f64.powi(level as i32 - 1)
+            } else {
+                0.0
+            };
+            self.linearize(x, xn0, newton, rhs)?;
+            let w = self.current_closeness();
+            for v in &mut self.values[self.closeness_offset..self.closeness_offset + 3 * nf] {
+                *v = w + shift;
+            }
+            let matrix = self.pattern.matrix(&self.values)?;
+            let factored = self.ldlt.factorize(&matrix);
+            self.factorizations += 1;
+            if let Err(e) = factored {
+                if newton {
+                    level += 1;
+                    continue;
+                }
+                return Err(e);
+            }
+            sol.copy_from_slice(rhs);
+            self.ldlt
+                .solve_in_place(faer::MatMut::from_column_major_slice_mut(sol, 3 * nf, 1));
+            // A silently regularized (indefinite) factorization shows up as a large
+            // residual; a non-descent direction means the same.
+            let res = residual_norm(&matrix, sol, rhs);
+            let descent: f64 = sol.iter().zip(rhs.iter()).map(|(a, b)| a * b).sum();
+            let rhs_norm = rhs.iter().map(|v| v * v).sum::<f64>().sqrt();
+            let finite = sol.iter().all(|v| v.is_finite());
+            let ok = finite && res <= 1e-6 * rhs_norm && descent > 0.0;
+            if !ok {
+                if trace {
+                    eprintln!(
+                        "  level {level} rejected: residual {res:.2e}, rhs {rhs_norm:.2e}, descent {descent:.2e}"
+                    );
+                }
+                if newton {
+                    level += 1;
+                    continue;
+                }
+                if rhs_norm == 0.0 || !finite {
+                    break;
+                }
+            }
+            for (k, &v) in self.free_vertices.iter().enumerate() {
+                step[v] = Vec3::new(sol[3 * k], sol[3 * k + 1], sol[3 * k + 2]);
+            }
+            self.back_substitute(step);
+            // Backtracking on the augmented-Lagrangian merit (multipliers held fixed).
+            let mut alpha = 1.0;
+            for _ in 0..40 {
+                for &v in &self.free_vertices {
+                    trial[v] = x[v] + step[v] * alpha;
+                }
+                self.trial_planes(alpha, trial_planes);
+                let m = self.merit(trial, xn0, trial_planes);
+                if m.is_finite() && m < merit {
+                    accepted = Some(alpha);
+                    break;
+                }
+                alpha *= 0.5;
+            }
+            if accepted.is_some() {
+                break;
+            }
+            if trace {
+                eprintln!("  level {level}: line search failed");
+            }
+            level += 1;
+        }
+        *last_level = level;
+        let Some(alpha) = accepted else {
+            // No decrease even for a tiny step: round-off level or an impossible set.
+            return Ok(None);
+        };
+        std::mem::swap(x, trial);
+        std::mem::swap(&mut self.planes, trial_planes);
+        // Proximal multiplier update with the linearized constraint r + J Δz.
+        let rho = self.penalty;
+        for h in 0..self.lambda.len() {
+            self.lambda[h] += alpha * rho * self.lin_residual[h];
+        }
+        Ok(Some(alpha))
     }
 
     /// Planarity statistics over the faces that have at least one free vertex.

@@ -102,20 +102,43 @@ impl Planarizer {
         tol: f64,
         trace: bool,
     ) -> Result<(usize, f64)> {
+        let limits = (STATIONARITY_TOLERANCE, OPTIMALITY_MAX_ITERATIONS);
+        self.optimality_phase_with(x, x0, tol, limits, &mut |_| None, trace)
+    }
+
+    /// [`Self::optimality_phase`] with a stationarity tolerance and an iteration limit, and
+    /// a local step: `local(x)` runs at the start of every iteration (and at the end) and
+    /// may return new spring targets, i.e. a new linear term of the objective (the
+    /// rotations of the planar-space deformer). The targets it returns at x must minimise
+    /// the true energy over the local variables, so that the quadratic objective majorises
+    /// the true energy and touches it at x: then every accepted step (E decreased) also
+    /// decreases the true energy, and the gradient at x is the true one (envelope theorem).
+    pub(crate) fn optimality_phase_with(
+        &mut self,
+        x: &mut Vec<Vec3>,
+        x0: &[Vec3],
+        tol: f64,
+        (stationarity_tolerance, max_iterations): (f64, usize),
+        local: &mut dyn FnMut(&[Vec3]) -> Option<Vec<Vec3>>,
+        trace: bool,
+    ) -> Result<(usize, f64)> {
         let nv = self.num_vertices;
+        if let Some(t) = local(x) {
+            self.set_spring_targets(&t);
+        }
         self.penalty = self.base_penalty * OPTIMALITY_PENALTY_FACTOR;
         self.lambda.iter_mut().for_each(|l| *l = 0.0);
         self.fit_planes(x)?;
         let mut step = vec![Vec3::zeros(); nv];
-        let w = self.options.closeness;
+        let w = self.scale;
         // Least-squares multipliers first, so the SQP steps start with the right curvature.
         self.least_squares_multipliers(x, x0, &[0.0, 1e4 * w], &mut step)?;
         let mut kkt = self.stationarity(x, x0);
         let mut trial = x.clone();
         let mut iterations = 0;
         let mut shift = 0.0f64;
-        while iterations < OPTIMALITY_MAX_ITERATIONS
-            && !(kkt <= STATIONARITY_TOLERANCE && self.movable_planarity(x).max <= tol)
+        while iterations < max_iterations
+            && !(kkt <= stationarity_tolerance && self.movable_planarity(x).max <= tol)
         {
             iterations += 1;
             let mut trial_shift = if shift < 1e-2 * w { 0.0 } else { shift / 4.0 };
@@ -178,6 +201,9 @@ impl Planarizer {
             for (l, nl) in self.lambda.iter_mut().zip(&new_lambda) {
                 *l += alpha * (nl - *l);
             }
+            if let Some(t) = local(x) {
+                self.set_spring_targets(&t);
+            }
             kkt = self.stationarity(x, x0);
             if trace {
                 eprintln!(
@@ -193,6 +219,9 @@ impl Planarizer {
             // Feasibility polish: the snap projection moves the vertices by the order of
             // the remaining violation.
             self.project(x, tol)?;
+            if let Some(t) = local(x) {
+                self.set_spring_targets(&t);
+            }
         }
         // The reported residual uses multipliers re-estimated at the final mesh with its
         // best-fit planes (λ⁺ of the last step belongs to the step's planes), so it bounds
@@ -241,5 +270,28 @@ impl Planarizer {
         } else {
             0.0
         }
+    }
+}
+
+/// Entry points for solvers that drive the SQP themselves with their own objective
+/// (springs with targets they update, see [`Planarizer::with_springs`]), on normalized
+/// coordinates they own.
+impl Planarizer {
+    /// Starts a solve at `x`: best-fit planes, zero multipliers, the optimize-phase penalty.
+    pub(crate) fn start_at(&mut self, x: &[Vec3]) -> Result<()> {
+        self.lambda.iter_mut().for_each(|l| *l = 0.0);
+        self.penalty = self.base_penalty;
+        self.fit_planes(x)
+    }
+
+    /// Planarity (percent) of the faces and polygons with at least one free vertex.
+    pub(crate) fn movable_planarity_of(&self, x: &[Vec3]) -> PlanarityStats {
+        self.movable_planarity(x)
+    }
+
+    /// Retraction onto the planar set (minimum-displacement Gauss–Newton projections);
+    /// true if every movable face reached `tol`. Multipliers and penalty are kept.
+    pub(crate) fn retract(&mut self, x: &mut [Vec3], tol: f64) -> Result<bool> {
+        self.project(x, tol)
     }
 }

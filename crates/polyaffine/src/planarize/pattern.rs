@@ -10,6 +10,32 @@ impl Planarizer {
     /// Errors: non-manifold edges, faces that repeat a vertex, degenerate (zero-area or
     /// collinear) faces in `mesh`'s current positions, invalid options or fixed indices.
     pub fn new(mesh: &PolyMesh, options: &PlanarizeOptions) -> Result<Planarizer> {
+        Planarizer::build(mesh, &[], options, Vec::new())
+    }
+
+    /// A planarizer whose objective also holds the edge springs `springs` (vertex pair
+    /// (i, j) and weight w: ½ w |x_i − x_j − r|², with targets r set by
+    /// [`Planarizer::set_spring_targets`], zero until then), and whose constraints also make
+    /// each of `extra_polygons` planar (planar curves: a curve's vertices on one plane, the
+    /// same bilinear constraint as a face). With springs, the closeness weight may be 0:
+    /// the springs' stiffness then sets the scale of the proximal shifts, the penalty and
+    /// the retraction (see `scale`). Used by the planar-space deformer
+    /// (`deform::planar_space`); the coordinates are the normalized ones of its caller.
+    pub(crate) fn with_springs(
+        mesh: &PolyMesh,
+        extra_polygons: &[Vec<usize>],
+        options: &PlanarizeOptions,
+        springs: Vec<(usize, usize, f64)>,
+    ) -> Result<Planarizer> {
+        Planarizer::build(mesh, extra_polygons, options, springs)
+    }
+
+    fn build(
+        mesh: &PolyMesh,
+        extra_polygons: &[Vec<usize>],
+        options: &PlanarizeOptions,
+        springs: Vec<(usize, usize, f64)>,
+    ) -> Result<Planarizer> {
         let o = options;
         if !(o.tolerance.is_finite() && o.tolerance > 0.0) {
             return Err(Error::InvalidSetup(format!(
@@ -17,7 +43,12 @@ impl Planarizer {
                 o.tolerance
             )));
         }
-        if !(o.closeness.is_finite() && o.closeness > 0.0) {
+        let closeness_ok = if springs.is_empty() {
+            o.closeness > 0.0
+        } else {
+            o.closeness >= 0.0
+        };
+        if !(o.closeness.is_finite() && closeness_ok) {
             return Err(Error::InvalidSetup(format!(
                 "planarize: closeness weight must be positive and finite, got {}",
                 o.closeness
@@ -30,7 +61,7 @@ impl Planarizer {
             )));
         }
         let nv = mesh.num_vertices();
-        let faces = mesh.faces().clone();
+        let mut faces = mesh.faces().clone();
         let topo = Topology::new(&faces, nv);
         if let Some(&e) = topo.non_manifold_edges.first() {
             let [a, b] = topo.edges[e].vertices;
@@ -50,6 +81,19 @@ impl Planarizer {
                     "face {f} repeats a vertex ({face:?}); planarize needs simple polygons"
                 )));
             }
+        }
+        for (k, p) in extra_polygons.iter().enumerate() {
+            if let Some(&v) = p.iter().find(|&&v| v >= nv) {
+                return Err(Error::InvalidSetup(format!(
+                    "planar curve {k}: vertex {v} does not exist (the mesh has {nv} vertices)"
+                )));
+            }
+            if p.iter().enumerate().any(|(i, v)| p[i + 1..].contains(v)) {
+                return Err(Error::InvalidSetup(format!(
+                    "planar curve {k} repeats a vertex ({p:?})"
+                )));
+            }
+            faces.push(p);
         }
         let used = mesh.used_vertices();
         let mut is_fixed = vec![false; nv];
@@ -148,11 +192,52 @@ impl Planarizer {
                 }
             }
         }
+        // Springs: w (e_i − e_j)(e_i − e_j)ᵀ ⊗ I₃ on the free unknowns; its pattern lies in
+        // the face blocks (the pairs share a face), the entries are kept apart so the
+        // retraction can switch them off (`set_projecting`).
+        let spring_offset = closeness_offset + constant_values.len();
+        let mut spring_values = Vec::new();
+        let mut stiffness = vec![0.0; free_vertices.len()];
+        for &(i, j, w) in &springs {
+            if i >= nv || j >= nv || !(w.is_finite() && w > 0.0) {
+                return Err(Error::InvalidSetup(format!(
+                    "planarize: invalid spring ({i}, {j}, {w})"
+                )));
+            }
+            let (a, b) = (free_index[i], free_index[j]);
+            for (u, other) in [(a, b), (b, a)] {
+                if u == NOT_FREE {
+                    continue;
+                }
+                stiffness[u] += w;
+                for r in 0..3 {
+                    entries.push((3 * u + r, 3 * u + r));
+                    spring_values.push(w);
+                }
+                if other != NOT_FREE && u > other {
+                    for r in 0..3 {
+                        entries.push((3 * u + r, 3 * other + r));
+                        spring_values.push(-w);
+                    }
+                }
+            }
+        }
+        constant_values.extend_from_slice(&spring_values);
+        // The scale of the objective's Hessian: w_c for closeness, else the mean spring
+        // stiffness of a free vertex (the diagonal of the spring Laplacian).
+        let scale = if springs.is_empty() || o.closeness > 0.0 {
+            o.closeness
+        } else if stiffness.is_empty() {
+            1.0
+        } else {
+            stiffness.iter().sum::<f64>() / stiffness.len() as f64
+        };
         let pattern = SymmetricPattern::new(n, &entries)?;
         let mut ldlt = SparseLdlt::analyze(&pattern, vec![1; n])?;
-        // The matrix is ⪰ w_c I, so a pivot below this can only come from round-off.
-        ldlt.set_regularization(1e-9 * o.closeness, o.closeness);
-        let penalty = 1e6 * (o.closeness + 16.0 * o.fairness);
+        // The matrix is ⪰ w_c I (or the SPD spring Laplacian, every free vertex linked to a
+        // fixed one), so a pivot below this can only come from round-off.
+        ldlt.set_regularization(1e-9 * scale, scale);
+        let penalty = 1e6 * (scale + 16.0 * o.fairness);
         let nc = faces.num_corners();
         let mut active_valence = vec![0u32; nv];
         for &f in &active_faces {
@@ -190,6 +275,13 @@ impl Planarizer {
             factorizations: 0,
             convexify: false,
             active_valence,
+            spring_targets: vec![Vec3::zeros(); springs.len()],
+            springs,
+            spring_offset,
+            spring_values,
+            closeness_weight: o.closeness,
+            scale,
+            projecting: false,
         };
         // Degenerate faces are rejected up front, in the mesh's own positions.
         let (centre, scale) = normalization(&mesh.positions);

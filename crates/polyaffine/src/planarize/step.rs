@@ -20,8 +20,9 @@ impl Planarizer {
         let nf = self.free_vertices.len();
         let mut rhs = vec![0.0; 3 * nf];
         self.linearize(x, anchor, newton, &mut rhs)?;
+        let w = self.current_closeness();
         for v in &mut self.values[self.closeness_offset..self.closeness_offset + 3 * nf] {
-            *v = self.options.closeness + shift;
+            *v = w + shift;
         }
         let matrix = self.pattern.matrix(&self.values)?;
         self.factorizations += 1;
@@ -54,12 +55,48 @@ impl Planarizer {
         Ok(true)
     }
 
-    /// Objective E(x − x0) (closeness + fairness), without constraint terms.
+    /// Closeness weight of the objective now: `scale` while retracting, else w_c.
+    pub(super) fn current_closeness(&self) -> f64 {
+        if self.projecting {
+            self.scale
+        } else {
+            self.closeness_weight
+        }
+    }
+
+    /// Switches between the objective (closeness, fairness, springs) and the retraction's
+    /// objective (closeness of weight `scale` and fairness, no springs), rewriting the
+    /// springs' matrix values. A no-op for the plain planarizer (no springs, scale = w_c).
+    pub(super) fn set_projecting(&mut self, on: bool) {
+        self.projecting = on;
+        let k = self.spring_values.len();
+        let dst = &mut self.values[self.spring_offset..self.spring_offset + k];
+        if on {
+            dst.iter_mut().for_each(|v| *v = 0.0);
+        } else {
+            dst.copy_from_slice(&self.spring_values);
+        }
+    }
+
+    /// Sets the spring targets r (normalized units, one per spring, in the order given to
+    /// [`Planarizer::with_springs`]): the settable linear term of the objective.
+    pub(crate) fn set_spring_targets(&mut self, targets: &[Vec3]) {
+        self.spring_targets.copy_from_slice(targets);
+    }
+
+    /// Objective E(x − x0) (closeness + fairness, plus the springs), without constraint
+    /// terms.
     pub(super) fn objective(&self, x: &[Vec3], x0: &[Vec3]) -> f64 {
         let o = &self.options;
         let mut e = 0.0;
+        let wc = self.current_closeness();
         for &v in &self.free_vertices {
-            e += 0.5 * o.closeness * (x[v] - x0[v]).norm_squared();
+            e += 0.5 * wc * (x[v] - x0[v]).norm_squared();
+        }
+        if !self.projecting {
+            for (&(i, j, w), r) in self.springs.iter().zip(&self.spring_targets) {
+                e += 0.5 * w * (x[i] - x[j] - r).norm_squared();
+            }
         }
         if o.fairness > 0.0 {
             for (v, nb) in &self.laplacian {
@@ -80,6 +117,15 @@ impl Planarizer {
         let saved_penalty = self.penalty;
         self.lambda = vec![0.0; saved_lambda.len()];
         self.penalty = self.base_penalty * SNAP_PENALTY_FACTOR;
+        self.set_projecting(true);
+        let result = self.project_inner(x, tol);
+        self.set_projecting(false);
+        self.lambda = saved_lambda;
+        self.penalty = saved_penalty;
+        result
+    }
+
+    fn project_inner(&mut self, x: &mut [Vec3], tol: f64) -> Result<bool> {
         self.fit_planes(x)?;
         let mut step = vec![Vec3::zeros(); self.num_vertices];
         let mut ok = self.movable_planarity(x).max <= tol;
@@ -100,8 +146,6 @@ impl Planarizer {
             self.planes = planes;
             ok = self.movable_planarity(x).max <= tol;
         }
-        self.lambda = saved_lambda;
-        self.penalty = saved_penalty;
         Ok(ok)
     }
 
@@ -152,6 +196,7 @@ impl Planarizer {
         let mut g = std::mem::take(&mut self.grad);
         self.objective_gradient(x, x0, &mut g);
         self.grad = g;
+        let wc = self.current_closeness();
         let g = &mut self.grad;
         for (a, &f) in self.active_faces.iter().enumerate() {
             let s = self.faces.first_corner(f);
@@ -250,7 +295,8 @@ impl Planarizer {
                     }
                 }
             }
-            if self.convexify && use_curv {
+            // (A face with no free vertex has an empty block: nothing to project.)
+            if self.convexify && use_curv && kf > 0 {
                 // Projected Newton: the face's share of the closeness diagonal plus its
                 // block, with negative eigenvalues clamped to zero, minus the share again.
                 // The sum over faces stays ⪰ 0 (⪰ w_c I with the closeness term), so the
@@ -258,7 +304,7 @@ impl Planarizer {
                 // Lagrangian Hessian is convex keep their exact curvature. It changes the
                 // matrix, not the gradient, so not the fixed point.
                 for (li, &i) in local.iter().enumerate() {
-                    let share = self.options.closeness / self.active_valence[face[i]] as f64;
+                    let share = wc / self.active_valence[face[i]] as f64;
                     for r in 0..3 {
                         block[(3 * li + r, 3 * li + r)] += share;
                     }
@@ -271,7 +317,7 @@ impl Planarizer {
                         * eig.eigenvectors.transpose();
                 }
                 for (li, &i) in local.iter().enumerate() {
-                    let share = self.options.closeness / self.active_valence[face[i]] as f64;
+                    let share = wc / self.active_valence[face[i]] as f64;
                     for r in 0..3 {
                         block[(3 * li + r, 3 * li + r)] -= share;
                     }
@@ -350,8 +396,16 @@ impl Planarizer {
     pub(super) fn objective_gradient(&self, x: &[Vec3], x0: &[Vec3], g: &mut [Vec3]) {
         let o = &self.options;
         g.iter_mut().for_each(|v| *v = Vec3::zeros());
+        let wc = self.current_closeness();
         for &v in &self.free_vertices {
-            g[v] = (x[v] - x0[v]) * o.closeness;
+            g[v] = (x[v] - x0[v]) * wc;
+        }
+        if !self.projecting {
+            for (&(i, j, w), r) in self.springs.iter().zip(&self.spring_targets) {
+                let f = (x[i] - x[j] - r) * w;
+                g[i] += f;
+                g[j] -= f;
+            }
         }
         if o.fairness > 0.0 {
             for (v, nb) in &self.laplacian {
