@@ -109,6 +109,7 @@ mod pattern;
 mod step;
 
 pub use diagnose::{Diagnosis, diagnose};
+pub(crate) use optimality::LocalStep;
 use step::{residual_norm, tangent_basis};
 
 /// Number of step levels: SQP with proximal shifts 0, w_c, 10 w_c, 100 w_c, then
@@ -314,6 +315,9 @@ pub struct Planarizer {
     /// While retracting onto the planar set (`project`), the objective is closeness
     /// (weight `scale`) anchored at the current iterate plus fairness, without springs.
     projecting: bool,
+    /// Per face: a correction of the objective's Hessian, dense over the face's vertices
+    /// (set by a [`optimality::LocalStep`]; empty otherwise).
+    face_hessian: Vec<Option<DMatrix<f64>>>,
 }
 
 impl Planarizer {

@@ -103,29 +103,36 @@ impl Planarizer {
         trace: bool,
     ) -> Result<(usize, f64)> {
         let limits = (STATIONARITY_TOLERANCE, OPTIMALITY_MAX_ITERATIONS);
-        self.optimality_phase_with(x, x0, tol, limits, &mut |_| None, trace)
+        self.optimality_phase_with(x, x0, tol, limits, None, trace)
+    }
+
+    /// Sets the spring targets and Hessian corrections of `local` at `x`.
+    fn apply_local_step(&mut self, local: Option<&dyn LocalStep>, x: &[Vec3]) {
+        if let Some(l) = local {
+            let t = l.targets(x);
+            self.face_hessian = l.hessian_corrections(x, &t);
+            self.set_spring_targets(&t);
+        }
     }
 
     /// [`Self::optimality_phase`] with a stationarity tolerance and an iteration limit, and
-    /// a local step: `local(x)` runs at the start of every iteration (and at the end) and
-    /// may return new spring targets, i.e. a new linear term of the objective (the
-    /// rotations of the planar-space deformer). The targets it returns at x must minimise
-    /// the true energy over the local variables, so that the quadratic objective majorises
-    /// the true energy and touches it at x: then every accepted step (E decreased) also
-    /// decreases the true energy, and the gradient at x is the true one (envelope theorem).
+    /// optionally a [`LocalStep`]: the true objective is then E(x) = min over the local
+    /// variables, whose minimiser sets the spring targets (the linear term) at every
+    /// accepted point. Its gradient there is the springs' gradient with those targets
+    /// (envelope theorem), so the stationarity residual is the true one; steps are accepted
+    /// on the true E (targets re-evaluated at the trial point), and the Hessian is the
+    /// springs' matrix plus the local step's per-face corrections.
     pub(crate) fn optimality_phase_with(
         &mut self,
         x: &mut Vec<Vec3>,
         x0: &[Vec3],
         tol: f64,
         (stationarity_tolerance, max_iterations): (f64, usize),
-        local: &mut dyn FnMut(&[Vec3]) -> Option<Vec<Vec3>>,
+        local: Option<&dyn LocalStep>,
         trace: bool,
     ) -> Result<(usize, f64)> {
         let nv = self.num_vertices;
-        if let Some(t) = local(x) {
-            self.set_spring_targets(&t);
-        }
+        self.apply_local_step(local, x);
         self.penalty = self.base_penalty * OPTIMALITY_PENALTY_FACTOR;
         self.lambda.iter_mut().for_each(|l| *l = 0.0);
         self.fit_planes(x)?;
@@ -180,10 +187,18 @@ impl Planarizer {
                     trial[v] = x[v] + step[v] * alpha;
                 }
                 let feasible = self.project(&mut trial, tol)?;
+                // With a local step, E at the trial point with its own best targets.
+                let saved_targets = local.map(|l| {
+                    let t = l.targets(&trial);
+                    std::mem::replace(&mut self.spring_targets, t)
+                });
                 let e = self.objective(&trial, x0);
                 if feasible && e < current_e + 1e-13 * current_e.abs() {
                     accepted = Some(alpha);
                     break;
+                }
+                if let Some(t) = saved_targets {
+                    self.spring_targets = t;
                 }
                 self.planes.copy_from_slice(&saved_planes);
                 alpha *= 0.5;
@@ -201,9 +216,7 @@ impl Planarizer {
             for (l, nl) in self.lambda.iter_mut().zip(&new_lambda) {
                 *l += alpha * (nl - *l);
             }
-            if let Some(t) = local(x) {
-                self.set_spring_targets(&t);
-            }
+            self.apply_local_step(local, x);
             kkt = self.stationarity(x, x0);
             if trace {
                 eprintln!(
@@ -219,9 +232,7 @@ impl Planarizer {
             // Feasibility polish: the snap projection moves the vertices by the order of
             // the remaining violation.
             self.project(x, tol)?;
-            if let Some(t) = local(x) {
-                self.set_spring_targets(&t);
-            }
+            self.apply_local_step(local, x);
         }
         // The reported residual uses multipliers re-estimated at the final mesh with its
         // best-fit planes (λ⁺ of the last step belongs to the step's planes), so it bounds
@@ -271,6 +282,16 @@ impl Planarizer {
             0.0
         }
     }
+}
+
+/// The local variables of an objective with springs (the rotations of the planar-space
+/// deformer): E(x) = min over them of the springs' energy, with targets r(x).
+pub(crate) trait LocalStep {
+    /// Spring targets at x that minimise the springs' energy over the local variables.
+    fn targets(&self, x: &[Vec3]) -> Vec<Vec3>;
+    /// Per mesh face (and polygon), a correction added to the springs' Hessian at x with
+    /// these targets (dense over the face's vertices in face order, 3k × 3k), or None.
+    fn hessian_corrections(&self, x: &[Vec3], targets: &[Vec3]) -> Vec<Option<DMatrix<f64>>>;
 }
 
 /// Entry points for solvers that drive the SQP themselves with their own objective

@@ -282,6 +282,7 @@ impl Planarizer {
             closeness_weight: o.closeness,
             scale,
             projecting: false,
+            face_hessian: Vec::new(),
         };
         // Degenerate faces are rejected up front, in the mesh's own positions.
         let (centre, scale) = normalization(&mesh.positions);

@@ -295,6 +295,17 @@ impl Planarizer {
                     }
                 }
             }
+            if !self.projecting
+                && let Some(Some(h)) = self.face_hessian.get(f)
+            {
+                for (li, &i) in local.iter().enumerate() {
+                    for (lj, &j) in local.iter().enumerate() {
+                        let add = h.fixed_view::<3, 3>(3 * i, 3 * j);
+                        let mut dst = block.fixed_view_mut::<3, 3>(3 * li, 3 * lj);
+                        dst += add;
+                    }
+                }
+            }
             // (A face with no free vertex has an empty block: nothing to project.)
             if self.convexify && use_curv && kf > 0 {
                 // Projected Newton: the face's share of the closeness diagonal plus its
