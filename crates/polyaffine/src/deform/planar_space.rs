@@ -64,6 +64,9 @@ use nalgebra::{DMatrix, Matrix3};
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
 
+/// Retractions (of up to 8 projections each) tried to make the warm start planar.
+const INITIAL_RETRACTIONS: usize = 6;
+
 /// Which solution space a deformation is solved in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -134,6 +137,9 @@ pub struct SpaceReport {
     pub mean_edge_strain: f64,
     pub max_edge_strain: f64,
     pub time_ms: f64,
+    /// Why the planar solve did not converge (None when it did, or for affine).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub message: Option<String>,
 }
 
 /// The result of [`PlanarSpaceDeformer::solve`].
@@ -382,12 +388,48 @@ impl PlanarSpaceDeformer {
             .map(|(&v, t)| (positions[v] - t).norm())
             .fold(0.0, f64::max)
             / self.scale;
+        let planarity = self.movable_planarity(&positions);
+        let message = (planar && !converged).then(|| {
+            if planarity.max > tol {
+                // A face with ≥ 4 held vertices that are not coplanar cannot become planar.
+                let stuck = (0..self.faces.len()).find(|&f| {
+                    let held: Vec<Vec3> = self
+                        .faces
+                        .face(f)
+                        .iter()
+                        .filter(|&&v| self.held[v])
+                        .map(|&v| positions[v])
+                        .collect();
+                    held.len() >= 4 && crate::quality::polygon_planarity(&held) > tol
+                });
+                match stuck {
+                    Some(f) => format!(
+                        "planarity {:.3e} % > {tol:e} %: face {f} has held vertices (handles or \
+                         outside the ROI) that are not coplanar, so exact planarity is impossible \
+                         with this setup; returned the best compromise found",
+                        planarity.max
+                    ),
+                    None => format!(
+                        "planarity {:.3e} % > {tol:e} % after {iterations} iterations",
+                        planarity.max
+                    ),
+                }
+            } else {
+                format!(
+                    "planar to the tolerance, but the stationarity {:.2e} is above {:e} after \
+                     {iterations} iterations (raise the iteration limit)",
+                    stationarity.unwrap_or(f64::NAN),
+                    self.options.stationarity
+                )
+            }
+        });
         let report = SpaceReport {
+            message,
             used: if planar { Space::Planar } else { Space::Affine },
             reason,
             converged,
             iterations,
-            planarity: self.movable_planarity(&positions),
+            planarity,
             max_handle_error,
             stationarity_residual: stationarity.filter(|s| s.is_finite()),
             held_faces: self.held_faces.len(),
@@ -458,7 +500,13 @@ impl PlanarSpaceDeformer {
         // A feasible start: the affine result retracted onto the planar set (it moves the
         // vertices by the order of the affine result's planarity error).
         planarizer.start_at(&x)?;
-        planarizer.retract(&mut x, tol)?;
+        // Far from planar (hexagons, whose affine space is smallest), one retraction (8
+        // Gauss–Newton projections) may not reach the tolerance; a few more finish it.
+        for _ in 0..INITIAL_RETRACTIONS {
+            if planarizer.retract(&mut x, tol)? {
+                break;
+            }
+        }
         let anchor = x.clone();
         let (constrained, stationarity) = planarizer.optimality_phase_with(
             &mut x,

@@ -1,0 +1,383 @@
+//! The planar solution space of `deform` (deform::planar_space): exact planarity of every
+//! face with a free vertex, exact handles, a lower rigidity energy than the affine result
+//! made planar, the affine result kept bit for bit when the edit lies in the affine space,
+//! and first-order optimality checked by an independent least-squares multiplier fit. Every
+//! energy and gradient here is recomputed independently of the library (SVD rotations).
+
+use nalgebra::{DMatrix, DVector, Matrix3};
+use polyaffine::deform::{DeformOptions, Energy, PlanarSpaceDeformer, PlanarSpaceOptions, Space};
+use polyaffine::generate::{
+    MixedParams, PlanarHexParams, RevolutionParams, TorusParams, TranslationalParams,
+};
+use polyaffine::planarize::{PlanarizeOptions, Planarizer};
+use polyaffine::quality::{bounding_box_diagonal, polygon_planarity};
+use polyaffine::setup::{ResolvedSetup, Setup};
+use polyaffine::{PolyMesh, Topology, Vec3};
+
+fn data_mesh(name: &str) -> PolyMesh {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name);
+    polyaffine::io::read_mesh(&path).unwrap().mesh
+}
+
+fn resolve(mesh: &PolyMesh, json: &str) -> ResolvedSetup {
+    let topo = Topology::new(mesh.faces(), mesh.num_vertices());
+    Setup::from_json(json)
+        .unwrap()
+        .resolve(mesh, &topo)
+        .unwrap()
+}
+
+const LIFT_HOLE: &str = r#"{"roi":"all","handles":[{"boundary_loop":0},
+    {"boundary_loop":1,"translate":[0,0,1]}]}"#;
+
+fn bend(degrees: f64) -> String {
+    format!(
+        r#"{{"relative":true,"roi":"all","handles":[{{"box":{{"min":[0,0,0],"max":[0.1,1,1]}}}},
+        {{"box":{{"min":[0.9,0,0],"max":[1,1,1]}},"rotate":{{"axis":[0,1,0],"degrees":{degrees}}}}}]}}"#
+    )
+}
+
+struct Run {
+    positions: Vec<Vec3>,
+    affine: Vec<Vec3>,
+    report: polyaffine::deform::SpaceReport,
+    held: Vec<bool>,
+    targets: Vec<(usize, Vec3)>,
+}
+
+fn run(mesh: &PolyMesh, setup: &ResolvedSetup, energy: Energy, space: Space) -> Run {
+    let options = DeformOptions {
+        energy,
+        ..Default::default()
+    };
+    let space = PlanarSpaceOptions {
+        space,
+        ..Default::default()
+    };
+    let mut d = PlanarSpaceDeformer::new(mesh, setup, &options, &space).unwrap();
+    let targets = d.affine().targets_from_setup(setup);
+    let sol = d.solve(&targets).unwrap();
+    let mut held = vec![false; mesh.num_vertices()];
+    for v in setup.constrained_vertices() {
+        held[v] = true;
+    }
+    Run {
+        positions: sol.positions,
+        affine: sol.affine.positions,
+        report: sol.report,
+        held,
+        targets: d.handle_vertices().iter().copied().zip(targets).collect(),
+    }
+}
+
+/// Largest planarity (percent) over the faces of degree ≥ 4 with a free vertex.
+fn movable_planarity(mesh: &PolyMesh, held: &[bool], x: &[Vec3]) -> f64 {
+    (0..mesh.num_faces())
+        .map(|f| mesh.face(f))
+        .filter(|f| f.len() >= 4 && f.iter().any(|&v| !held[v]))
+        .map(|f| polygon_planarity(&f.iter().map(|&v| x[v]).collect::<Vec<_>>()))
+        .fold(0.0, f64::max)
+}
+
+/// Closest rotation by SVD (independent of the library's polar iteration).
+fn svd_rotation(s: &Matrix3<f64>) -> Matrix3<f64> {
+    let svd = s.svd(true, true);
+    let (mut u, vt) = (svd.u.unwrap(), svd.v_t.unwrap());
+    if (u * vt).determinant() < 0.0 {
+        let k = svd.singular_values.imin();
+        u.column_mut(k).neg_mut();
+    }
+    u * vt
+}
+
+/// The edge ARAP energy on the unit-diagonal copy, E = Σ_f min_R ½ Σ_{(i,j) ∈ ∂f} w_ij
+/// |(x_i − x_j) − R (p_i − p_j)|², w_ij = 1 / (N |p_i − p_j|²) over the faces with a free
+/// vertex, and its gradient (envelope theorem: the rotations held at their optimum).
+fn edge_arap(mesh: &PolyMesh, held: &[bool], x: &[Vec3]) -> (f64, Vec<Vec3>) {
+    let p = &mesh.positions;
+    let diag = bounding_box_diagonal(p);
+    let faces: Vec<&[usize]> = (0..mesh.num_faces())
+        .map(|f| mesh.face(f))
+        .filter(|f| f.iter().any(|&v| !held[v]))
+        .collect();
+    let n_edges: usize = faces.iter().map(|f| f.len()).sum();
+    let mut e = 0.0;
+    let mut g = vec![Vec3::zeros(); p.len()];
+    for f in faces {
+        let k = f.len();
+        let pairs: Vec<(usize, usize, f64, Vec3, Vec3)> = (0..k)
+            .map(|a| {
+                let (i, j) = (f[a], f[(a + 1) % k]);
+                let d = (p[i] - p[j]) / diag;
+                let w = 1.0 / (n_edges as f64 * d.norm_squared());
+                (i, j, w, d, (x[i] - x[j]) / diag)
+            })
+            .collect();
+        let s: Matrix3<f64> = pairs
+            .iter()
+            .map(|(_, _, w, d, q)| q * d.transpose() * *w)
+            .sum();
+        let r = svd_rotation(&s);
+        for (i, j, w, d, q) in pairs {
+            let res = q - r * d;
+            e += 0.5 * w * res.norm_squared();
+            g[i] += res * w;
+            g[j] -= res * w;
+        }
+    }
+    (e, g)
+}
+
+/// Relative KKT residual ‖g − Gμ‖ / ‖g‖ at a planar `x` with least-squares multipliers μ
+/// (as in tests/planarize.rs): the planes are eliminated, so each face's admissible
+/// multiplier vectors are orthogonal to 1 and to the in-plane coordinates, and the force on
+/// vertex i is μ_i n_f. `g` is the energy gradient (any positive scale).
+fn kkt_residual(mesh: &PolyMesh, held: &[bool], x: &[Vec3], g: &[Vec3]) -> f64 {
+    let nv = mesh.num_vertices();
+    let mut row = vec![usize::MAX; nv];
+    let mut n = 0;
+    for v in 0..nv {
+        if !held[v] {
+            row[v] = n;
+            n += 1;
+        }
+    }
+    let mut columns: Vec<DVector<f64>> = Vec::new();
+    for f in (0..mesh.num_faces()).map(|f| mesh.face(f)) {
+        if f.len() < 4 || f.iter().all(|&v| held[v]) {
+            continue;
+        }
+        let k = f.len();
+        let m = f.iter().map(|&v| x[v]).sum::<Vec3>() / k as f64;
+        let scatter: Matrix3<f64> = f.iter().map(|&v| (x[v] - m) * (x[v] - m).transpose()).sum();
+        let eig = scatter.symmetric_eigen();
+        let i = eig.eigenvalues.imin();
+        let nrm: Vec3 = eig.eigenvectors.column(i).into();
+        let t1: Vec3 = eig.eigenvectors.column((i + 1) % 3).into();
+        let t2: Vec3 = eig.eigenvectors.column((i + 2) % 3).into();
+        let a = DMatrix::from_fn(k, 3, |r, c| match c {
+            0 => 1.0,
+            1 => t1.dot(&(x[f[r]] - m)),
+            _ => t2.dot(&(x[f[r]] - m)),
+        });
+        let proj = DMatrix::identity(k, k)
+            - &a * (a.transpose() * &a).try_inverse().unwrap() * a.transpose();
+        for c in 0..k {
+            let mut col = DVector::zeros(3 * n);
+            for (r, &v) in f.iter().enumerate() {
+                if row[v] != usize::MAX {
+                    for j in 0..3 {
+                        col[3 * row[v] + j] = proj[(r, c)] * nrm[j];
+                    }
+                }
+            }
+            columns.push(col);
+        }
+    }
+    let gm = DMatrix::from_columns(&columns);
+    let mut gv = DVector::zeros(3 * n);
+    for v in 0..nv {
+        if row[v] != usize::MAX {
+            for j in 0..3 {
+                gv[3 * row[v] + j] = g[v][j];
+            }
+        }
+    }
+    let mu = gm.clone().svd(true, true).solve(&gv, 1e-12).unwrap();
+    (&gv - gm * mu).norm() / gv.norm()
+}
+
+/// The existing two-step pipeline: the affine result, then `planarize` with the handles and
+/// the vertices outside the ROI fixed (a feasible point of the planar problem).
+fn affine_then_planarize(mesh: &PolyMesh, r: &Run) -> Vec<Vec3> {
+    let fixed: Vec<usize> = (0..mesh.num_vertices()).filter(|&v| r.held[v]).collect();
+    let targets: Vec<Vec3> = fixed.iter().map(|&v| r.positions[v]).collect();
+    let mut p = Planarizer::new(
+        mesh,
+        &PlanarizeOptions {
+            fixed,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let res = p.solve(&r.affine, Some(&targets)).unwrap();
+    // (Faces made only of held vertices may stay non-planar; the others must be exact.)
+    let planarity = movable_planarity(mesh, &r.held, &res.positions);
+    assert!(planarity <= 1e-8, "{planarity:e} {:?}", res.report);
+    res.positions
+}
+
+fn assert_planar_and_exact(name: &str, mesh: &PolyMesh, r: &Run) {
+    assert_eq!(r.report.used, Space::Planar, "{name}: {:?}", r.report);
+    let planarity = movable_planarity(mesh, &r.held, &r.positions);
+    assert!(planarity <= 1e-8, "{name}: planarity {planarity:e} %");
+    assert!(r.report.planarity.max <= 1e-8, "{name}: {:?}", r.report);
+    // Handles are exactly at their targets, vertices outside the ROI exactly at the input.
+    for &(v, t) in &r.targets {
+        assert_eq!(r.positions[v], t, "{name}: handle vertex {v}");
+    }
+    assert_eq!(r.report.max_handle_error, 0.0, "{name}");
+    for v in 0..mesh.num_vertices() {
+        if r.held[v] && !r.targets.iter().any(|&(h, _)| h == v) {
+            assert_eq!(r.positions[v], mesh.positions[v], "{name}: held vertex {v}");
+        }
+    }
+}
+
+/// The issue's first edit: exact, and far more rigid than the affine result made planar.
+#[test]
+fn six_lift_is_exact_and_more_rigid_than_affine_then_planarize() {
+    let mesh = data_mesh("six_planarized.obj");
+    let setup = resolve(&mesh, LIFT_HOLE);
+    let r = run(&mesh, &setup, Energy::Arap, Space::Auto);
+    assert_planar_and_exact("six lift", &mesh, &r);
+    assert!(
+        r.report.reason.contains("leave the affine space"),
+        "{}",
+        r.report.reason
+    );
+    let (e, _) = edge_arap(&mesh, &r.held, &r.positions);
+    let baseline = affine_then_planarize(&mesh, &r);
+    let (e_base, _) = edge_arap(&mesh, &r.held, &baseline);
+    // The reported energy is the independent one.
+    assert!(
+        (r.report.energy - e).abs() <= 1e-9 * e,
+        "{} vs {e}",
+        r.report.energy
+    );
+    assert!(
+        e < 0.01 * e_base,
+        "planar {e:e}, affine + planarize {e_base:e}"
+    );
+    // No edge of the result stretches by more than 15 % (the issue's acceptance bound;
+    // the affine result stretches one 2.87×).
+    assert!(r.report.max_edge_strain <= 0.15, "{:?}", r.report);
+}
+
+/// A rigid motion of every handle lies in the affine space of a planar mesh: auto keeps
+/// the affine solution, bit for bit.
+#[test]
+fn edit_inside_the_affine_space_keeps_the_affine_result() {
+    let mesh = TranslationalParams::default().build().unwrap();
+    let json = r#"{"relative":true,"roi":"all","handles":[
+        {"box":{"min":[0,0,0],"max":[0.1,1,1]},"translate":[0.3,-0.2,0.5]},
+        {"box":{"min":[0.9,0,0],"max":[1,1,1]},"translate":[0.3,-0.2,0.5]}]}"#;
+    let setup = resolve(&mesh, json);
+    let r = run(&mesh, &setup, Energy::Arap, Space::Auto);
+    assert_eq!(r.report.used, Space::Affine, "{:?}", r.report);
+    assert!(
+        r.report.reason.contains("consistent"),
+        "{}",
+        r.report.reason
+    );
+    assert_eq!(r.positions, r.affine);
+    // And the same edit forced into the planar space is exact too.
+    let p = run(&mesh, &setup, Energy::Arap, Space::Planar);
+    assert_planar_and_exact("translational, planar", &mesh, &p);
+}
+
+/// Near-planar input (0.15 %): its affine images are not planar, so auto solves in the
+/// planar space and every movable face becomes exact; the result is a first-order point,
+/// checked by an independent least-squares multiplier fit, which the feasible
+/// affine-then-planarize point is not.
+#[test]
+fn near_planar_bend_becomes_exact_and_is_a_kkt_point() {
+    let mesh = data_mesh("quadmesh_planar.obj");
+    let setup = resolve(&mesh, &bend(45.0));
+    let r = run(&mesh, &setup, Energy::Arap, Space::Auto);
+    assert_planar_and_exact("quadmesh bend", &mesh, &r);
+    assert!(r.report.converged, "{:?}", r.report);
+    let (_, g) = edge_arap(&mesh, &r.held, &r.positions);
+    let kkt = kkt_residual(&mesh, &r.held, &r.positions, &g);
+    let reported = r.report.stationarity_residual.unwrap();
+    assert!(
+        kkt <= 2e-3,
+        "independent stationarity {kkt:e} (reported {reported:e})"
+    );
+    let baseline = affine_then_planarize(&mesh, &r);
+    let (_, g0) = edge_arap(&mesh, &r.held, &baseline);
+    let kkt0 = kkt_residual(&mesh, &r.held, &baseline, &g0);
+    assert!(kkt0 > 0.1, "affine then planarize: {kkt0:e}");
+    // One face is made only of held vertices: it is kept and reported.
+    assert!(r.report.held_faces >= 1, "{:?}", r.report);
+}
+
+/// Planar hexagons, a triangle/quad mesh with ASAP, a closed torus, and a free-plane curve.
+#[test]
+fn hexagons_mixed_closed_asap_and_planar_curves() {
+    let hex = PlanarHexParams::default().build().unwrap();
+    let r = run(
+        &hex,
+        &resolve(&hex, &bend(30.0)),
+        Energy::Arap,
+        Space::Planar,
+    );
+    assert_planar_and_exact("planar hexagons", &hex, &r);
+    // hex_mesh.obj is 4.9 % non-planar: some hexagons have ≥ 4 held vertices that are not
+    // coplanar, so exact planarity is impossible; the report says so instead of failing.
+    let far = data_mesh("hex_mesh.obj");
+    let r = run(
+        &far,
+        &resolve(&far, &bend(30.0)),
+        Energy::Arap,
+        Space::Planar,
+    );
+    assert!(!r.report.converged);
+    let m = r.report.message.as_deref().unwrap();
+    assert!(m.contains("not coplanar"), "{m}");
+    assert!(r.positions.iter().all(|p| p.iter().all(|c| c.is_finite())));
+
+    let mixed = MixedParams::default().build().unwrap();
+    let r = run(
+        &mixed,
+        &resolve(&mixed, &bend(30.0)),
+        Energy::Asap,
+        Space::Planar,
+    );
+    assert_planar_and_exact("triangles and quads, asap", &mixed, &r);
+
+    let torus = TorusParams::default().build().unwrap();
+    let r = run(
+        &torus,
+        &resolve(&torus, &bend(30.0)),
+        Energy::Arap,
+        Space::Planar,
+    );
+    assert_planar_and_exact("torus", &torus, &r);
+
+    // Vase: hold the bottom ring, push two top vertices sideways and keep the whole top ring
+    // (boundary loop 1) in one free plane.
+    let vase = RevolutionParams::default().build().unwrap();
+    let json = r#"{"roi":"all","handles":[{"boundary_loop":0},
+        {"nearest":[[1,0,2]],"translate":[0.2,0,0.3]}],
+        "planar_curves":[{"boundary_loop":1}]}"#;
+    let setup = resolve(&vase, json);
+    let r = run(&vase, &setup, Energy::Arap, Space::Planar);
+    assert_planar_and_exact("vase with curve", &vase, &r);
+    let ring: Vec<Vec3> = setup.planar_curves[0]
+        .vertices
+        .iter()
+        .map(|&v| r.positions[v])
+        .collect();
+    let curve = polygon_planarity(&ring);
+    assert!(curve <= 1e-8, "top ring planarity {curve:e} %");
+    // Without the curve constraint the ring bends out of its plane.
+    let free = resolve(
+        &vase,
+        r#"{"roi":"all","handles":[{"boundary_loop":0},
+        {"nearest":[[1,0,2]],"translate":[0.2,0,0.3]}]}"#,
+    );
+    let r = run(&vase, &free, Energy::Arap, Space::Planar);
+    let ring: Vec<Vec3> = setup.planar_curves[0]
+        .vertices
+        .iter()
+        .map(|&v| r.positions[v])
+        .collect();
+    assert!(
+        polygon_planarity(&ring) > 1e-3,
+        "{}",
+        polygon_planarity(&ring)
+    );
+}
