@@ -48,6 +48,8 @@ fn report_contract_and_planarize() {
         &hex,
         p("--setup"),
         &setup,
+        p("--space"),
+        p("affine"),
         p("--planarize"),
         p("-o"),
         &out_mesh,
@@ -94,6 +96,65 @@ fn report_contract_and_planarize() {
     assert!(r["planarize"]["converged"].as_bool().unwrap());
     assert!(r["planarize"]["output_planarity"]["max"].as_f64().unwrap() <= 1e-8);
     assert!(out_mesh.exists());
+}
+
+/// The default `--space auto` on an edit the affine space meets only in least squares:
+/// the planar space, with the reason, exact planarity and exact handles in the report.
+#[test]
+fn space_auto_solves_in_the_planar_space_and_says_why() {
+    let dir = temp_dir("space");
+    let (hex, _) = meshes(&dir);
+    let setup = dir.join("bend.json");
+    std::fs::write(&setup, BEND).unwrap();
+    let out_mesh = dir.join("out.obj");
+    let report = dir.join("report.json");
+    let out = run(&[
+        p("deform"),
+        &hex,
+        p("--setup"),
+        &setup,
+        p("-o"),
+        &out_mesh,
+        p("--report"),
+        &report,
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    let s = &r["space"];
+    assert_eq!(s["used"], "planar", "{s}");
+    assert!(
+        s["reason"]
+            .as_str()
+            .unwrap()
+            .contains("leave the affine space"),
+        "{s}"
+    );
+    assert!(s["planarity"]["max"].as_f64().unwrap() <= 1e-8, "{s}");
+    assert!(
+        r["output_planarity"]["max"].as_f64().unwrap() <= 1e-8,
+        "{r}"
+    );
+    assert_eq!(s["max_handle_error"].as_f64().unwrap(), 0.0);
+    assert!(s["stationarity_residual"].as_f64().unwrap().is_finite());
+    // (The energy may exceed the affine result's: that one is not planar, so it is not a
+    // candidate of the planar problem; tests/planar_space.rs compares with it made planar.)
+    assert!(s["energy"].as_f64().unwrap().is_finite());
+    for key in [
+        "held_faces",
+        "held_face_list",
+        "mean_edge_strain",
+        "max_edge_strain",
+    ] {
+        assert!(s.get(key).is_some(), "missing space.{key}");
+    }
+    // The written mesh is planar everywhere (this input is planar, held faces included).
+    let mesh = polyaffine::io::read_mesh(&out_mesh).unwrap().mesh;
+    assert!(polyaffine::quality::PlanarityStats::of_mesh(&mesh).max <= 1e-8);
 }
 
 #[test]

@@ -3,7 +3,10 @@
 //! before anything is written; outputs are written atomically.
 
 use crate::common::{check_outputs, write_mesh_and_report};
-use polyaffine::deform::{DeformOptions, Deformer, Energy, FaceWeighting};
+use polyaffine::deform::{
+    DeformOptions, Deformer, Energy, FaceWeighting, PlanarSpaceDeformer, PlanarSpaceOptions, Space,
+    SpaceReport,
+};
 use polyaffine::io::read_mesh;
 use polyaffine::planarize::{PlanarizeOptions, Planarizer};
 use polyaffine::setup::Setup;
@@ -59,6 +62,18 @@ pub struct Args {
     /// edits the affine space can only meet in least squares, then end exactly planar too
     #[arg(long)]
     pub planarize: bool,
+    /// Solution space: affine (the paper's affine maps), planar (rigidity energy subject to
+    /// exact planarity of every face with a free vertex, handles exact), or auto (affine
+    /// when the handles are consistent with it and its faces are planar, else planar)
+    #[arg(long, value_enum, default_value = "auto")]
+    pub space: SpaceArg,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum SpaceArg {
+    Affine,
+    Planar,
+    Auto,
 }
 
 /// The deform report, plus the planarize report when `--planarize` is given.
@@ -68,6 +83,9 @@ struct Report<'a> {
     deform: &'a polyaffine::deform::DeformReport,
     #[serde(skip_serializing_if = "Option::is_none")]
     planarize: Option<&'a polyaffine::planarize::PlanarizeReport>,
+    /// With `--space planar|auto`: which space was used and why, and the planar solve.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    space: Option<&'a SpaceReport>,
 }
 
 pub fn options(
@@ -111,6 +129,9 @@ pub fn run(args: Args) -> Result<()> {
         args.weights,
         args.anderson,
     );
+    if args.space != SpaceArg::Affine {
+        return run_in_space(&args, &mesh, &setup, &opts);
+    }
     let mut deformer = Deformer::new(&mesh, &setup, &opts).map_err(|e| in_file(&args.setup, e))?;
     let targets = deformer.targets_from_setup(&setup);
     // A progress bar on stderr (drawn only on a terminal): large meshes take seconds.
@@ -147,6 +168,7 @@ pub fn run(args: Args) -> Result<()> {
     let report = Report {
         deform: r,
         planarize: planarized.as_ref(),
+        space: None,
     };
     write_mesh_and_report(&args.output, &out, args.report.as_deref(), &report)?;
     eprintln!(
@@ -181,6 +203,72 @@ pub fn run(args: Args) -> Result<()> {
                 .unwrap_or_default()
         );
     }
+    Ok(())
+}
+
+/// `--space planar|auto`: the affine solve, then (if chosen) the planar one. The report's
+/// top-level keys describe the affine solve, except `output_planarity` and
+/// `max_handle_error`, which describe the written mesh; `space` says which space was used.
+fn run_in_space(
+    args: &Args,
+    mesh: &polyaffine::PolyMesh,
+    setup: &polyaffine::setup::ResolvedSetup,
+    opts: &DeformOptions,
+) -> Result<()> {
+    let space = PlanarSpaceOptions {
+        space: if args.space == SpaceArg::Planar {
+            Space::Planar
+        } else {
+            Space::Auto
+        },
+        ..Default::default()
+    };
+    let mut deformer =
+        PlanarSpaceDeformer::new(mesh, setup, opts, &space).map_err(|e| in_file(&args.setup, e))?;
+    let targets = deformer.affine().targets_from_setup(setup);
+    let solution = deformer
+        .solve(&targets)
+        .map_err(|e| in_file(&args.setup, e))?;
+    let mut r = solution.affine.report.clone();
+    let s = &solution.report;
+    let out = mesh.with_positions(solution.positions.clone())?;
+    r.output_planarity = polyaffine::quality::PlanarityStats::of_mesh(&out);
+    r.max_handle_error = s.max_handle_error;
+    let report = Report {
+        deform: &r,
+        planarize: None,
+        space: Some(s),
+    };
+    write_mesh_and_report(&args.output, &out, args.report.as_deref(), &report)?;
+    eprintln!(
+        "space {}: {}",
+        if s.used == Space::Planar {
+            "planar"
+        } else {
+            "affine"
+        },
+        s.reason
+    );
+    eprintln!(
+        "{} iterations ({}), planarity max {:.3e} % over faces with a free vertex ({} held faces kept), handle error {:.2e}, stationarity {}, edge strain mean {:.4} max {:.4}, energy {:.4e} (affine {:.4e}), {:.1} ms",
+        s.iterations,
+        if s.converged {
+            "converged"
+        } else {
+            "not converged"
+        },
+        s.planarity.max,
+        s.held_faces,
+        s.max_handle_error,
+        s.stationarity_residual
+            .map(|v| format!("{v:.2e}"))
+            .unwrap_or_else(|| "-".into()),
+        s.mean_edge_strain,
+        s.max_edge_strain,
+        s.energy,
+        s.affine_energy,
+        s.time_ms
+    );
     Ok(())
 }
 
