@@ -5,6 +5,10 @@
 //! once per (source, λ); [`Interpolator::frame`] and [`Interpolator::blend`] are then one
 //! back-substitution (plus iterative refinement) each.
 //!
+//! Interpolation works in the paper's affine space only (there is no planar space here, as
+//! [`crate::deform::planar_space`] has for `deform`): a target edited in the planar space
+//! is in general not in the source's affine space (see the endpoint modes).
+//!
 //! # Method
 //! Row vectors throughout (q = p A_f + t_f, as in the paper).
 //!
