@@ -71,7 +71,8 @@ fn demo_setups_reproduce_its_edits() {
             .arg(out.join(mesh))
             .arg("--setup")
             .arg(out.join(setup))
-            .args(["--energy", energy, "-o"])
+            // The demo's edits are affine-space solves (deform's default is --space auto).
+            .args(["--energy", energy, "--space", "affine", "-o"])
             .arg(&result)
             .arg("--report")
             .arg(&report)

@@ -60,6 +60,7 @@ pub struct Args {
     /// After the affine solve, planarize every face exactly (to 1e-8 %), keeping handles
     /// and vertices outside the ROI fixed: hexagon-heavy and closed meshes, whose handle
     /// edits the affine space can only meet in least squares, then end exactly planar too
+    /// (with --space affine; the planar and auto spaces return planar faces already)
     #[arg(long)]
     pub planarize: bool,
     /// Solution space: affine (the paper's affine maps), planar (rigidity energy subject to

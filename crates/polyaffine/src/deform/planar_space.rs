@@ -28,7 +28,7 @@
 //! For fixed rotations E is a quadratic ½xᵀKx − bᵀx with a constant K (the edge Laplacian
 //! ⊗ I₃, whose pattern lies inside the planarizer's "vertices sharing a face" pattern), and
 //! by the envelope theorem ∇E(x) = Kx − b(R*(x)). So the planarizer's machinery serves
-//! unchanged ([`Planarizer::with_springs`]: its objective is a quadratic with constant
+//! unchanged (`Planarizer::with_springs`: its objective is a quadratic with constant
 //! Hessian and a settable linear term, the spring targets r_ij = R_f (p_i − p_j)), driven
 //! by its optimality phase (`optimality_phase_with`): SQP on the planar set, each step
 //! retracted onto it by the planarizer's projection and kept if the true energy decreased.
