@@ -640,3 +640,111 @@ impl LocalStep for FaceRotations {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The springs' gradient at x with the best rotations there (envelope theorem).
+    fn gradient(local: &FaceRotations, x: &[Vec3]) -> Vec<Vec3> {
+        let (targets, _) = local.targets(x);
+        let mut g = vec![Vec3::zeros(); x.len()];
+        for (&(i, j, w), r) in local.springs.iter().zip(&targets) {
+            let f = (x[i] - x[j] - r) * w;
+            g[i] += f;
+            g[j] -= f;
+        }
+        g
+    }
+
+    /// K_f − BᵀG⁻¹B is the Hessian of the face's ARAP energy: compared with central
+    /// differences of the gradient on a deformed pentagon, along several directions, where
+    /// the projection to ⪰ 0 is inactive (the pentagon is only mildly deformed).
+    #[test]
+    fn arap_hessian_matches_finite_differences_of_the_gradient() {
+        let rest: Vec<Vec3> = (0..5)
+            .map(|k| {
+                let t = k as f64 * std::f64::consts::TAU / 5.0;
+                Vec3::new(t.cos(), 0.8 * t.sin(), 0.05 * (2.0 * t).sin())
+            })
+            .collect();
+        let mut springs = Vec::new();
+        let mut spring_rest = Vec::new();
+        let mut local = Vec::new();
+        for a in 0..5 {
+            let b = (a + 1) % 5;
+            let d = rest[a] - rest[b];
+            springs.push((a, b, 1.0 / d.norm_squared()));
+            spring_rest.push(d);
+            local.push((a, b));
+        }
+        let faces = FaceRotations {
+            energy: Energy::Arap,
+            springs,
+            spring_rest,
+            groups: vec![FacePairs {
+                first: 0,
+                count: 5,
+                degree: 5,
+                local,
+            }],
+        };
+        let rot = *nalgebra::Rotation3::from_euler_angles(0.4, -0.3, 0.9).matrix();
+        let x: Vec<Vec3> = rest
+            .iter()
+            .enumerate()
+            .map(|(k, p)| rot * p * 1.1 + Vec3::new(0.03 * k as f64, -0.02, 0.04 * (k % 2) as f64))
+            .collect();
+        let correction = faces.arap_hessian_correction(&faces.groups[0], &x).unwrap();
+        let mut kf = DMatrix::<f64>::zeros(15, 15);
+        for &(i, j, w) in &faces.springs {
+            for c in 0..3 {
+                kf[(3 * i + c, 3 * i + c)] += w;
+                kf[(3 * j + c, 3 * j + c)] += w;
+                kf[(3 * i + c, 3 * j + c)] -= w;
+                kf[(3 * j + c, 3 * i + c)] -= w;
+            }
+        }
+        let h = &kf + &correction;
+        // The exact Hessian differs from K_f (else this test could not fail).
+        assert!(
+            correction.norm() > 1e-2 * kf.norm(),
+            "{}",
+            correction.norm()
+        );
+        let eps = 1e-6;
+        for dir in 0..6 {
+            let v: Vec<Vec3> = (0..5)
+                .map(|k| {
+                    let s = (dir * 5 + k) as f64;
+                    Vec3::new((1.3 * s).sin(), (0.7 * s).cos(), (2.1 * s).sin())
+                })
+                .collect();
+            let shifted = |sign: f64| -> Vec<Vec3> {
+                x.iter()
+                    .zip(&v)
+                    .map(|(p, d)| p + d * (sign * eps))
+                    .collect()
+            };
+            let (gp, gm) = (
+                gradient(&faces, &shifted(1.0)),
+                gradient(&faces, &shifted(-1.0)),
+            );
+            let vv = nalgebra::DVector::from_iterator(15, v.iter().flat_map(|p| [p.x, p.y, p.z]));
+            let hv = &h * &vv;
+            let mut err = 0.0f64;
+            let mut scale = 0.0f64;
+            for k in 0..5 {
+                let fd = (gp[k] - gm[k]) / (2.0 * eps);
+                for c in 0..3 {
+                    err = err.max((fd[c] - hv[3 * k + c]).abs());
+                    scale = scale.max(fd[c].abs());
+                }
+            }
+            assert!(
+                err <= 1e-6 * scale.max(1.0),
+                "direction {dir}: {err:e} (scale {scale:e})"
+            );
+        }
+    }
+}
