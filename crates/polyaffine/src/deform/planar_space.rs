@@ -137,6 +137,9 @@ pub struct SpaceReport {
     pub mean_edge_strain: f64,
     pub max_edge_strain: f64,
     pub time_ms: f64,
+    /// Numeric factorizations of the planar solve (its main cost).
+    #[serde(default)]
+    pub factorizations: usize,
     /// Why the planar solve did not converge (None when it did, or for affine).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub message: Option<String>,
@@ -330,6 +333,10 @@ impl PlanarSpaceDeformer {
     pub fn solve(&mut self, targets: &[Vec3]) -> Result<SpaceSolution> {
         let t0 = Instant::now();
         let affine = self.affine.solve(targets)?;
+        let factorizations_before = self
+            .planarizer
+            .as_ref()
+            .map_or(0, |p| p.numeric_factorizations());
         let tol = self.options.tolerance;
         let affine_planarity = self.movable_planarity(&affine.positions);
         let residual = affine.report.max_constraint_error;
@@ -423,7 +430,13 @@ impl PlanarSpaceDeformer {
                 )
             }
         });
+        let factorizations = self
+            .planarizer
+            .as_ref()
+            .map_or(0, |p| p.numeric_factorizations())
+            - factorizations_before;
         let report = SpaceReport {
+            factorizations,
             message,
             used: if planar { Space::Planar } else { Space::Affine },
             reason,
