@@ -627,6 +627,15 @@ impl FaceRotations {
         }
         let ginv = DMatrix::from_column_slice(3, 3, ginv.as_slice());
         let h = &kf - b.transpose() * ginv * &b;
+        // Nothing to project when H + εI has a Cholesky factorization (H ⪰ −εI; H is at
+        // best semi-definite, the translations are in its null space): this skips the eigen
+        // decomposition where it would change nothing. ε = 1e-12 ×
+        // the mean diagonal, far below the scale of the step's matrix.
+        let eps = 1e-12 * kf.trace() / n as f64;
+        let shifted = &h + DMatrix::<f64>::identity(n, n) * eps;
+        if shifted.cholesky().is_some() {
+            return Some(h - kf);
+        }
         let eig = h.symmetric_eigen();
         let clamped = eig.eigenvalues.map(|l| l.max(0.0));
         let hc =

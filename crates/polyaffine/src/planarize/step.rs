@@ -320,8 +320,11 @@ impl Planarizer {
                         block[(3 * li + r, 3 * li + r)] += share;
                     }
                 }
-                let eig = block.clone().symmetric_eigen();
-                if eig.eigenvalues.iter().any(|&l| l < 0.0) {
+                // A Cholesky factorization proves the block positive definite (nothing to
+                // clamp) at a fraction of the cost of the eigen decomposition.
+                let definite = block.clone().cholesky().is_some();
+                let eig = (!definite).then(|| block.clone().symmetric_eigen());
+                if let Some(eig) = eig.filter(|e| e.eigenvalues.iter().any(|&l| l < 0.0)) {
                     let clamped = eig.eigenvalues.map(|l| l.max(0.0));
                     block = &eig.eigenvectors
                         * DMatrix::from_diagonal(&clamped)
