@@ -3,7 +3,9 @@
 //! before anything is written; outputs are written atomically.
 
 use crate::common::{check_outputs, write_mesh_and_report};
-use polyaffine::deform::{DeformOptions, Deformer, Energy, FaceWeighting};
+use polyaffine::deform::{
+    DeformOptions, Deformer, Energy, FaceWeighting, PlanarSpaceDeformer, PlanarSpaceOptions, Space,
+};
 use polyaffine::io::read_mesh;
 use polyaffine::planarize::{PlanarizeOptions, Planarizer};
 use polyaffine::setup::Setup;
@@ -60,8 +62,21 @@ pub struct Args {
     /// After the affine solve, planarize every face exactly (to 1e-8 %), keeping handles
     /// and vertices outside the ROI fixed: hexagon-heavy and closed meshes, whose handle
     /// edits the affine space can only meet in least squares, then end exactly planar too
+    /// (with --space affine; the planar and auto spaces return planar faces already)
     #[arg(long)]
     pub planarize: bool,
+    /// Solution space: affine (the paper's affine maps), planar (rigidity energy subject to
+    /// exact planarity of every face with a free vertex, handles exact), or auto (affine
+    /// when the handles are consistent with it and its faces are planar, else planar)
+    #[arg(long, value_enum, default_value = "auto")]
+    pub space: SpaceArg,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum SpaceArg {
+    Affine,
+    Planar,
+    Auto,
 }
 
 pub fn options(
@@ -107,6 +122,9 @@ pub fn run(args: Args) -> Result<()> {
     let setup = Setup::load(&args.setup)?
         .resolve(&mesh, &topo)
         .map_err(|e| in_file(&args.setup, e))?;
+    if args.space != SpaceArg::Affine {
+        return run_in_space(&args, &mesh, &setup, &opts);
+    }
     let mut deformer = Deformer::new(&mesh, &setup, &opts).map_err(|e| in_file(&args.setup, e))?;
     let built_ms = crate::report::elapsed_ms();
     let targets = deformer.targets_from_setup(&setup);
@@ -175,6 +193,90 @@ pub fn run(args: Args) -> Result<()> {
         &curves,
     ) {
         eprintln!("{line}");
+    }
+    Ok(())
+}
+
+/// `--space planar|auto`: the affine solve, then (if chosen) the planar one
+/// (`deform::planar_space`). The report's top-level keys describe the affine solve, except
+/// `output_planarity` and `max_handle_error`, which describe the written mesh; `space` says
+/// which space was used and why, with the planar solve's figures.
+fn run_in_space(
+    args: &Args,
+    mesh: &polyaffine::PolyMesh,
+    setup: &polyaffine::setup::ResolvedSetup,
+    opts: &DeformOptions,
+) -> Result<()> {
+    let space = PlanarSpaceOptions {
+        space: if args.space == SpaceArg::Planar {
+            Space::Planar
+        } else {
+            Space::Auto
+        },
+        ..Default::default()
+    };
+    let mut deformer =
+        PlanarSpaceDeformer::new(mesh, setup, opts, &space).map_err(|e| in_file(&args.setup, e))?;
+    let built_ms = crate::report::elapsed_ms();
+    let targets = deformer.affine().targets_from_setup(setup);
+    let solution = deformer
+        .solve(&targets)
+        .map_err(|e| in_file(&args.setup, e))?;
+    let s = &solution.report;
+    let mut r = solution.affine.report.clone();
+    let out = mesh.with_positions(solution.positions.clone())?;
+    r.output_planarity = polyaffine::quality::PlanarityStats::of_mesh(&out);
+    r.max_handle_error = s.max_handle_error;
+    let curves = curve_residuals(setup, &solution.positions, mesh);
+    // The planar solve's time is inside the command's timings_ms.total.
+    let nested = crate::report::Report::default()
+        .merge(s)?
+        .without("time_ms");
+    let report = crate::report::Report::about(&args.mesh)
+        .merge(&r)?
+        .nested("space", nested)
+        .with(
+            "planar_curve_residual",
+            curves.iter().map(|c| c.residual).fold(0.0, f64::max),
+        )?
+        .with("planar_curves", &curves)?
+        .timings(crate::report::Timings::command(
+            Some(built_ms - r.timings_ms.factorize),
+            Some(r.timings_ms.factorize),
+            Some(r.timings_ms.per_iteration),
+        ))?;
+    write_mesh_and_report(&args.output, &out, args.report.as_deref(), &report)?;
+    report.print_if(args.json)?;
+    let applies = crate::human::planarity_applies(mesh);
+    if s.used == Space::Affine {
+        eprintln!("space affine: {}", s.reason);
+        for line in summary(&r, None, &r.output_planarity, applies, &curves) {
+            eprintln!("{line}");
+        }
+        return Ok(());
+    }
+    use crate::human::{converged, count, duration_ms, number, percent};
+    eprintln!("space planar: {}", s.reason);
+    eprintln!(
+        "deform: {} ({}), planarity max {} over the faces with a free vertex ({} kept as \
+         they are), handle error {} of the diagonal, stationarity {}, edge strain mean {} \
+         max {}, energy {} (affine result {}), {}",
+        count(s.iterations, "iteration"),
+        converged(s.converged),
+        percent(s.planarity.max),
+        count(s.held_faces, "held face"),
+        number(s.max_handle_error),
+        s.stationarity_residual
+            .map(number)
+            .unwrap_or_else(|| "not measured".into()),
+        number(s.mean_edge_strain),
+        number(s.max_edge_strain),
+        number(s.energy),
+        number(s.affine_energy),
+        duration_ms(crate::report::elapsed_ms())
+    );
+    if let Some(m) = &s.message {
+        eprintln!("warning: {m}");
     }
     Ok(())
 }

@@ -102,20 +102,50 @@ impl Planarizer {
         tol: f64,
         trace: bool,
     ) -> Result<(usize, f64)> {
+        let limits = (STATIONARITY_TOLERANCE, OPTIMALITY_MAX_ITERATIONS);
+        self.optimality_phase_with(x, x0, tol, limits, None, trace)
+    }
+
+    /// Sets the spring targets and Hessian corrections of `local` at `x`.
+    fn apply_local_step(&mut self, local: Option<&dyn LocalStep>, x: &[Vec3]) {
+        if let Some(l) = local {
+            let t = l.targets(x);
+            self.face_hessian = l.hessian_corrections(x, &t);
+            self.set_spring_targets(&t);
+        }
+    }
+
+    /// [`Self::optimality_phase`] with a stationarity tolerance and an iteration limit, and
+    /// optionally a [`LocalStep`]: the true objective is then E(x) = min over the local
+    /// variables, whose minimiser sets the spring targets (the linear term) at every
+    /// accepted point. Its gradient there is the springs' gradient with those targets
+    /// (envelope theorem), so the stationarity residual is the true one; steps are accepted
+    /// on the true E (targets re-evaluated at the trial point), and the Hessian is the
+    /// springs' matrix plus the local step's per-face corrections.
+    pub(crate) fn optimality_phase_with(
+        &mut self,
+        x: &mut Vec<Vec3>,
+        x0: &[Vec3],
+        tol: f64,
+        (stationarity_tolerance, max_iterations): (f64, usize),
+        local: Option<&dyn LocalStep>,
+        trace: bool,
+    ) -> Result<(usize, f64)> {
         let nv = self.num_vertices;
+        self.apply_local_step(local, x);
         self.penalty = self.base_penalty * OPTIMALITY_PENALTY_FACTOR;
         self.lambda.iter_mut().for_each(|l| *l = 0.0);
         self.fit_planes(x)?;
         let mut step = vec![Vec3::zeros(); nv];
-        let w = self.options.closeness;
+        let w = self.scale;
         // Least-squares multipliers first, so the SQP steps start with the right curvature.
         self.least_squares_multipliers(x, x0, &[0.0, 1e4 * w], &mut step)?;
         let mut kkt = self.stationarity(x, x0);
         let mut trial = x.clone();
         let mut iterations = 0;
         let mut shift = 0.0f64;
-        while iterations < OPTIMALITY_MAX_ITERATIONS
-            && !(kkt <= STATIONARITY_TOLERANCE && self.movable_planarity(x).max <= tol)
+        while iterations < max_iterations
+            && !(kkt <= stationarity_tolerance && self.movable_planarity(x).max <= tol)
         {
             iterations += 1;
             let mut trial_shift = if shift < 1e-2 * w { 0.0 } else { shift / 4.0 };
@@ -157,10 +187,18 @@ impl Planarizer {
                     trial[v] = x[v] + step[v] * alpha;
                 }
                 let feasible = self.project(&mut trial, tol)?;
+                // With a local step, E at the trial point with its own best targets.
+                let saved_targets = local.map(|l| {
+                    let t = l.targets(&trial);
+                    std::mem::replace(&mut self.spring_targets, t)
+                });
                 let e = self.objective(&trial, x0);
                 if feasible && e < current_e + 1e-13 * current_e.abs() {
                     accepted = Some(alpha);
                     break;
+                }
+                if let Some(t) = saved_targets {
+                    self.spring_targets = t;
                 }
                 self.planes.copy_from_slice(&saved_planes);
                 alpha *= 0.5;
@@ -178,6 +216,7 @@ impl Planarizer {
             for (l, nl) in self.lambda.iter_mut().zip(&new_lambda) {
                 *l += alpha * (nl - *l);
             }
+            self.apply_local_step(local, x);
             kkt = self.stationarity(x, x0);
             if trace {
                 eprintln!(
@@ -193,6 +232,7 @@ impl Planarizer {
             // Feasibility polish: the snap projection moves the vertices by the order of
             // the remaining violation.
             self.project(x, tol)?;
+            self.apply_local_step(local, x);
         }
         // The reported residual uses multipliers re-estimated at the final mesh with its
         // best-fit planes (λ⁺ of the last step belongs to the step's planes), so it bounds
@@ -241,5 +281,38 @@ impl Planarizer {
         } else {
             0.0
         }
+    }
+}
+
+/// The local variables of an objective with springs (the rotations of the planar-space
+/// deformer): E(x) = min over them of the springs' energy, with targets r(x).
+pub(crate) trait LocalStep {
+    /// Spring targets at x that minimise the springs' energy over the local variables.
+    fn targets(&self, x: &[Vec3]) -> Vec<Vec3>;
+    /// Per mesh face (and polygon), a correction added to the springs' Hessian at x with
+    /// these targets (dense over the face's vertices in face order, 3k × 3k), or None.
+    fn hessian_corrections(&self, x: &[Vec3], targets: &[Vec3]) -> Vec<Option<DMatrix<f64>>>;
+}
+
+/// Entry points for solvers that drive the SQP themselves with their own objective
+/// (springs with targets they update, see [`Planarizer::with_springs`]), on normalized
+/// coordinates they own.
+impl Planarizer {
+    /// Starts a solve at `x`: best-fit planes, zero multipliers, the optimize-phase penalty.
+    pub(crate) fn start_at(&mut self, x: &[Vec3]) -> Result<()> {
+        self.lambda.iter_mut().for_each(|l| *l = 0.0);
+        self.penalty = self.base_penalty;
+        self.fit_planes(x)
+    }
+
+    /// Planarity (percent) of the faces and polygons with at least one free vertex.
+    pub(crate) fn movable_planarity_of(&self, x: &[Vec3]) -> PlanarityStats {
+        self.movable_planarity(x)
+    }
+
+    /// Retraction onto the planar set (minimum-displacement Gauss–Newton projections);
+    /// true if every movable face reached `tol`. Multipliers and penalty are kept.
+    pub(crate) fn retract(&mut self, x: &mut [Vec3], tol: f64) -> Result<bool> {
+        self.project(x, tol)
     }
 }
