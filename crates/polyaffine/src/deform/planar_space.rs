@@ -203,7 +203,7 @@ pub struct PlanarSpaceDeformer {
 impl PlanarSpaceDeformer {
     /// Sets up the affine [`Deformer`] (the warm start and auto's test) and, unless the
     /// space is affine, the planarizer with the edge springs over the ROI. Errors: those of
-    /// [`Deformer::new`] and [`Planarizer`](crate::planarize::Planarizer), invalid options.
+    /// [`Deformer::new`] and [`Planarizer`], invalid options.
     pub fn new(
         mesh: &PolyMesh,
         setup: &ResolvedSetup,
