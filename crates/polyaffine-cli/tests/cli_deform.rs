@@ -103,6 +103,8 @@ fn report_contract_and_planarize() {
         &hex,
         p("--setup"),
         &setup,
+        p("--space"),
+        p("affine"),
         p("-o"),
         &plain_mesh,
     ]);

@@ -20,7 +20,15 @@ fn vase(dir: &Path) -> PathBuf {
     path
 }
 
+/// `deform … --json` in the affine space (whose guidance these tests check; the default
+/// `--space auto` solves such edits in the planar space, see the last test), or with
+/// `extra` (which may name another space).
 fn deform(mesh: &Path, setup: &str, dir: &Path, extra: &[&str]) -> (Value, String) {
+    let extra: Vec<&str> = if extra.contains(&"--space") || extra.contains(&"--planarize") {
+        extra.to_vec()
+    } else {
+        [&["--space", "affine"][..], extra].concat()
+    };
     let setup_path = dir.join("setup.json");
     std::fs::write(&setup_path, setup).unwrap();
     let out = dir.join("out.obj");
@@ -200,4 +208,49 @@ fn option_errors_name_the_option_not_the_setup() {
         );
         assert!(!out.exists());
     }
+}
+
+#[test]
+fn the_default_space_meets_an_edit_outside_the_affine_space_exactly_and_says_which() {
+    let dir = temp_dir("cli_guidance", "auto");
+    let mesh = vase(&dir);
+    let bend = r#"{"relative": true, "roi": "all", "handles": [
+        {"box": {"min": [0, 0, 0], "max": [0.1, 1, 1]}},
+        {"box": {"min": [0.9, 0, 0], "max": [1, 1, 1]},
+         "rotate": {"axis": [0, 1, 0], "degrees": 30}}]}"#;
+    let (r, stderr) = deform(&mesh, bend, &dir, &["--space", "auto"]);
+    assert_eq!(r["space"]["used"], "planar", "{r}");
+    assert!(
+        r["space"]["planarity"]["max"].as_f64().unwrap() <= 1e-8,
+        "{r}"
+    );
+    assert!(
+        r["output_planarity"]["max"].as_f64().unwrap() <= 1e-8,
+        "{r}"
+    );
+    assert!(stderr.contains("space planar"), "{stderr}");
+    // The written mesh is exact: no advice to planarize it.
+    assert!(!stderr.contains(LEAVES_THE_SPACE), "{stderr}");
+    assert!(!stderr.contains("--planarize"), "{stderr}");
+    // --planarize belongs to the affine space; with another space it is an error.
+    std::fs::write(dir.join("bend.json"), bend).unwrap();
+    let o = run(&[
+        "deform",
+        s(&mesh),
+        "--setup",
+        s(&dir.join("bend.json")),
+        "--space",
+        "planar",
+        "--planarize",
+        "-o",
+        s(&dir.join("x.obj")),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("--planarize applies to the affine space only"),
+        "{err}"
+    );
+    assert!(!err.contains("invalid setup"), "{err}");
+    assert!(!dir.join("x.obj").exists());
 }

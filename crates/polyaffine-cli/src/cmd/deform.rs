@@ -62,14 +62,15 @@ pub struct Args {
     /// After the affine solve, planarize every face exactly (to 1e-8 %), keeping handles
     /// and vertices outside the ROI fixed: hexagon-heavy and closed meshes, whose handle
     /// edits the affine space can only meet in least squares, then end exactly planar too
-    /// (with --space affine; the planar and auto spaces return planar faces already)
+    /// (implies --space affine; the planar and auto spaces return planar faces already)
     #[arg(long)]
     pub planarize: bool,
     /// Solution space: affine (the paper's affine maps), planar (rigidity energy subject to
     /// exact planarity of every face with a free vertex, handles exact), or auto (affine
     /// when the handles are consistent with it and its faces are planar, else planar)
-    #[arg(long, value_enum, default_value = "auto")]
-    pub space: SpaceArg,
+    /// [default: auto; affine with --planarize]
+    #[arg(long, value_enum)]
+    pub space: Option<SpaceArg>,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -122,8 +123,17 @@ pub fn run(args: Args) -> Result<()> {
     let setup = Setup::load(&args.setup)?
         .resolve(&mesh, &topo)
         .map_err(|e| in_file(&args.setup, e))?;
-    if args.space != SpaceArg::Affine {
-        return run_in_space(&args, &mesh, &setup, &opts);
+    match (args.space, args.planarize) {
+        (Some(SpaceArg::Planar | SpaceArg::Auto), true) => {
+            return Err(crate::common::usage_error(
+                "--planarize applies to the affine space only (--space affine): the planar \
+                 and auto spaces return exactly planar faces already"
+                    .into(),
+            ));
+        }
+        (Some(SpaceArg::Affine), _) | (None, true) => {}
+        (Some(space), false) => return run_in_space(&args, space, &mesh, &setup, &opts),
+        (None, false) => return run_in_space(&args, SpaceArg::Auto, &mesh, &setup, &opts),
     }
     let mut deformer = Deformer::new(&mesh, &setup, &opts).map_err(|e| in_file(&args.setup, e))?;
     let built_ms = crate::report::elapsed_ms();
@@ -164,7 +174,15 @@ pub fn run(args: Args) -> Result<()> {
     let final_planarity = planarized
         .as_ref()
         .map_or(r.output_planarity, |p| p.output_planarity);
-    let mut report = crate::report::Report::about(&args.mesh).merge(r)?;
+    let reason = if args.planarize && args.space.is_none() {
+        "--planarize (affine solve, then planarize)"
+    } else {
+        "requested (--space affine)"
+    };
+    let mut report = crate::report::Report::about(&args.mesh).merge(r)?.with(
+        "space",
+        serde_json::json!({ "used": "affine", "reason": reason }),
+    )?;
     if let Some(p) = &planarized {
         // Its time is inside the command's timings_ms.total.
         let nested = crate::report::Report::default()
@@ -203,12 +221,13 @@ pub fn run(args: Args) -> Result<()> {
 /// which space was used and why, with the planar solve's figures.
 fn run_in_space(
     args: &Args,
+    space: SpaceArg,
     mesh: &polyaffine::PolyMesh,
     setup: &polyaffine::setup::ResolvedSetup,
     opts: &DeformOptions,
 ) -> Result<()> {
     let space = PlanarSpaceOptions {
-        space: if args.space == SpaceArg::Planar {
+        space: if space == SpaceArg::Planar {
             Space::Planar
         } else {
             Space::Auto
