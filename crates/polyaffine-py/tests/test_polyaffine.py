@@ -36,8 +36,9 @@ def assert_close(A, B, V, tol=1e-12):
 
 
 # Keys only a command's report has (docs/reports.md): the input path and deform's
-# planar-curve residuals, which the CLI adds to the library's report.
-CLI_ONLY = ("mesh", "planar_curve_residual", "planar_curves")
+# planar-curve residuals and the solution space, which the CLI adds to the library's report
+# (the Python Deformer solves in the affine space).
+CLI_ONLY = ("mesh", "planar_curve_residual", "planar_curves", "space")
 
 
 def without_timings(report):
@@ -121,7 +122,9 @@ def cli_deform(cli, tmp_path, mesh, setup, *args):
     s = tmp_path / "setup.json"
     s.write_text(json.dumps(setup))
     out, rep = tmp_path / "cli_out.obj", tmp_path / "cli_report.json"
-    cli("deform", mesh, "--setup", s, "-o", out, "--report", rep, *args)
+    # The Python Deformer is the affine-space solver; the CLI's default space is auto.
+    space = () if "--planarize" in args else ("--space", "affine")
+    cli("deform", mesh, "--setup", s, "-o", out, "--report", rep, *space, *args)
     return pa.read_mesh(out)[0], json.loads(rep.read_text())
 
 
