@@ -216,7 +216,8 @@ def run_polyaffine(mesh_path, targets, tmp):
     with open(rep) as fh:
         report = json.load(fh)
     positions, _ = read_mesh(out)
-    return positions, report["space"]["time_ms"] / 1e3, report["space"]
+    # The whole command (read, affine warm start, planar solve, write): timings_ms.total.
+    return positions, report["timings_ms"]["total"] / 1e3, report["space"]
 
 
 def run_shapeop(rest, faces, targets, iterations):
