@@ -190,17 +190,7 @@ pub fn run(args: Args) -> Result<()> {
             .without("time_ms");
         report = report.nested("planarize", nested);
     }
-    let report = report
-        .with(
-            "planar_curve_residual",
-            curves.iter().map(|c| c.residual).fold(0.0, f64::max),
-        )?
-        .with("planar_curves", &curves)?
-        .timings(crate::report::Timings::command(
-            Some(built_ms - r.timings_ms.factorize),
-            Some(r.timings_ms.factorize),
-            Some(r.timings_ms.per_iteration),
-        ))?;
+    let report = with_curves_and_timings(report, &curves, r, built_ms)?;
     write_mesh_and_report(&args.output, &out, args.report.as_deref(), &report)?;
     report.print_if(args.json)?;
     for line in summary(
@@ -253,17 +243,8 @@ fn run_in_space(
         .without("time_ms");
     let report = crate::report::Report::about(&args.mesh)
         .merge(&r)?
-        .nested("space", nested)
-        .with(
-            "planar_curve_residual",
-            curves.iter().map(|c| c.residual).fold(0.0, f64::max),
-        )?
-        .with("planar_curves", &curves)?
-        .timings(crate::report::Timings::command(
-            Some(built_ms - r.timings_ms.factorize),
-            Some(r.timings_ms.factorize),
-            Some(r.timings_ms.per_iteration),
-        ))?;
+        .nested("space", nested);
+    let report = with_curves_and_timings(report, &curves, &r, built_ms)?;
     write_mesh_and_report(&args.output, &out, args.report.as_deref(), &report)?;
     report.print_if(args.json)?;
     let applies = crate::human::planarity_applies(mesh);
@@ -298,6 +279,28 @@ fn run_in_space(
         eprintln!("warning: {m}");
     }
     Ok(())
+}
+
+/// The keys every deform report ends with: the planar-curve residuals and the command's
+/// `timings_ms` (setup up to the end of the affine setup, the affine factorization and
+/// per-iteration times, total = the whole command).
+fn with_curves_and_timings(
+    report: crate::report::Report,
+    curves: &[CurveResidual],
+    r: &polyaffine::deform::DeformReport,
+    built_ms: f64,
+) -> Result<crate::report::Report> {
+    report
+        .with(
+            "planar_curve_residual",
+            curves.iter().map(|c| c.residual).fold(0.0, f64::max),
+        )?
+        .with("planar_curves", curves)?
+        .timings(crate::report::Timings::command(
+            Some(built_ms - r.timings_ms.factorize),
+            Some(r.timings_ms.factorize),
+            Some(r.timings_ms.per_iteration),
+        ))
 }
 
 /// How far each planar curve ended from its plane (prescribed or free), over the bbox
