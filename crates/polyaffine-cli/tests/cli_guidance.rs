@@ -232,6 +232,17 @@ fn the_default_space_meets_an_edit_outside_the_affine_space_exactly_and_says_whi
     // The written mesh is exact: no advice to planarize it.
     assert!(!stderr.contains(LEAVES_THE_SPACE), "{stderr}");
     assert!(!stderr.contains("--planarize"), "{stderr}");
+    // The planar solve's iteration limit is an option, and a stop at it names the option.
+    let (r, _) = deform(
+        &mesh,
+        bend,
+        &dir,
+        &["--space", "planar", "--planar-iters", "2"],
+    );
+    assert!(r["space"]["iterations"].as_u64().unwrap() <= 2, "{r}");
+    assert_eq!(r["space"]["converged"], false, "{r}");
+    let why = r["space"]["message"].as_str().unwrap();
+    assert!(why.contains("--planar-iters"), "{why}");
     // --planarize belongs to the affine space; with another space it is an error.
     std::fs::write(dir.join("bend.json"), bend).unwrap();
     let o = run(&[

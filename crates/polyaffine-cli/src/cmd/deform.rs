@@ -71,6 +71,9 @@ pub struct Args {
     /// [default: auto; affine with --planarize]
     #[arg(long, value_enum)]
     pub space: Option<SpaceArg>,
+    /// Iteration limit of the planar-space solve (--space planar|auto)
+    #[arg(long, default_value_t = PlanarSpaceOptions::default().max_iterations)]
+    pub planar_iters: usize,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -222,6 +225,7 @@ fn run_in_space(
         } else {
             Space::Auto
         },
+        max_iterations: args.planar_iters,
         ..Default::default()
     };
     let mut deformer =

@@ -85,6 +85,10 @@ pub enum Space {
 /// affine solution.
 pub const AFFINE_RESIDUAL_LIMIT: f64 = 1e-9;
 
+/// What a stop at the iteration limit suggests (the library option and the CLI's).
+const RAISE_ITERATIONS: &str =
+    "(raise PlanarSpaceOptions::max_iterations, `deform --planar-iters` in the CLI)";
+
 /// Options of the planar space.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PlanarSpaceOptions {
@@ -430,14 +434,15 @@ impl PlanarSpaceDeformer {
                         planarity.max
                     ),
                     None => format!(
-                        "planarity {:.3e} % > {tol:e} % after {iterations} iterations",
+                        "planarity {:.3e} % > {tol:e} % after {iterations} iterations \
+                         {RAISE_ITERATIONS}",
                         planarity.max
                     ),
                 }
             } else {
                 format!(
                     "planar to the tolerance, but the stationarity {:.2e} is above {:e} after \
-                     {iterations} iterations (raise the iteration limit)",
+                     {iterations} iterations {RAISE_ITERATIONS}",
                     stationarity.unwrap_or(f64::NAN),
                     self.options.stationarity
                 )
