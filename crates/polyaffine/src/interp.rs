@@ -47,9 +47,11 @@
 //!    is refined like a `deform` iterate, to a relative KKT residual of 1e-10, which costs
 //!    2–3 back-substitutions instead of the 4–6 needed for round-off. It vanishes at the
 //!    references, so the endpoints are exact, while interior frames carry a compatibility
-//!    residual of ~1e-12 (planarity ~1e-10 % on exactly planar meshes). Solving every frame
-//!    to round-off instead would cost about 1.4 deformation iterations on dragon_quad.off,
-//!    and `Accuracy::Iterate` without the references missed t = 1 by 5e-7 × diagonal.
+//!    residual of ~1e-12 (planarity ~1e-10 % on exactly planar meshes; tests/interp.rs
+//!    asserts a constraint error ≤ 1e-10 per frame and exact endpoints). Solving every
+//!    frame to round-off instead would cost the 4–6 back-substitutions above per frame;
+//!    without the references, the cheaper accuracy would leave the endpoints off by the
+//!    refinement's residual.
 //! 5. **Translation.** The energy only sees maps, so each connected component's position
 //!    is free. We pin the rest-area-weighted centroid of each component (Σ_f a_f c_f / Σ a_f,
 //!    with c_f the vertex mean of face f and a_f its rest area) to its linear interpolation

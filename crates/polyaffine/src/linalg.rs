@@ -4,8 +4,9 @@
 //! The pattern is analysed once (AMD ordering + supernodal/simplicial symbolic structure);
 //! `factorize` can then be called again for new values with the same pattern, and `solve`
 //! is a pair of triangular solves plus a diagonal scale for any number of right-hand sides
-//! at once (x, y and z as three columns). Factorization and solves are sequential:
-//! on this 2-core machine `Par::Seq` measured faster than 2-thread parallelism.
+//! at once (x, y and z as three columns). Factorization and solves are sequential
+//! (`Par::Seq`): on the project's 2-core machine two threads did not pay for these
+//! sizes in earlier measurements, which were not kept as a benchmark.
 
 use crate::error::{Error, Result};
 use faer::dyn_stack::{MemBuffer, MemStack};

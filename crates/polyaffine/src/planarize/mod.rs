@@ -47,7 +47,8 @@
 //! linear, a **snap** phase starts. Closeness is anchored at the current iterate, the
 //! multipliers are reset to zero, and ρ grows by 1e4. Each step is then a
 //! minimum-displacement Gauss–Newton projection onto the linearised constraints, which
-//! converges quadratically to a planar mesh, but not to the closest one: the switch
+//! reaches a planar mesh in a few steps (Gauss–Newton on a zero-residual problem), but not
+//! the closest one: the switch
 //! happens while faces are still far from planar, and a projection does not minimise the
 //! movement from the input (on hex_mesh.obj it left half of the displacement force
 //! unexplained by the constraints).

@@ -110,7 +110,8 @@ impl Planarizer {
 
     /// Retraction onto the planar set: minimum-displacement Gauss–Newton projections
     /// (closeness anchored at the current iterate, no multipliers, a large penalty), which
-    /// converge quadratically and move the vertices by the order of the violation. Returns
+    /// take a few steps (at most `PROJECTION_MAX_ITERATIONS`) and move the vertices by the
+    /// order of the violation. Returns
     /// whether every movable face reached `tol`. Multipliers and penalty are restored.
     pub(super) fn project(&mut self, x: &mut [Vec3], tol: f64) -> Result<bool> {
         let saved_lambda = std::mem::take(&mut self.lambda);
