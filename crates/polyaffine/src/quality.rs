@@ -203,6 +203,19 @@ pub fn bounding_box(points: &[Vec3]) -> (Vec3, Vec3) {
     (lo, hi)
 }
 
+/// Edge length ratios |q_i − q_j| / |p_i − p_j| of the vertex pairs `edges`, from the rest
+/// positions `rest` to `deformed` (1 = the edge kept its length): the stretch and strain
+/// figures of `bench deform` and the planar-space report.
+pub fn edge_length_ratios<'a>(
+    edges: impl IntoIterator<Item = (usize, usize)> + 'a,
+    rest: &'a [Vec3],
+    deformed: &'a [Vec3],
+) -> impl Iterator<Item = f64> + 'a {
+    edges
+        .into_iter()
+        .map(move |(i, j)| (deformed[i] - deformed[j]).norm() / (rest[i] - rest[j]).norm())
+}
+
 /// Length of the diagonal of [`bounding_box`] (0 for an empty set).
 pub fn bounding_box_diagonal(points: &[Vec3]) -> f64 {
     let (lo, hi) = bounding_box(points);

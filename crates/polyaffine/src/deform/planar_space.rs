@@ -494,8 +494,8 @@ impl PlanarSpaceDeformer {
     /// Mean and max | |e| / |e₀| − 1 | over the mesh edges.
     fn edge_strain(&self, p: &[Vec3]) -> (f64, f64) {
         let (mut sum, mut max) = (0.0, 0.0f64);
-        for &(i, j) in &self.edges {
-            let s = ((p[i] - p[j]).norm() / (self.rest[i] - self.rest[j]).norm() - 1.0).abs();
+        for ratio in crate::quality::edge_length_ratios(self.edges.iter().copied(), &self.rest, p) {
+            let s = (ratio - 1.0).abs();
             sum += s;
             max = max.max(s);
         }

@@ -92,15 +92,12 @@ pub fn run(args: Args) -> Result<()> {
             let step = |f: fn(&StepProfile) -> f64| super::median(steps.iter().map(f).collect());
             // Largest edge stretch |q_i − q_j| / |p_i − p_j| (how far from rigid the worst
             // edge went).
-            let max_edge_stretch = topo
-                .edges
-                .iter()
-                .map(|e| {
-                    let [a, b] = e.vertices;
-                    (s.positions[a] - s.positions[b]).norm()
-                        / (mesh.positions[a] - mesh.positions[b]).norm()
-                })
-                .fold(0.0, f64::max);
+            let max_edge_stretch = polyaffine::quality::edge_length_ratios(
+                topo.edges.iter().map(|e| (e.vertices[0], e.vertices[1])),
+                &mesh.positions,
+                &s.positions,
+            )
+            .fold(0.0, f64::max);
             let solve_ms = super::median(totals);
             let line = serde_json::json!({
                 "bench": "deform",
