@@ -196,6 +196,128 @@ fn closed_torus_reports_dimension_and_dependence() {
     }
 }
 
+/// Issue 12 §4, "octtorus → 40": a closed torus of revolution whose tube profile is a
+/// regular octagon (`generate torus --segments 33 --minor-segments 8`: 264 planar
+/// isosceles trapezoids, V = F = 264, no boundary, App. B count 3|F| + |V| − |H| = 0).
+///
+/// Why S + m − 1 (S = 33 angular segments, m = 8 profile vertices): vertex (i, j) sits at
+/// radius r_j, and the unique affine dependency of face (i, j) is
+/// r_{j+1}(p_{i+1,j} − p_{i,j}) = r_j(p_{i+1,j+1} − p_{i,j+1}). Per coordinate, a
+/// field x is compatible iff its angular differences satisfy
+/// (x_{i+1,j} − x_{i,j}) / r_j = c_i for every ring j, i.e. x_{i,j} = b_j + r_j a_i: m values
+/// b_j and S values a_i, less the one combination a_i = 1, b_j = −r_j that gives zero. The
+/// test checks both halves: those S + m fields are compatible and span exactly the reported
+/// basis, and a dense SVD finds the same 40 zeros. Default options must find 40 at a gap,
+/// call it exact, and count the 40 dependent rows (one row per quad, rank V − 40).
+#[test]
+fn octagonal_torus_has_segments_plus_minor_segments_minus_one_dimensions() {
+    let (segments, minor_segments) = (33, 8);
+    let want = segments + minor_segments - 1;
+    assert_eq!(want, 40);
+    let mesh = TorusParams {
+        segments,
+        minor_segments,
+        ..Default::default()
+    }
+    .build()
+    .unwrap();
+    let (v, f) = (mesh.num_vertices(), mesh.num_faces());
+    let halfedges: usize = mesh.faces().iter().map(|face| face.len()).sum();
+    assert_eq!((v, f, halfedges), (264, 264, 4 * 264));
+    let count = 3 * f as i64 + v as i64 - halfedges as i64;
+    assert_eq!(count, 0);
+
+    let space = ShapeSpace::new(&mesh, &ShapeSpaceOptions::default()).unwrap();
+    let r = space.report();
+    assert_eq!(r.appendix_b_bound, count);
+    assert_eq!(r.rank_rule, "gap");
+    assert_eq!(r.dimension, want, "{r:?}");
+    assert!(r.dimension_exact && r.gap.unwrap() >= 1e3, "{r:?}");
+    assert_eq!(r.constraint_rows, v);
+    // Dependent rows from the dense rank (not from the reported dimension): rows − rank.
+    let s = dense_spectrum(&space);
+    let zeros = s.iter().filter(|&&x| x < 1e-10).count();
+    assert_eq!(zeros, want);
+    assert_eq!(
+        r.dependent_constraints,
+        (r.constraint_rows - (v - zeros)) as i64
+    );
+    let (k, dense_gap) = check_against_dense(&space);
+    assert_eq!(k, want);
+    assert!(dense_gap >= 1e3, "{dense_gap}");
+
+    // The fields b_j (indicator of ring j) and r_j·a_i (radius on angular column i),
+    // found from the positions, not from the generator's numbering.
+    let p = &mesh.positions;
+    let radius: Vec<f64> = p.iter().map(|q| q.x.hypot(q.y)).collect();
+    let column = |q: &Vec3| {
+        let t = q.y.atan2(q.x).rem_euclid(std::f64::consts::TAU);
+        (t / std::f64::consts::TAU * segments as f64).round() as usize % segments
+    };
+    let profile = TorusParams {
+        segments,
+        minor_segments,
+        ..Default::default()
+    }
+    .profile();
+    let ring = |q: &Vec3, r: f64| {
+        (0..minor_segments)
+            .find(|&j| (profile[j].0 - r).abs() < 1e-9 && (profile[j].1 - q.z).abs() < 1e-9)
+            .unwrap()
+    };
+    let mut fields = vec![vec![0.0; v]; segments + minor_segments];
+    for (u, q) in p.iter().enumerate() {
+        fields[column(q)][u] = radius[u];
+        fields[segments + ring(q, radius[u])][u] = 1.0;
+    }
+    let basis: Vec<Vec<f64>> = (0..space.basis_dim())
+        .map(|i| space.basis_vector(i).unwrap())
+        .collect();
+    let mut a = faer::Mat::<f64>::zeros(v, fields.len());
+    for (c, x) in fields.iter().enumerate() {
+        let norm = x.iter().map(|t| t * t).sum::<f64>().sqrt();
+        // Compatible: C x = 0 …
+        let res = space.constraints().residual_norm(x);
+        assert!(res <= 1e-12 * norm, "field {c}: ‖Cx‖ = {res}");
+        // … and inside the reported basis.
+        let mut rest = x.clone();
+        for e in &basis {
+            let d: f64 = e.iter().zip(x).map(|(a, b)| a * b).sum();
+            rest.iter_mut().zip(e).for_each(|(t, e)| *t -= d * e);
+        }
+        let out = rest.iter().map(|t| t * t).sum::<f64>().sqrt();
+        assert!(out <= 1e-9 * norm, "field {c}: {out} outside the basis");
+        for (u, t) in x.iter().enumerate() {
+            a[(u, c)] = *t;
+        }
+    }
+    // The fields span S + m − 1 dimensions: the whole reported space.
+    let sv = a.singular_values().unwrap();
+    let rank = sv.iter().filter(|&&x| x > 1e-9 * sv[0]).count();
+    assert_eq!(rank, want);
+
+    // A fixed threshold inside the continuum above the gap gives another count, and the
+    // report must not call it exact (so the assertions above would fail with one).
+    // (The spectrum comes in pairs; the threshold goes between two distinct values.)
+    let j = (want + 1..s.len() - 1)
+        .find(|&j| s[j + 1] > 1.01 * s[j])
+        .unwrap();
+    let tol = (s[j] * s[j + 1]).sqrt();
+    let fixed = ShapeSpace::new(
+        &mesh,
+        &ShapeSpaceOptions {
+            tol: Some(tol),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let rf = fixed.report();
+    assert_eq!(rf.rank_rule, "tolerance");
+    assert_eq!(rf.dimension, j + 1, "{rf:?}");
+    assert!(rf.dimension > want);
+    assert!(!rf.dimension_exact && rf.gap.unwrap() < 1e3, "{rf:?}");
+}
+
 /// Issue 12 §4, "a hexagon mesh → 32": a generated strip of planar hexagons (1 × 30 and
 /// 30 × 1) has the App. B count 3|F| + |V| − |H| = V − 3F = 122 − 90 = 32, counted here
 /// from the mesh, and its 90 rows are independent (the dense SVD of C has 90 non-zero
