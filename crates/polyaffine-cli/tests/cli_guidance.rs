@@ -187,7 +187,12 @@ fn option_errors_name_the_option_not_the_setup() {
     let mesh = vase(&dir);
     let setup = dir.join("bend.json");
     std::fs::write(&setup, r#"{"handles": [{"boundary_loop": 0}]}"#).unwrap();
-    for (opt, value) in [("--max-iters", "0"), ("--tol", "0"), ("--lambda", "-1")] {
+    for (opt, value) in [
+        ("--max-iters", "0"),
+        ("--planar-iters", "0"),
+        ("--tol", "0"),
+        ("--lambda", "-1"),
+    ] {
         let out = dir.join("o.obj");
         let arg = format!("{opt}={value}");
         let o = run(&[
@@ -202,6 +207,9 @@ fn option_errors_name_the_option_not_the_setup() {
         let stderr = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "{stderr}");
         assert!(stderr.starts_with(&format!("error: {opt} ")), "{stderr}");
+        if value == "0" && opt.ends_with("iters") {
+            assert!(stderr.contains("must be at least 1"), "{stderr}");
+        }
         assert!(
             !stderr.contains("bend.json") && !stderr.contains("invalid setup"),
             "{stderr}"

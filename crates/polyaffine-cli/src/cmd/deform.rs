@@ -121,6 +121,12 @@ pub fn run(args: Args) -> Result<()> {
     );
     // Option errors name the option, not the setup file.
     polyaffine::deform::check_options(&opts).map_err(as_option_error)?;
+    if args.planar_iters == 0 {
+        // Zero iterations would return the retracted warm start as if it were a solve.
+        return Err(as_option_error(Error::invalid_setup(
+            "planar-iters must be at least 1",
+        )));
+    }
     let mesh = read_mesh(&args.mesh)?.mesh;
     let topo = Topology::new(mesh.faces(), mesh.num_vertices());
     let setup = Setup::load(&args.setup)?
