@@ -105,4 +105,5 @@ pub mod setup;
 pub mod shape_space;
 
 pub use error::{Element, Error, Location, Result};
+pub use linalg::{FactorizationCounts, factorization_counts};
 pub use mesh::{FaceList, PolyMesh, Topology, Vec3};

@@ -17,6 +17,44 @@ use faer::sparse::linalg::cholesky::{
 };
 use faer::sparse::{Argsort, Pair, SparseColMat, SymbolicSparseColMat};
 use faer::{Conj, MatMut, Par, Side, Spec};
+use std::cell::Cell;
+
+/// How many symbolic analyses and numeric factorizations [`SparseLdlt`] has done on the
+/// calling thread since it started (see [`factorization_counts`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct FactorizationCounts {
+    /// Symbolic analyses (ordering and symbolic structure of a pattern).
+    pub symbolic_analyses: usize,
+    /// Numeric factorizations (new values on an analysed pattern).
+    pub numeric_factorizations: usize,
+}
+
+thread_local! {
+    static COUNTS: Cell<FactorizationCounts> = const {
+        Cell::new(FactorizationCounts {
+            symbolic_analyses: 0,
+            numeric_factorizations: 0,
+        })
+    };
+}
+
+/// The sparse symbolic analyses and numeric factorizations done on the calling thread so
+/// far, by every solver (they all factor through [`SparseLdlt`]). `SparseLdlt` works on the
+/// thread that calls it (`Par::Seq`, no worker threads), so the difference of two readings
+/// around a call counts that call's own work, whatever other threads do. It checks "the
+/// pattern is analysed once": a later solve adds numeric factorizations only
+/// (tests/factor_once.rs).
+pub fn factorization_counts() -> FactorizationCounts {
+    COUNTS.with(Cell::get)
+}
+
+fn count(f: impl FnOnce(&mut FactorizationCounts)) {
+    COUNTS.with(|c| {
+        let mut v = c.get();
+        f(&mut v);
+        c.set(v);
+    });
+}
 
 /// A symmetric sparsity pattern assembled from (row, col) entries of the lower triangle
 /// (duplicates allowed, summed). Keeping the argsort lets callers rebuild the numeric matrix
@@ -77,6 +115,7 @@ pub struct SparseLdlt {
     delta: f64,
     stack: MemBuffer,
     stack_cols: usize,
+    numeric_factorizations: usize,
 }
 
 impl SparseLdlt {
@@ -90,6 +129,7 @@ impl SparseLdlt {
             CholeskySymbolicParams::default(),
         )
         .map_err(|e| Error::Numerical(format!("symbolic factorization failed: {e:?}")))?;
+        count(|c| c.symbolic_analyses += 1);
         let values = vec![0.0; symbolic.len_val()];
         Ok(SparseLdlt {
             symbolic,
@@ -99,6 +139,7 @@ impl SparseLdlt {
             delta: 0.0,
             stack: MemBuffer::new(faer::dyn_stack::StackReq::EMPTY),
             stack_cols: 0,
+            numeric_factorizations: 0,
         })
     }
 
@@ -115,6 +156,8 @@ impl SparseLdlt {
             .symbolic
             .factorize_numeric_ldlt_scratch::<f64>(par, Spec::<LdltParams, f64>::default());
         let mut buf = MemBuffer::new(req);
+        count(|c| c.numeric_factorizations += 1);
+        self.numeric_factorizations += 1;
         let reg = LdltRegularization {
             dynamic_regularization_signs: Some(&self.signs),
             dynamic_regularization_delta: self.delta,
@@ -156,6 +199,11 @@ impl SparseLdlt {
             Par::Seq,
             MemStack::new(&mut self.stack),
         );
+    }
+
+    /// Numeric factorizations of this factor so far (one symbolic analysis, in `analyze`).
+    pub fn numeric_factorizations(&self) -> usize {
+        self.numeric_factorizations
     }
 
     /// Number of stored values of the numeric factor (its fill, for reports).

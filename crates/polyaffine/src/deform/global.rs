@@ -419,6 +419,11 @@ impl GlobalSystem {
         self.ldlt.factor_nnz()
     }
 
+    /// Numeric factorizations of this system so far (1: it is factored in `with_delta`).
+    pub fn numeric_factorizations(&self) -> usize {
+        self.ldlt.numeric_factorizations()
+    }
+
     pub fn num_unknowns(&self) -> usize {
         self.nx
     }

@@ -435,6 +435,16 @@ impl Deformer {
         &self.options
     }
 
+    /// Numeric factorizations of the global systems so far: one per system (one for x, y,
+    /// z together, or two when a prescribed curve plane holds z apart), all in
+    /// [`Deformer::new`]; solves and handle moves only back-substitute.
+    pub fn numeric_factorizations(&self) -> usize {
+        self.systems
+            .iter()
+            .map(|s| s.numeric_factorizations())
+            .sum()
+    }
+
     /// With `lazy`, each iterate's global step takes a single refinement step instead of
     /// refining to the result's accuracy, so a [`Deformer::solve`] that stops at
     /// `max_iters` before converging returns a cheap iterate whose constraints hold to
