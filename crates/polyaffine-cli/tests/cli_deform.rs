@@ -190,7 +190,7 @@ fn space_auto_solves_in_the_planar_space_and_says_why() {
     }
     // The written mesh is planar everywhere (this input is planar, held faces included).
     let mesh = polyaffine::io::read_mesh(&out_mesh).unwrap().mesh;
-    assert!(polyaffine::quality::PlanarityStats::of_mesh(&mesh).max <= 1e-8);
+    assert!(polyaffine::quality::PlanaritySummary::of_mesh(&mesh).max <= 1e-8);
 }
 
 #[test]

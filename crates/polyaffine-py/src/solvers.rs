@@ -276,7 +276,7 @@ pub struct Interpolator {
 /// A frame's report, as one entry of `interpolate`'s report.json (without `file`).
 #[derive(serde::Serialize)]
 struct FrameReport {
-    output_planarity: polyaffine::quality::PlanarityStats,
+    output_planarity: polyaffine::quality::PlanaritySummary,
     max_constraint_error: f64,
     solve_ms: f64,
 }

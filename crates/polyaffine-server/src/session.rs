@@ -11,7 +11,7 @@ use polyaffine::deform::{DeformOptions, Deformer, Energy};
 use polyaffine::info::MeshInfo;
 use polyaffine::interp::{InterpOptions, Interpolator};
 use polyaffine::planarize::{PlanarizeOptions, Planarizer};
-use polyaffine::quality::{self, PlanarityStats};
+use polyaffine::quality::{self, PlanaritySummary};
 use polyaffine::setup::{CurveSpec, HandleSpec, RoiSpec, Selection, Setup};
 use polyaffine::shape_space::{ShapeSpace, ShapeSpaceOptions};
 use polyaffine::{Element, Error, PolyMesh, Result, Topology, Vec3};
@@ -194,7 +194,7 @@ impl Session {
             .with_positions(positions.to_vec())
             .expect("positions match the rest mesh");
         let per_face = quality::face_planarity(&mesh);
-        let stats = PlanarityStats::of_mesh(&mesh);
+        let stats = PlanaritySummary::of_mesh(&mesh);
         vec![
             Reply::Binary(encode_positions(positions, &per_face)),
             Reply::Json(ServerMsg::Stats(Stats {

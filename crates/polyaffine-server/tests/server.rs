@@ -7,7 +7,7 @@ use axum::http::{Request, StatusCode};
 use futures_util::{SinkExt, StreamExt};
 use http_body_util::BodyExt;
 use polyaffine::io::{self, Format};
-use polyaffine::quality::PlanarityStats;
+use polyaffine::quality::PlanaritySummary;
 use polyaffine::{PolyMesh, Vec3};
 use polyaffine_server::protocol::{ServerMsg, decode_positions};
 use polyaffine_server::{App, ClientMsg, Config, Reply, Session, default_mesh, process_batch};
@@ -510,7 +510,7 @@ fn bumpy_mesh() -> PolyMesh {
 #[test]
 fn planarize_makes_faces_planar_and_keeps_handles_fixed() {
     let mesh = bumpy_mesh();
-    assert!(PlanarityStats::of_mesh(&mesh).max > 0.1);
+    assert!(PlanaritySummary::of_mesh(&mesh).max > 0.1);
     let mut s = Session::new("bumpy.obj", mesh.clone()).unwrap();
     process_batch(
         &mut s,
@@ -523,7 +523,7 @@ fn planarize_makes_faces_planar_and_keeps_handles_fixed() {
     let st = &stats_of(&r)[0];
     assert!(st.planarity.max <= 1e-8, "{}", st.planarity.max);
     let out = s.current_mesh();
-    assert!(PlanarityStats::of_mesh(&out).max <= 1e-8);
+    assert!(PlanaritySummary::of_mesh(&out).max <= 1e-8);
     assert_eq!(out.positions[CORNER], mesh.positions[CORNER]);
     assert_eq!(out.positions[CENTRE], mesh.positions[CENTRE]);
     process_batch(&mut s, vec![ClientMsg::Undo]);
@@ -742,7 +742,7 @@ async fn export_has_the_latest_edit_and_reload_picks_up_an_upload() {
         .mesh;
     let rest = default_mesh().positions;
     assert!((out.positions[CENTRE].z - rest[CENTRE].z - 0.25).abs() < 1e-9);
-    assert!(PlanarityStats::of_mesh(&out).max <= 1e-8);
+    assert!(PlanaritySummary::of_mesh(&out).max <= 1e-8);
 
     let small = polyaffine::generate::TranslationalParams {
         nx: 3,

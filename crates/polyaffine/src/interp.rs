@@ -101,7 +101,7 @@ use crate::deform::local::closest_rotation;
 use crate::deform::{FaceWeighting, FairnessWeights};
 use crate::error::{Element, Error, Result};
 use crate::mesh::{PolyMesh, Topology, Vec3};
-use crate::quality::{self, PlanarityStats};
+use crate::quality::{self, PlanaritySummary};
 use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
@@ -155,7 +155,7 @@ pub struct Frame {
     /// Per-face affine maps of the frame (row convention, q = p A_f + t_f).
     pub maps: Vec<Matrix3<f64>>,
     /// Planarity (percent) of the faces of degree ≥ 4.
-    pub output_planarity: PlanarityStats,
+    pub output_planarity: PlanaritySummary,
     /// Largest |(p_i − p_j) A_f − (q_i − q_j)| over all halfedges / bbox diagonal of the
     /// source.
     pub max_constraint_error: f64,
@@ -565,7 +565,7 @@ impl Interpolator {
         let max_constraint_error =
             quality::max_constraint_error(&self.rest, &positions, &maps) / self.scale;
         let out = self.rest.with_positions(positions)?;
-        let output_planarity = PlanarityStats::of_mesh(&out);
+        let output_planarity = PlanaritySummary::of_mesh(&out);
         Ok(Frame {
             positions: out.positions,
             maps,

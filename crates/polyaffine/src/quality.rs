@@ -100,7 +100,8 @@ pub struct PlanaritySummary {
     pub over_1_percent: usize,
 }
 
-/// The same summary under its older name (deform, planarize and interpolate reports).
+/// The same summary under its older name, kept only while `planarize` and
+/// `deform::planar_space` still use it; everything else says [`PlanaritySummary`].
 pub type PlanarityStats = PlanaritySummary;
 
 impl PlanaritySummary {

@@ -6,7 +6,7 @@ use polyaffine::baselines::first_order::{self, FirstOrderOptions, planarity_jaco
 use polyaffine::baselines::triangulate;
 use polyaffine::baselines::vertex_arap::{self, VertexArapOptions, arap_energy, arap_weights};
 use polyaffine::generate::TranslationalParams;
-use polyaffine::quality::{PlanarityStats, bounding_box_diagonal};
+use polyaffine::quality::{PlanaritySummary, bounding_box_diagonal};
 use polyaffine::setup::{ResolvedSetup, Setup};
 use polyaffine::{PolyMesh, Topology, Vec3};
 
@@ -127,7 +127,7 @@ fn vertex_arap_energy_never_increases_and_ends_stationary() {
         "gradient {g} at the result vs {g0} at the start"
     );
     // Triangles of the triangulation stay flat, but the quads bend out of plane.
-    let planarity = PlanarityStats::of_mesh(&mesh.with_positions(out.positions).unwrap());
+    let planarity = PlanaritySummary::of_mesh(&mesh.with_positions(out.positions).unwrap());
     assert!(
         planarity.max > 0.5,
         "quads stayed planar: {} %",
@@ -164,7 +164,7 @@ fn first_order_planarity_error_grows_quadratically_with_the_edit() {
     let mesh = net();
     let worst = |degrees: f64| {
         let out = first_order::deform(&mesh, &bend(&mesh, degrees), &Default::default()).unwrap();
-        PlanarityStats::of_mesh(&mesh.with_positions(out).unwrap()).max
+        PlanaritySummary::of_mesh(&mesh.with_positions(out).unwrap()).max
     };
     let (a, b) = (worst(4.0), worst(2.0));
     assert!(a > 1e-6, "no planarity error at all: {a}");

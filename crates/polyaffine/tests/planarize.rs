@@ -2,8 +2,8 @@
 
 use polyaffine::Vec3;
 use polyaffine::mesh::PolyMesh;
-use polyaffine::planarize::{PlanarityStats, PlanarizeOptions, Planarizer, diagnose};
-use polyaffine::quality::bounding_box_diagonal;
+use polyaffine::planarize::{PlanarizeOptions, Planarizer, diagnose};
+use polyaffine::quality::{PlanaritySummary, bounding_box_diagonal};
 
 const TOL: f64 = 1e-8;
 
@@ -116,7 +116,7 @@ fn mixed_468(nx: usize, ny: usize) -> PolyMesh {
 }
 
 fn max_planarity(mesh: &PolyMesh, positions: &[Vec3]) -> f64 {
-    PlanarityStats::of_positions(mesh.faces(), positions).max
+    PlanaritySummary::of_positions(mesh.faces(), positions).max
 }
 
 fn planarize(

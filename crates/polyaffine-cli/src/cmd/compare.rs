@@ -15,7 +15,7 @@ use crate::common::{ensure_not_input, write_json};
 use polyaffine::baselines::{first_order, vertex_arap};
 use polyaffine::deform::{DeformOptions, Deformer, Energy};
 use polyaffine::io::{Format, read_mesh, write_mesh};
-use polyaffine::quality::PlanarityStats;
+use polyaffine::quality::PlanaritySummary;
 use polyaffine::setup::{ResolvedSetup, Setup};
 use polyaffine::{Error, PolyMesh, Result, Topology, Vec3};
 use polyaffine_render::Panel;
@@ -52,7 +52,7 @@ pub struct Args {
 #[derive(serde::Serialize)]
 pub struct MethodReport {
     pub file: String,
-    pub planarity: PlanarityStats,
+    pub planarity: PlanaritySummary,
     pub max_handle_error: f64,
     pub ms: f64,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -66,7 +66,7 @@ struct Report {
     mesh: String,
     setup: String,
     energy: &'static str,
-    input_planarity: PlanarityStats,
+    input_planarity: PlanaritySummary,
     polyaffine: MethodReport,
     vertex_arap: MethodReport,
     first_order: MethodReport,
@@ -92,7 +92,7 @@ pub fn run_methods(
 ) -> Result<Vec<(PolyMesh, MethodReport)>> {
     let report = |name: &str, positions: &[Vec3], ms: f64| MethodReport {
         file: format!("{name}.{ext}"),
-        planarity: PlanarityStats::of_positions(mesh.faces(), positions),
+        planarity: PlanaritySummary::of_positions(mesh.faces(), positions),
         max_handle_error: max_handle_error(setup, &mesh.positions, positions),
         ms,
         iterations: None,
@@ -177,7 +177,7 @@ pub fn run(args: Args) -> Result<()> {
         mesh: file_name(&args.mesh),
         setup: file_name(&args.setup),
         energy: energy_name,
-        input_planarity: PlanarityStats::of_mesh(&mesh),
+        input_planarity: PlanaritySummary::of_mesh(&mesh),
         picture: "compare.png".into(),
         polyaffine: a,
         vertex_arap: b,

@@ -244,7 +244,7 @@ fn run_in_space(
     let s = &solution.report;
     let mut r = solution.affine.report.clone();
     let out = mesh.with_positions(solution.positions.clone())?;
-    r.output_planarity = polyaffine::quality::PlanarityStats::of_mesh(&out);
+    r.output_planarity = polyaffine::quality::PlanaritySummary::of_mesh(&out);
     r.max_handle_error = s.max_handle_error;
     let curves = curve_residuals(setup, &solution.positions, mesh);
     // The planar solve's time is inside the command's timings_ms.total.

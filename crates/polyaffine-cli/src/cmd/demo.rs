@@ -325,7 +325,7 @@ fn json<T: serde::Serialize>(v: &T) -> Result<serde_json::Value> {
     serde_json::to_value(v).map_err(|e| Error::invalid_setup(format!("cannot encode: {e}")))
 }
 
-fn stats(p: &polyaffine::quality::PlanarityStats) -> String {
+fn stats(p: &polyaffine::quality::PlanaritySummary) -> String {
     use crate::human::number;
     format!("{} / {}", number(p.max), number(p.mean))
 }

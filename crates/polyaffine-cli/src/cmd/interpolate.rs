@@ -20,7 +20,7 @@ use crate::common::mesh_files;
 use polyaffine::deform::FaceWeighting;
 use polyaffine::interp::{Endpoints, InterpOptions, Interpolator};
 use polyaffine::io::{Format, read_mesh};
-use polyaffine::quality::PlanarityStats;
+use polyaffine::quality::PlanaritySummary;
 use polyaffine::{Error, PolyMesh, Result};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -81,7 +81,7 @@ struct FrameReport {
     #[serde(skip_serializing_if = "Option::is_none")]
     weights: Option<Vec<f64>>,
     file: String,
-    output_planarity: PlanarityStats,
+    output_planarity: PlanaritySummary,
     max_constraint_error: f64,
     solve_ms: f64,
 }

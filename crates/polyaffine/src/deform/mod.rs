@@ -36,7 +36,7 @@ pub use planar_space::{PlanarSpaceDeformer, PlanarSpaceOptions, Space, SpaceRepo
 use crate::affine::CompatibilitySystem;
 use crate::error::{Element, Error, Result};
 use crate::mesh::{PolyMesh, Topology, Vec3};
-use crate::quality::{self, PlanarityStats};
+use crate::quality::{self, PlanaritySummary};
 use crate::setup::ResolvedSetup;
 use anderson::Anderson;
 use global::{Accuracy, GlobalSystem, NONE, Problem};
@@ -120,9 +120,9 @@ pub struct DeformReport {
     /// Area-weighted RMS of ‖A_f − T_f‖_F over the faces in the ROI, T_f from the energy.
     pub rigidity_error: f64,
     /// Planarity of the rest mesh.
-    pub input_planarity: PlanarityStats,
+    pub input_planarity: PlanaritySummary,
     /// Planarity of the result.
-    pub output_planarity: PlanarityStats,
+    pub output_planarity: PlanaritySummary,
     /// Largest |(p_i − p_j) A_f − (q_i − q_j)| over all halfedges / bbox diagonal.
     pub max_constraint_error: f64,
     /// Largest distance of a handle vertex from its target / bbox diagonal.
@@ -177,7 +177,7 @@ pub struct Deformer {
     handle_targets: Vec<Vec3>,
     /// Held coordinates from prescribed curve planes: (vertex, internal z).
     plane_held: Vec<(usize, f64)>,
-    input_planarity: PlanarityStats,
+    input_planarity: PlanaritySummary,
     /// Warm start: last solution's internal positions and normal images.
     warm: Option<(Vec<Vec3>, Vec<Vec3>)>,
     setup_ms: f64,
@@ -390,7 +390,7 @@ impl Deformer {
         let factorize_ms = systems.iter().map(|s| s.factorize_ms).sum();
         let setup_ms = t0.elapsed().as_secs_f64() * 1e3 - factorize_ms;
         Ok(Deformer {
-            input_planarity: PlanarityStats::of_mesh(mesh),
+            input_planarity: PlanaritySummary::of_mesh(mesh),
             rest: mesh.clone(),
             options: options.clone(),
             centre,
@@ -717,7 +717,7 @@ impl Deformer {
             energy,
             rigidity_error: if den > 0.0 { (num / den).sqrt() } else { 0.0 },
             input_planarity: self.input_planarity,
-            output_planarity: PlanarityStats::of_mesh(&out_mesh),
+            output_planarity: PlanaritySummary::of_mesh(&out_mesh),
             max_constraint_error,
             max_handle_error,
             unknowns: self.systems.iter().map(|s| s.num_unknowns()).sum(),
