@@ -125,15 +125,27 @@ impl Deformer {
         let (positions, report) = py
             .detach(|| -> polyaffine::Result<_> {
                 let solution = self.inner.solve(&targets)?;
-                let mut report = serde_json::to_value(&solution.report)
-                    .map_err(|e| Error::Numerical(format!("cannot encode the report: {e}")))?;
+                let mut deform_report = solution.report;
                 let mut positions = solution.positions;
+                let mut planarized = None;
                 if let Some((planarizer, fixed)) = &mut self.planarizer {
                     let fixed_targets: Vec<Vec3> = fixed.iter().map(|&v| positions[v]).collect();
                     let result = planarizer.solve(&positions, Some(&fixed_targets))?;
                     positions = result.positions;
-                    report["planarize"] = serde_json::to_value(&result.report)
-                        .map_err(|e| Error::Numerical(format!("cannot encode the report: {e}")))?;
+                    // As in the CLI: the curve residuals describe the returned positions.
+                    deform_report.set_planar_curves(polyaffine::deform::planar_curve_residuals(
+                        &self.setup,
+                        &self.mesh,
+                        &positions,
+                    ));
+                    planarized = Some(result.report);
+                }
+                let encode = |e: serde_json::Error| {
+                    Error::Numerical(format!("cannot encode the report: {e}"))
+                };
+                let mut report = serde_json::to_value(&deform_report).map_err(encode)?;
+                if let Some(p) = planarized {
+                    report["planarize"] = serde_json::to_value(&p).map_err(encode)?;
                 }
                 Ok((positions, report))
             })

@@ -35,10 +35,10 @@ def assert_close(A, B, V, tol=1e-12):
     assert err <= tol, f"max difference {err:.3e} × diagonal"
 
 
-# Keys only a command's report has (docs/reports.md): the input path and deform's
-# planar-curve residuals and the solution space, which the CLI adds to the library's report
-# (the Python Deformer solves in the affine space).
-CLI_ONLY = ("mesh", "planar_curve_residual", "planar_curves", "space")
+# Keys only a command's report has (docs/reports.md): the input path and deform's solution
+# space, which the CLI adds to the library's report (the Python Deformer solves in the
+# affine space).
+CLI_ONLY = ("mesh", "space")
 
 
 def without_timings(report):

@@ -362,6 +362,83 @@ fn planar_curves_stay_planar_while_a_neighbouring_handle_leaves_their_plane() {
     }
 }
 
+/// The report's `planar_curves` / `planar_curve_residual` (deform --report's keys): each
+/// curve's distance from its plane, measured here from the positions, and the count of
+/// its held vertices.
+#[test]
+fn the_report_gives_each_planar_curve_its_distance_from_its_plane() {
+    use polyaffine::deform::planar_curve_residuals;
+    let mesh = triangulated_grid();
+    let diag = bounding_box_diagonal(&mesh.positions);
+    let nx = 16;
+    let row = |j: usize| (0..=nx).map(|i| j * (nx + 1) + i).collect::<Vec<usize>>();
+    let (held_row, free_row, pushed) = (row(0), row(5), row(7));
+    let y0 = mesh.positions[held_row[0]].y;
+    let json = serde_json::json!({"roi": "all", "handles": [
+        {"vertices": held_row},
+        {"vertices": pushed[6..=10], "translate": [0.1, 0.4, 0.3]}],
+        "planar_curves": [
+            // Free, own plane: met.
+            {"vertices": free_row},
+            // Held, prescribed plane 0.05 beside it: cannot be met.
+            {"vertices": held_row, "plane": {"normal": [0, 1, 0], "point": [0, y0 + 0.05, 0]}},
+            // Free, a prescribed plane (parallel to the other: the Deformer asks that)
+            // 0.02 beside its rest position.
+            {"vertices": row(3), "plane": {"normal": [0, 1, 0],
+                "point": [0, mesh.positions[row(3)[0]].y + 0.02, 0]}}]});
+    let setup = resolve(&mesh, &json.to_string());
+    let s = solve(&mesh, &setup, &DeformOptions::default());
+    let r = &s.report;
+    assert_eq!(r.planar_curves.len(), 3);
+    let pts = |c: &[usize]| c.iter().map(|&v| s.positions[v]).collect::<Vec<Vec3>>();
+    // Curve 0: its best-fit plane (independently: affine::best_fit_normal).
+    let c0 = &r.planar_curves[0];
+    assert_eq!((c0.index, c0.vertices, c0.held_vertices), (0, nx + 1, 0));
+    let want0 = off_plane(&pts(&free_row), diag);
+    assert!((c0.residual - want0).abs() <= 1e-12, "{c0:?} vs {want0}");
+    assert!(c0.residual <= 1e-10, "{c0:?}");
+    // Curve 1: all held, so 0.05 off its plane.
+    let c1 = &r.planar_curves[1];
+    assert_eq!(
+        (c1.index, c1.vertices, c1.held_vertices),
+        (1, nx + 1, nx + 1)
+    );
+    let want1 = pts(&held_row)
+        .iter()
+        .map(|p| (p.y - (y0 + 0.05)).abs())
+        .fold(0.0, f64::max)
+        / diag;
+    assert!((want1 - 0.05 / diag).abs() <= 1e-12);
+    assert!((c1.residual - want1).abs() <= 1e-12, "{c1:?} vs {want1}");
+    // Curve 2: free, in its prescribed plane.
+    let c2 = &r.planar_curves[2];
+    let y3 = mesh.positions[row(3)[0]].y + 0.02;
+    let want2 = pts(&row(3))
+        .iter()
+        .map(|p| (p.y - y3).abs())
+        .fold(0.0, f64::max)
+        / diag;
+    assert_eq!(c2.held_vertices, 0);
+    assert!((c2.residual - want2).abs() <= 1e-12, "{c2:?} vs {want2}");
+    assert!(c2.residual <= 1e-10, "{c2:?}");
+    // The largest of the three, and the same residuals from the public function.
+    assert_eq!(r.planar_curve_residual, c1.residual);
+    assert_eq!(
+        planar_curve_residuals(&setup, &mesh, &s.positions),
+        r.planar_curves
+    );
+    // At the rest positions curve 2 is 0.02 from its plane.
+    let rest = planar_curve_residuals(&setup, &mesh, &mesh.positions);
+    assert!(rest[0].residual <= 1e-14);
+    assert!((rest[1].residual - 0.05 / diag).abs() <= 1e-12);
+    assert!((rest[2].residual - 0.02 / diag).abs() <= 1e-12);
+    // No curves: 0 and an empty list.
+    let plain = resolve(&mesh, r#"{"handles": [{"vertices": [0, 1, 2]}]}"#);
+    let s = solve(&mesh, &plain, &DeformOptions::default());
+    assert!(s.report.planar_curves.is_empty());
+    assert_eq!(s.report.planar_curve_residual, 0.0);
+}
+
 #[test]
 fn bad_setups_are_rejected_with_clear_messages() {
     let mesh = pq_grid();

@@ -5,6 +5,7 @@
 use crate::common::{check_outputs, write_mesh_and_report};
 use polyaffine::deform::{
     DeformOptions, Deformer, Energy, FaceWeighting, PlanarSpaceDeformer, PlanarSpaceOptions, Space,
+    planar_curve_residuals,
 };
 use polyaffine::io::read_mesh;
 use polyaffine::planarize::{PlanarizeOptions, Planarizer};
@@ -160,7 +161,7 @@ pub fn run(args: Args) -> Result<()> {
     });
     bar.finish_and_clear();
     let solution = solution?;
-    let r = &solution.report;
+    let mut report_of_solve = solution.report.clone();
     let mut positions = solution.positions.clone();
     let mut planarized = None;
     if args.planarize {
@@ -177,7 +178,9 @@ pub fn run(args: Args) -> Result<()> {
         positions = result.positions;
         planarized = Some(result.report);
     }
-    let curves = curve_residuals(&setup, &positions, &mesh);
+    // The curve residuals describe the written mesh (after --planarize, if given).
+    report_of_solve.set_planar_curves(planar_curve_residuals(&setup, &mesh, &positions));
+    let r = &report_of_solve;
     let out = mesh.with_positions(positions)?;
     // The final planarity: the deform solve's, or planarize's after --planarize.
     let final_planarity = planarized
@@ -199,7 +202,7 @@ pub fn run(args: Args) -> Result<()> {
             .without("time_ms");
         report = report.nested("planarize", nested);
     }
-    let report = with_curves_and_timings(report, &curves, r, built_ms)?;
+    let report = with_timings(report, r, built_ms)?;
     write_mesh_and_report(&args.output, &out, args.report.as_deref(), &report)?;
     report.print_if(args.json)?;
     for line in summary(
@@ -207,7 +210,6 @@ pub fn run(args: Args) -> Result<()> {
         planarized.as_ref(),
         &final_planarity,
         crate::human::planarity_applies(&mesh),
-        &curves,
     ) {
         eprintln!("{line}");
     }
@@ -246,7 +248,7 @@ fn run_in_space(
     let out = mesh.with_positions(solution.positions.clone())?;
     r.output_planarity = polyaffine::quality::PlanaritySummary::of_mesh(&out);
     r.max_handle_error = s.max_handle_error;
-    let curves = curve_residuals(setup, &solution.positions, mesh);
+    r.set_planar_curves(planar_curve_residuals(setup, mesh, &solution.positions));
     // The planar solve's time is inside the command's timings_ms.total.
     let nested = crate::report::Report::default()
         .merge(s)?
@@ -254,13 +256,13 @@ fn run_in_space(
     let report = crate::report::Report::about(&args.mesh)
         .merge(&r)?
         .nested("space", nested);
-    let report = with_curves_and_timings(report, &curves, &r, built_ms)?;
+    let report = with_timings(report, &r, built_ms)?;
     write_mesh_and_report(&args.output, &out, args.report.as_deref(), &report)?;
     report.print_if(args.json)?;
     let applies = crate::human::planarity_applies(mesh);
     if s.used == Space::Affine {
         eprintln!("space affine: {}", s.reason);
-        for line in summary(&r, None, &r.output_planarity, applies, &curves) {
+        for line in summary(&r, None, &r.output_planarity, applies) {
             eprintln!("{line}");
         }
         return Ok(());
@@ -291,63 +293,19 @@ fn run_in_space(
     Ok(())
 }
 
-/// The keys every deform report ends with: the planar-curve residuals and the command's
-/// `timings_ms` (setup up to the end of the affine setup, the affine factorization and
-/// per-iteration times, total = the whole command).
-fn with_curves_and_timings(
+/// The command's `timings_ms` every deform report ends with (setup up to the end of the
+/// affine setup, the affine factorization and per-iteration times, total = the whole
+/// command).
+fn with_timings(
     report: crate::report::Report,
-    curves: &[CurveResidual],
     r: &polyaffine::deform::DeformReport,
     built_ms: f64,
 ) -> Result<crate::report::Report> {
-    report
-        .with(
-            "planar_curve_residual",
-            curves.iter().map(|c| c.residual).fold(0.0, f64::max),
-        )?
-        .with("planar_curves", curves)?
-        .timings(crate::report::Timings::command(
-            Some(built_ms - r.timings_ms.factorize),
-            Some(r.timings_ms.factorize),
-            Some(r.timings_ms.per_iteration),
-        ))
-}
-
-/// How far each planar curve ended from its plane (prescribed or free), over the bbox
-/// diagonal, and how many of its vertices the setup holds (handles or outside the ROI).
-#[derive(serde::Serialize)]
-struct CurveResidual {
-    index: usize,
-    residual: f64,
-    held_vertices: usize,
-    vertices: usize,
-}
-
-fn curve_residuals(
-    setup: &polyaffine::setup::ResolvedSetup,
-    positions: &[polyaffine::Vec3],
-    mesh: &polyaffine::PolyMesh,
-) -> Vec<CurveResidual> {
-    let diag = polyaffine::quality::bounding_box_diagonal(&mesh.positions);
-    let mut held = vec![false; mesh.num_vertices()];
-    for v in setup.constrained_vertices() {
-        held[v] = true;
-    }
-    setup
-        .planar_curves
-        .iter()
-        .enumerate()
-        .map(|(index, c)| {
-            let pts: Vec<_> = c.vertices.iter().map(|&v| positions[v]).collect();
-            CurveResidual {
-                index,
-                residual: polyaffine::quality::distance_from_plane(&pts, c.plane)
-                    / diag.max(f64::MIN_POSITIVE),
-                held_vertices: c.vertices.iter().filter(|&&v| held[v]).count(),
-                vertices: c.vertices.len(),
-            }
-        })
-        .collect()
+    report.timings(crate::report::Timings::command(
+        Some(built_ms - r.timings_ms.factorize),
+        Some(r.timings_ms.factorize),
+        Some(r.timings_ms.per_iteration),
+    ))
 }
 
 /// Above this (× bbox diagonal) a constraint or curve residual is "not met": the paper's
@@ -365,7 +323,6 @@ fn summary(
     planarized: Option<&polyaffine::planarize::PlanarizeReport>,
     final_planarity: &polyaffine::quality::PlanaritySummary,
     planarity_applies: bool,
-    curves: &[CurveResidual],
 ) -> Vec<String> {
     use crate::human::{converged, count, duration_ms, number, percent, planarity};
     let mut lines = vec![format!(
@@ -446,7 +403,7 @@ fn summary(
             number(r.rigidity_error)
         ));
     }
-    for c in curves.iter().filter(|c| c.residual > EXACT) {
+    for c in r.planar_curves.iter().filter(|c| c.residual > EXACT) {
         let why = if c.held_vertices == c.vertices {
             format!(
                 "all {} of its vertices are held (handles or outside the region of interest), \

@@ -37,7 +37,7 @@ use crate::affine::CompatibilitySystem;
 use crate::error::{Element, Error, Result};
 use crate::mesh::{PolyMesh, Topology, Vec3};
 use crate::quality::{self, PlanaritySummary};
-use crate::setup::ResolvedSetup;
+use crate::setup::{PlanarCurve, ResolvedSetup};
 use anderson::Anderson;
 use global::{Accuracy, GlobalSystem, NONE, Problem};
 use nalgebra::{Matrix3, Rotation3, Unit};
@@ -140,6 +140,76 @@ pub struct DeformReport {
     pub constraints: usize,
     /// Per-iteration cost breakdown (`bench deform` prints its medians).
     pub profile: StepProfile,
+    /// The largest `residual` of `planar_curves` (0 with no curves).
+    #[serde(default)]
+    pub planar_curve_residual: f64,
+    /// How far each planar curve of the setup (paper §3.4) ended from its plane.
+    #[serde(default)]
+    pub planar_curves: Vec<PlanarCurveResidual>,
+}
+
+impl DeformReport {
+    /// Sets `planar_curves` and their largest residual `planar_curve_residual` together
+    /// (e.g. for positions that were changed after the solve, by `planarize`).
+    pub fn set_planar_curves(&mut self, curves: Vec<PlanarCurveResidual>) {
+        self.planar_curve_residual = curves.iter().map(|c| c.residual).fold(0.0, f64::max);
+        self.planar_curves = curves;
+    }
+}
+
+/// How far one planar curve of a setup is from its plane (the prescribed one, or its
+/// vertices' least-squares plane: [`quality::distance_from_plane`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlanarCurveResidual {
+    /// The curve's index in the setup.
+    pub index: usize,
+    /// Largest distance of its vertices from the plane / bbox diagonal of the rest mesh.
+    pub residual: f64,
+    /// Its vertices the setup holds (handle vertices and vertices outside the ROI): when
+    /// they are off the plane, the curve cannot reach it.
+    pub held_vertices: usize,
+    /// Its vertex count.
+    pub vertices: usize,
+}
+
+/// The residual of every planar curve of `setup` at `positions` (one per vertex of `mesh`,
+/// the rest mesh the setup was resolved on), over the rest mesh's bbox diagonal.
+pub fn planar_curve_residuals(
+    setup: &ResolvedSetup,
+    mesh: &PolyMesh,
+    positions: &[Vec3],
+) -> Vec<PlanarCurveResidual> {
+    curve_residuals(&setup.planar_curves, &held_flags(setup), mesh, positions)
+}
+
+fn held_flags(setup: &ResolvedSetup) -> Vec<bool> {
+    let mut held = vec![false; setup.in_roi.len()];
+    for v in setup.constrained_vertices() {
+        held[v] = true;
+    }
+    held
+}
+
+fn curve_residuals(
+    curves: &[PlanarCurve],
+    held: &[bool],
+    mesh: &PolyMesh,
+    positions: &[Vec3],
+) -> Vec<PlanarCurveResidual> {
+    let diag = quality::bounding_box_diagonal(&mesh.positions).max(f64::MIN_POSITIVE);
+    curves
+        .iter()
+        .enumerate()
+        .map(|(index, c)| {
+            let pts: Vec<Vec3> = c.vertices.iter().map(|&v| positions[v]).collect();
+            PlanarCurveResidual {
+                index,
+                residual: quality::distance_from_plane(&pts, c.plane) / diag,
+                held_vertices: c.vertices.iter().filter(|&&v| held[v]).count(),
+                vertices: c.vertices.len(),
+            }
+        })
+        .collect()
 }
 
 /// The result of [`Deformer::solve`].
@@ -178,6 +248,10 @@ pub struct Deformer {
     /// Held coordinates from prescribed curve planes: (vertex, internal z).
     plane_held: Vec<(usize, f64)>,
     input_planarity: PlanaritySummary,
+    /// The setup's planar curves, and per vertex whether the setup holds it (for the
+    /// report's curve residuals).
+    planar_curves: Vec<PlanarCurve>,
+    held: Vec<bool>,
     /// Warm start: last solution's internal positions and normal images.
     warm: Option<(Vec<Vec3>, Vec<Vec3>)>,
     setup_ms: f64,
@@ -408,6 +482,8 @@ impl Deformer {
             handle_ranges,
             handle_targets,
             plane_held,
+            planar_curves: setup.planar_curves.clone(),
+            held: held_flags(setup),
             warm: None,
             setup_ms,
             factorize_ms,
@@ -711,7 +787,7 @@ impl Deformer {
                 den += self.compat.areas[f];
             }
         }
-        let report = DeformReport {
+        let mut report = DeformReport {
             iterations,
             converged,
             energy,
@@ -724,6 +800,12 @@ impl Deformer {
             constraints: self.systems.iter().map(|s| s.num_constraints()).sum(),
             ..Default::default()
         };
+        report.set_planar_curves(curve_residuals(
+            &self.planar_curves,
+            &self.held,
+            &self.rest,
+            &positions,
+        ));
         Ok(Solution {
             positions,
             maps,
