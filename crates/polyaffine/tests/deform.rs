@@ -938,3 +938,31 @@ fn stops_at_the_first_iterate_that_moves_less_than_tol() {
         assert!(previous_move >= opts.tol, "{name}: {previous_move:e}");
     }
 }
+
+/// `Deformer::with_kkt_delta` (for `bench deform --kkt-delta`): `new` is it at
+/// `Deformer::KKT_DELTA`, bit for bit, and δ must be a positive number.
+#[test]
+fn kkt_delta_is_checked_and_new_uses_the_documented_one() {
+    let mesh = pq_grid();
+    let setup = resolve(
+        &mesh,
+        r#"{"relative": true, "handles": [{"box": {"min": [0, 0, 0], "max": [0.1, 1, 1]}},
+            {"box": {"min": [0.9, 0, 0], "max": [1, 1, 1]}, "translate": [0, 0, 0.3]}]}"#,
+    );
+    let opts = DeformOptions::default();
+    let a = solve(&mesh, &setup, &opts);
+    let mut d = Deformer::with_kkt_delta(&mesh, &setup, &opts, Deformer::KKT_DELTA).unwrap();
+    let t = d.targets_from_setup(&setup);
+    let b = d.solve(&t).unwrap();
+    assert_eq!(a.positions, b.positions);
+    for bad in [0.0, -1e-9, f64::NAN, f64::INFINITY] {
+        let e = Deformer::with_kkt_delta(&mesh, &setup, &opts, bad)
+            .err()
+            .unwrap();
+        assert!(
+            e.to_string()
+                .contains("kkt-delta must be a positive number"),
+            "{e}"
+        );
+    }
+}

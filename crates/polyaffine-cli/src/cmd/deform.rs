@@ -430,7 +430,7 @@ fn summary(
 }
 
 /// An invalid option (checked before the setup is read) is named as the option.
-fn as_option_error(e: Error) -> Error {
+pub(crate) fn as_option_error(e: Error) -> Error {
     match e {
         Error::InvalidSetup { key, message } => Error::InvalidSetup {
             key,

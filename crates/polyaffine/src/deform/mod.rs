@@ -261,11 +261,35 @@ pub struct Deformer {
 }
 
 impl Deformer {
+    /// The regularization δ of the multiplier block of the global KKT system that
+    /// [`Deformer::new`] uses. Every iterate is refined to the result's accuracy (see
+    /// `solve_with_progress`); δ trades the accuracy of the first back-substitution against
+    /// the contraction of the refinement on nearly dependent rows (δ / (δ + σ²) per step).
+    /// docs/performance.md gives the refinement steps per iteration at other δ
+    /// (`bench deform --kkt-delta`).
+    pub const KKT_DELTA: f64 = 1e-9;
+
     /// Validates the setup, builds the compatibility operators and factors the global
     /// matrix (once).
     pub fn new(mesh: &PolyMesh, setup: &ResolvedSetup, options: &DeformOptions) -> Result<Self> {
+        Self::with_kkt_delta(mesh, setup, options, Self::KKT_DELTA)
+    }
+
+    /// [`Deformer::new`] with another multiplier-block regularization δ > 0 (for
+    /// `bench deform --kkt-delta`, which measures its effect on the refinement).
+    pub fn with_kkt_delta(
+        mesh: &PolyMesh,
+        setup: &ResolvedSetup,
+        options: &DeformOptions,
+        delta: f64,
+    ) -> Result<Self> {
         let t0 = Instant::now();
         check_options(options)?;
+        if !(delta.is_finite() && delta > 0.0) {
+            return Err(Error::invalid_setup(format!(
+                "kkt-delta must be a positive number, got {delta}"
+            )));
+        }
         let nv = mesh.num_vertices();
         if setup.in_roi.len() != nv {
             return Err(Error::invalid_setup(format!(
@@ -425,38 +449,27 @@ impl Deformer {
             deviation_dirichlet: false,
             vertex_rows: &[],
         };
-        // Every iterate is refined to the result's accuracy (see `solve_with_progress`). δ
-        // trades the accuracy of the first back-substitution against the contraction of the
-        // refinement on nearly dependent rows (δ / (δ + σ²) per step). Refinement steps per
-        // iteration, slab bend (`bench deform`): six.off 14.5 / 5.2 / 4.7 and
-        // dragon_quad.off 3.9 / 4.9 / 11.6 at δ = 1e-8 / 1e-9 / 1e-10, and at 1e-8
-        // gitter.off stalls at a constraint error of 4e-10 (3e-15 at 1e-9).
-        const DEFORM_DELTA: f64 = 1e-9;
+        // δ: see `Deformer::KKT_DELTA`.
         let mut systems = Vec::new();
         if plane_held.is_empty() {
             systems.push(GlobalSystem::with_delta(
                 &problem,
                 vec![0, 1, 2],
                 &held,
-                DEFORM_DELTA,
+                delta,
             )?);
         } else {
             systems.push(GlobalSystem::with_delta(
                 &problem,
                 vec![0, 1],
                 &held,
-                DEFORM_DELTA,
+                delta,
             )?);
             let mut held_z = held.clone();
             for &(v, _) in &plane_held {
                 held_z[v] = true;
             }
-            systems.push(GlobalSystem::with_delta(
-                &problem,
-                vec![2],
-                &held_z,
-                DEFORM_DELTA,
-            )?);
+            systems.push(GlobalSystem::with_delta(&problem, vec![2], &held_z, delta)?);
         }
         for s in &mut systems {
             s.set_warm_start(true);

@@ -45,6 +45,9 @@ pub struct Args {
     /// Solves per configuration (cold start each time); times are medians
     #[arg(long, default_value_t = 3)]
     pub runs: usize,
+    /// Regularization δ of the global step's multiplier block (docs/performance.md)
+    #[arg(long, default_value_t = Deformer::KKT_DELTA)]
+    pub kkt_delta: f64,
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -73,7 +76,8 @@ pub fn run(args: Args) -> Result<()> {
                 args.weights,
                 args.anderson,
             );
-            let mut d = Deformer::new(mesh, &setup, &opts)?;
+            let mut d = Deformer::with_kkt_delta(mesh, &setup, &opts, args.kkt_delta)
+                .map_err(crate::cmd::deform::as_option_error)?;
             let targets = d.targets_from_setup(&setup);
             let mut per_iter = Vec::with_capacity(args.runs);
             let mut totals = Vec::with_capacity(args.runs);
@@ -106,6 +110,7 @@ pub fn run(args: Args) -> Result<()> {
                 "faces": mesh.num_faces(),
                 "lambda": lambda,
                 "anderson": args.anderson,
+                "kkt_delta": args.kkt_delta,
                 "unknowns": r.unknowns,
                 "constraints": r.constraints,
                 "timings_ms": {
