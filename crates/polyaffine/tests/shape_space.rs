@@ -171,9 +171,10 @@ fn planar_hexagons_report_appendix_b_dimension() {
 
 #[test]
 fn closed_torus_reports_dimension_and_dependence() {
-    // A closed torus of revolution with planar trapezoids, App. B count 0. Measured by a
-    // dense SVD (independent of the block iteration) its null space has
-    // segments + minor_segments − 1 dimensions, like a closed translational net (a_i + b_j).
+    // A closed torus of revolution with planar trapezoids, App. B count 0. Its null space has
+    // segments + minor_segments − 1 dimensions (the fields b_j + r_j·a_i; see the
+    // octagonal-torus test below for why), checked here by a dense SVD (independent of the
+    // block iteration).
     for (segments, minor_segments, want) in [(32, 16, 47), (24, 17, 40)] {
         let mesh = TorusParams {
             segments,

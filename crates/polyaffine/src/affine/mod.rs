@@ -440,6 +440,53 @@ mod tests {
         assert!(s.abs() > 1e-3);
     }
 
+    /// README "Parametrization": the rows are equivalent to eq. 2 (with the phantom normal
+    /// condition) for every non-degenerate face, planar or not. Per coordinate, eq. 2's
+    /// solutions (q, m) = (p A + t, h n A) form the 4-dimensional span of the fields
+    /// (p_x, h n_x), (p_y, h n_y), (p_z, h n_z) and (1, 0). The face's n − 3 rows must be
+    /// independent and vanish on those four fields: then their null space, of dimension
+    /// (n + 1) − (n − 3) = 4, is exactly that span.
+    #[test]
+    fn rows_have_exactly_the_solutions_of_eq_2_planar_or_not() {
+        use nalgebra::DMatrix;
+        let polygon = |n: usize, bend: f64| -> PolyMesh {
+            let pts: Vec<Vec3> = (0..n)
+                .map(|k| {
+                    let t = k as f64 * std::f64::consts::TAU / n as f64;
+                    let (x, y) = (1.3 * t.cos(), 0.8 * t.sin() + 0.1 * t);
+                    Vec3::new(x, y, bend * (x * y + 0.3 * x * x))
+                })
+                .collect();
+            PolyMesh::from_faces(pts, &[(0..n).collect()]).unwrap()
+        };
+        for n in [4, 5, 6, 8] {
+            for bend in [0.0, 0.05, 0.4] {
+                let mesh = polygon(n, bend);
+                let sys = CompatibilitySystem::new(&mesh).unwrap();
+                let k = sys.num_rows(0);
+                assert_eq!(k, n - 3, "n = {n}");
+                let rows = DMatrix::from_fn(k, n + 1, |r, c| sys.row(0, r)[c]);
+                let sv = rows.clone().svd(false, false).singular_values;
+                let smax = sv.max();
+                assert!(sv.iter().all(|&x| x > 1e-6 * smax), "n = {n}: {sv}");
+                let hn = sys.rest_normal_image(0);
+                let fields = DMatrix::from_fn(n + 1, 4, |i, c| match (i < n, c) {
+                    (true, 3) => 1.0,
+                    (true, c) => mesh.positions[i][c],
+                    (false, 3) => 0.0,
+                    (false, c) => hn[c],
+                });
+                let fsv = fields.clone().svd(false, false).singular_values;
+                assert!(fsv.min() > 1e-6 * fsv.max(), "n = {n}: {fsv}");
+                let res = (&rows * &fields).norm();
+                assert!(
+                    res <= 1e-12 * smax * fields.norm(),
+                    "n = {n}, bend {bend}: {res}"
+                );
+            }
+        }
+    }
+
     #[test]
     fn hexagon_has_three_rows_triangle_none() {
         let hex: Vec<Vec3> = (0..6)

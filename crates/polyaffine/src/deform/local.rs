@@ -19,9 +19,10 @@ pub enum Energy {
 ///
 /// For det A > 0 (every face that is not folded over) this is the orthogonal polar factor of
 /// A, computed by Higham's scaled Newton iteration X ← (ζX + X⁻ᵀ/ζ)/2, ζ = (‖X⁻¹‖/‖X‖)^½
-/// (Higham, "Computing the polar decomposition", 1986), which converges quadratically and
-/// costs a few 3×3 inverses instead of a 3×3 SVD; A near a rotation (the usual case in a
-/// local-global solve) takes 3–4 steps. Folded (det ≤ 0), nearly singular or non-finite
+/// (Higham, "Computing the polar decomposition", 1986, who proves quadratic convergence),
+/// which costs a few 3×3 inverses instead of a 3×3 SVD; A within 10 % of a rotation (the
+/// usual case in a local-global solve) takes 3–4 scaled steps and one final unscaled one
+/// (test `near_rotations_take_three_to_four_newton_steps`). Folded (det ≤ 0), nearly singular or non-finite
 /// maps use the SVD.
 pub fn closest_rotation(a: &Matrix3<f64>) -> Matrix3<f64> {
     polar_rotation(a).unwrap_or_else(|| svd_rotation(a))
@@ -29,6 +30,12 @@ pub fn closest_rotation(a: &Matrix3<f64>) -> Matrix3<f64> {
 
 /// The polar factor of a well-conditioned A with det A > 0, or None.
 fn polar_rotation(a: &Matrix3<f64>) -> Option<Matrix3<f64>> {
+    polar_newton(a).map(|(r, _)| r)
+}
+
+/// [`polar_rotation`] and the number of Newton steps it took (the final unscaled one
+/// included).
+fn polar_newton(a: &Matrix3<f64>) -> Option<(Matrix3<f64>, usize)> {
     let norm = a.norm();
     let det = a.determinant();
     // det / (‖A‖/√3)³ is 1 for a similarity and small for a stretched or nearly singular map;
@@ -38,7 +45,7 @@ fn polar_rotation(a: &Matrix3<f64>) -> Option<Matrix3<f64>> {
         return None;
     }
     let mut x = *a;
-    for _ in 0..30 {
+    for steps in 1..=30 {
         let inv_t = x.try_inverse()?.transpose();
         let zeta = (inv_t.norm() / x.norm()).sqrt();
         let next = (x * zeta + inv_t / zeta) * 0.5;
@@ -47,7 +54,7 @@ fn polar_rotation(a: &Matrix3<f64>) -> Option<Matrix3<f64>> {
         if step <= 1e-9 {
             // Quadratic convergence: one more (unscaled) step reaches round-off.
             let inv_t = x.try_inverse()?.transpose();
-            return Some((x + inv_t) * 0.5);
+            return Some(((x + inv_t) * 0.5, steps + 1));
         }
     }
     None
@@ -147,6 +154,31 @@ mod tests {
         );
         // Many of these maps take the Newton route (the strongly stretched ones the SVD).
         assert!(newton > 1000, "{newton}");
+    }
+
+    /// The rustdoc of `closest_rotation`: a map within 10 % of a rotation (the usual
+    /// local-step input) takes 3–4 scaled Newton steps plus the final unscaled one.
+    #[test]
+    fn near_rotations_take_three_to_four_newton_steps() {
+        let mut counts = [0usize; 31];
+        for i in 0..500 {
+            let x = i as f64;
+            let r = *Rotation3::from_euler_angles(0.7 * x, 1.3 * x.sin(), 0.11 * x).matrix();
+            // Up to 10 % away from the rotation, in every direction and scale.
+            let eps = 0.1 * ((0.37 * x).sin() + 1.0) / 2.0;
+            let e = Matrix3::from_fn(|a, b| ((a * 3 + b) as f64 * 1.7 + 0.3 * x).sin());
+            let a = r * (Matrix3::identity() + e * (eps / e.norm())) * (1.0 + 0.5 * x.cos());
+            let (got, steps) = polar_newton(&a).expect("well conditioned");
+            assert!((got - svd_rotation(&a)).norm() < 1e-13);
+            counts[steps] += 1;
+        }
+        let outside: usize = counts
+            .iter()
+            .enumerate()
+            .filter(|&(s, _)| !(4..=5).contains(&s))
+            .map(|(_, &c)| c)
+            .sum();
+        assert_eq!(outside, 0, "steps histogram {counts:?}");
     }
 
     #[test]
