@@ -62,7 +62,9 @@
 //! - [`affine`]: the per-face map operators and compatibility rows (eq. 2, App. B) that
 //!   the solvers share; public for analysis and tests, not needed for editing. So are the
 //!   building blocks [`deform::local`], [`deform::weights`], [`shape_space::energy`] and
-//!   [`shape_space::null_space`]. The sparse factorization wrapper is private.
+//!   [`shape_space::null_space`]. The sparse factorization wrapper is private; only its
+//!   counters are public ([`factorization_counts`]), to check that solves reuse the
+//!   analysis and factor of `new`.
 //!
 //! # Errors
 //!

@@ -19,8 +19,8 @@ use faer::sparse::{Argsort, Pair, SparseColMat, SymbolicSparseColMat};
 use faer::{Conj, MatMut, Par, Side, Spec};
 use std::cell::Cell;
 
-/// How many symbolic analyses and numeric factorizations [`SparseLdlt`] has done on the
-/// calling thread since it started (see [`factorization_counts`]).
+/// How many symbolic analyses and numeric factorizations the sparse LDLᵀ wrapper has done
+/// on the calling thread since it started (see [`factorization_counts`]).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct FactorizationCounts {
     /// Symbolic analyses (ordering and symbolic structure of a pattern).
@@ -39,7 +39,8 @@ thread_local! {
 }
 
 /// The sparse symbolic analyses and numeric factorizations done on the calling thread so
-/// far, by every solver (they all factor through [`SparseLdlt`]). `SparseLdlt` works on the
+/// far, by every solver (all their sparse factorizations go through one LDLᵀ wrapper; small
+/// dense ones, per face or per Gram matrix, are not counted). The wrapper works on the
 /// thread that calls it (`Par::Seq`, no worker threads), so the difference of two readings
 /// around a call counts that call's own work, whatever other threads do. It checks "the
 /// pattern is analysed once": a later solve adds numeric factorizations only

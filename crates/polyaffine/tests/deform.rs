@@ -966,3 +966,45 @@ fn kkt_delta_is_checked_and_new_uses_the_documented_one() {
         );
     }
 }
+
+/// README "Parametrization": per coordinate the global step has one unknown per free vertex
+/// and one normal image m_f per face, and n_f − 3 rows per face (the paper's eq. 2 has
+/// 3 map entries per face and coordinate, and one row per halfedge plus the phantom one).
+/// Faces with no free vertex keep their m_f unknown but lose their rows.
+#[test]
+fn the_global_step_has_one_m_per_face_and_n_minus_3_rows_per_face() {
+    let hex = PlanarHexParams {
+        nx: 6,
+        ny: 5,
+        ..Default::default()
+    }
+    .build()
+    .unwrap();
+    for mesh in [pq_grid(), hex] {
+        let setup = resolve(
+            &mesh,
+            r#"{"relative": true, "handles": [{"box": {"min": [0, 0, 0], "max": [0.1, 1, 1]}},
+                {"box": {"min": [0.9, 0, 0], "max": [1, 1, 1]}, "translate": [0, 0, 0.1]}]}"#,
+        );
+        let mut is_held = vec![false; mesh.num_vertices()];
+        for h in &setup.handles {
+            for &v in &h.vertices {
+                is_held[v] = true;
+            }
+        }
+        let held = is_held.iter().filter(|&&h| h).count();
+        assert!(held > 0);
+        let s = solve(&mesh, &setup, &DeformOptions::default());
+        let (v, f) = (mesh.num_vertices(), mesh.num_faces());
+        // A face whose vertices are all held has nothing to solve for: no rows.
+        let rows: usize = mesh
+            .faces()
+            .iter()
+            .filter(|face| face.iter().any(|&v| !is_held[v]))
+            .map(|face| face.len() - 3)
+            .sum();
+        // One system for x, y and z together.
+        assert_eq!(s.report.unknowns, v - held + f);
+        assert_eq!(s.report.constraints, rows);
+    }
+}

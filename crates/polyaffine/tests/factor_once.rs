@@ -183,3 +183,29 @@ fn interpolator_factors_in_new_and_frames_do_not_refactor() {
     }
     assert_eq!(since(before), FactorizationCounts::default());
 }
+
+/// README "Conventions": `ShapeSpace::new` analyses and factors, and navigating the space
+/// (`point`, `at`, `along_modes`) reuses what it computed: no factorization at all.
+#[test]
+fn shape_space_navigation_does_not_factor() {
+    use polyaffine::generate::TranslationalParams;
+    use polyaffine::shape_space::{ShapeSpace, ShapeSpaceOptions};
+    let mesh = TranslationalParams {
+        nx: 8,
+        ny: 6,
+        ..Default::default()
+    }
+    .build()
+    .unwrap();
+    let before = factorization_counts();
+    let space = ShapeSpace::new(&mesh, &ShapeSpaceOptions::default()).unwrap();
+    assert!(since(before).symbolic_analyses >= 1);
+    assert!(space.modes().len() >= 2);
+    let before = factorization_counts();
+    for (u, v) in [(0.1, 0.0), (-0.2, 0.3), (0.5, 0.5)] {
+        space.at((0, 1), u, v).unwrap();
+        space.along_modes(&[(0, u), (1, v)]).unwrap();
+    }
+    space.point(&vec![0.01; 3 * space.basis_dim()]).unwrap();
+    assert_eq!(since(before), FactorizationCounts::default());
+}
