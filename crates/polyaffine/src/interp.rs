@@ -44,14 +44,13 @@
 //!    centroids), so a frame is solved as a correction of the nearest exact reference
 //!    solution: P itself at weights 0 (exact by construction), and the solution at weights
 //!    e_k, solved once in `new` with refinement to round-off. The correction (for T − T_ref)
-//!    is refined like a `deform` iterate, to a relative KKT residual of 1e-10, which costs
-//!    2–3 back-substitutions instead of the 4–6 needed for round-off. It vanishes at the
+//!    is refined like a `deform` iterate, to a relative KKT residual of 1e-10, a cheaper
+//!    target than round-off (fewer refinement back-substitutions). It vanishes at the
 //!    references, so the endpoints are exact, while interior frames carry a compatibility
 //!    residual of ~1e-12 (planarity ~1e-10 % on exactly planar meshes; tests/interp.rs
-//!    asserts a constraint error ≤ 1e-10 per frame and exact endpoints). Solving every
-//!    frame to round-off instead would cost the 4–6 back-substitutions above per frame;
-//!    without the references, the cheaper accuracy would leave the endpoints off by the
-//!    refinement's residual.
+//!    asserts a constraint error ≤ 1e-10 per frame and exact endpoints). Without the
+//!    references, the cheaper accuracy would leave the endpoints off by the refinement's
+//!    residual.
 //! 5. **Translation.** The energy only sees maps, so each connected component's position
 //!    is free. We pin the rest-area-weighted centroid of each component (Σ_f a_f c_f / Σ a_f,
 //!    with c_f the vertex mean of face f and a_f its rest area) to its linear interpolation

@@ -129,7 +129,9 @@ pub struct DeformReport {
     pub max_handle_error: f64,
     /// Where the time went.
     pub timings_ms: Timings,
-    /// Energy after each iteration (non-increasing); the last entry is the result's.
+    /// Energy after each iteration; the last entry is the result's. Non-increasing up to
+    /// round-off (tests/deform.rs), except that with [`Deformer::set_lazy_polish`] the
+    /// last entry may exceed the one before.
     pub energy_history: Vec<f64>,
     /// Iterations whose Anderson-accelerated step was accepted.
     pub accelerated_iterations: usize,
