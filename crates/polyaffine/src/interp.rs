@@ -576,8 +576,9 @@ impl Interpolator {
 }
 
 /// An exact fit may move the normal image by at most this multiple of the face's normal
-/// scale h_f (≈ its edge length) away from the target's normal (measured on YasIsland.off:
-/// up to 1.9 h_f in `deform` outputs, whose normal fibre is only weakly determined).
+/// scale h_f (≈ its edge length) away from the target's normal: room above the changes
+/// that `deform` outputs of YasIsland.off needed (their normal fibre is only weakly
+/// determined; measured once during development, with no command kept, so no figure).
 const EXACT_FIT_MAX_NORMAL_CHANGE: f64 = 4.0;
 /// Compatibility-row residual (× h_f) below which a fit counts as exact.
 const EXACT_FIT_TOL: f64 = 1e-9;
