@@ -273,3 +273,64 @@ fn the_default_space_meets_an_edit_outside_the_affine_space_exactly_and_says_whi
     assert!(!err.contains("invalid setup"), "{err}");
     assert!(!dir.join("x.obj").exists());
 }
+
+/// The curve residuals describe the written mesh: after `--planarize` (which moves the
+/// free vertices again) and in the planar space they are measured on the output file, not
+/// taken from the affine solve.
+#[test]
+fn planar_curve_residuals_describe_the_written_mesh() {
+    let dir = temp_dir("cli_guidance", "curve_written");
+    let mesh = vase(&dir);
+    let info = run(&["info", s(&mesh), "--json"]);
+    let info: Value = serde_json::from_slice(&info.stdout).unwrap();
+    let top: Vec<usize> = info["loops"][1]["vertices"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_u64().unwrap() as usize)
+        .collect();
+    let diag = info["bbox_diagonal"].as_f64().unwrap();
+    // A bend (outside the affine space) with the top ring asked to stay in z = 2 (the
+    // affine space and --planarize) or in a plane of its own (the planar space, which
+    // takes no prescribed planes).
+    let setup = |plane: &str| {
+        format!(
+            r#"{{"relative": true, "roi": "all", "handles": [{{"boundary_loop": 0}},
+            {{"box": {{"min": [0.8, 0, 0.7], "max": [1, 1, 0.95]}},
+             "rotate": {{"axis": [0, 1, 0], "degrees": 20}}}}],
+            "planar_curves": [{{"boundary_loop": 1{plane}}}]}}"#
+        )
+    };
+    let z2 = setup(r#", "plane": {"normal": [0, 0, 1], "point": [0, 0, 2]}"#);
+    let free = setup("");
+    let mut residuals = Vec::new();
+    for (extra, setup) in [
+        (&["--space", "affine"][..], &z2),
+        (&["--planarize"], &z2),
+        (&["--space", "planar"], &free),
+    ] {
+        let (r, _) = deform(&mesh, setup, &dir, extra);
+        let residual = r["planar_curve_residual"].as_f64().unwrap();
+        let out = dir.join("out.obj");
+        let measured = if setup == &z2 {
+            off_plane(&out, &top, [0.0, 0.0, 1.0], [0.0, 0.0, 2.0]) / diag
+        } else {
+            let m = polyaffine::io::read_mesh(&out).unwrap().mesh;
+            let pts: Vec<_> = top.iter().map(|&v| m.positions[v]).collect();
+            polyaffine::quality::distance_from_plane(&pts, None) / diag
+        };
+        assert!(
+            (residual - measured).abs() <= 1e-12 + 1e-9 * measured,
+            "{extra:?}: {residual} vs {measured}"
+        );
+        assert_eq!(
+            r["planar_curves"][0]["residual"].as_f64().unwrap(),
+            residual
+        );
+        residuals.push(residual);
+    }
+    // The affine solve meets the curve; planarize moves it off again, so a residual
+    // copied from the affine solve would have failed above.
+    assert!(residuals[0] <= 1e-9, "{residuals:?}");
+    assert!(residuals[1] > 1e-6, "{residuals:?}");
+}
