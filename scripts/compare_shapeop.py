@@ -196,7 +196,7 @@ def metrics(name, solver, rest, faces, out, targets, handle_move, seconds):
     }
 
 
-def run_polyaffine(mesh_path, targets, tmp):
+def run_polyaffine(mesh_path, targets, tmp, extra=()):
     # (A vertex selection is resolved in increasing index order: positions follow it.)
     order = sorted(targets)
     setup = {
@@ -209,7 +209,7 @@ def run_polyaffine(mesh_path, targets, tmp):
     ext = os.path.splitext(mesh_path)[1]
     out = os.path.join(tmp, "out" + ext)
     rep = os.path.join(tmp, "report.json")
-    cmd = [POLYAFFINE, "deform", mesh_path, "--setup", sp, "--space", "planar", "-o", out, "--report", rep]
+    cmd = [POLYAFFINE, "deform", mesh_path, "--setup", sp, "--space", "planar", "-o", out, "--report", rep, *extra]
     done = subprocess.run(cmd, capture_output=True, text=True)
     if done.returncode != 0:
         sys.exit(f"{' '.join(cmd)} failed: {done.stderr}")
@@ -243,6 +243,9 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--data", default="/work/shared/data")
     ap.add_argument("--iterations", type=int, default=1000)
+    ap.add_argument("--no-shapeop", action="store_true", help="only run polyaffine")
+    ap.add_argument("--only", help="only the edits whose name contains this")
+    ap.add_argument("--deform-args", default="", help="extra `deform` arguments (space-separated)")
     args = ap.parse_args()
     if not os.path.exists(POLYAFFINE):
         sys.exit(f"{POLYAFFINE} not found: run `cargo build --release` first")
@@ -253,15 +256,20 @@ def main():
     ]
     with tempfile.TemporaryDirectory() as tmp:
         for name, file, edit in edits:
+            if args.only and args.only not in name:
+                continue
             path = os.path.join(args.data, file)
             rest, faces = read_mesh(path)
             targets, move = edit(rest, faces)
-            out, secs, space = run_polyaffine(path, targets, tmp)
+            out, secs, space = run_polyaffine(path, targets, tmp, args.deform_args.split())
             m = metrics(name, "polyaffine planar", rest, faces, out, targets, move, secs)
             m["converged"] = space["converged"]
             m["stationarity_residual"] = space.get("stationarity_residual")
             m["iterations"] = space["iterations"]
+            m["factorizations"] = space.get("factorizations")
             print(json.dumps(m), flush=True)
+            if args.no_shapeop:
+                continue
             out, secs = run_shapeop(rest, faces, targets, args.iterations)
             print(json.dumps(metrics(name, f"shapeop {args.iterations} it", rest, faces, out, targets, move, secs)), flush=True)
 

@@ -92,10 +92,14 @@ fn svd_rotation(s: &Matrix3<f64>) -> Matrix3<f64> {
     u * vt
 }
 
-/// The edge ARAP energy on the unit-diagonal copy, E = Σ_f min_R ½ Σ_{(i,j) ∈ ∂f} w_ij
-/// |(x_i − x_j) − R (p_i − p_j)|², w_ij = 1 / (N |p_i − p_j|²) over the faces with a free
-/// vertex, and its gradient (envelope theorem: the rotations held at their optimum).
-fn edge_arap(mesh: &PolyMesh, held: &[bool], x: &[Vec3]) -> (f64, Vec<Vec3>) {
+/// The planar space's rigidity energy on the unit-diagonal copy, recomputed here: over the
+/// faces with a free vertex and their boundary edges (i, j), with d = p_i − p_j, e = x_i − x_j
+/// and w = 1 / (N |d|²) (N face-edge pairs),
+/// E = Σ_f Σ_{(i,j) ∈ ∂f} w [α ½ |e − R_f d|² + (1 − α) ½ (|e| − |d|)²], R_f the best rotation
+/// of the face (SVD), α the default face weight; and its gradient (envelope theorem: the
+/// rotations held at their optimum).
+fn rigidity_energy(mesh: &PolyMesh, held: &[bool], x: &[Vec3]) -> (f64, Vec<Vec3>) {
+    let alpha = PlanarSpaceOptions::default().face_weight;
     let p = &mesh.positions;
     let diag = bounding_box_diagonal(p);
     let faces: Vec<&[usize]> = (0..mesh.num_faces())
@@ -122,9 +126,11 @@ fn edge_arap(mesh: &PolyMesh, held: &[bool], x: &[Vec3]) -> (f64, Vec<Vec3>) {
         let r = svd_rotation(&s);
         for (i, j, w, d, q) in pairs {
             let res = q - r * d;
-            e += 0.5 * w * res.norm_squared();
-            g[i] += res * w;
-            g[j] -= res * w;
+            let stretch = q.norm() - d.norm();
+            e += 0.5 * w * (alpha * res.norm_squared() + (1.0 - alpha) * stretch * stretch);
+            let force = (res * alpha + q.normalize() * ((1.0 - alpha) * stretch)) * w;
+            g[i] += force;
+            g[j] -= force;
         }
     }
     (e, g)
@@ -238,9 +244,9 @@ fn six_lift_is_exact_and_more_rigid_than_affine_then_planarize() {
         "{}",
         r.report.reason
     );
-    let (e, _) = edge_arap(&mesh, &r.held, &r.positions);
+    let (e, _) = rigidity_energy(&mesh, &r.held, &r.positions);
     let baseline = affine_then_planarize(&mesh, &r);
-    let (e_base, _) = edge_arap(&mesh, &r.held, &baseline);
+    let (e_base, _) = rigidity_energy(&mesh, &r.held, &baseline);
     // The reported energy is the independent one.
     assert!(
         (r.report.energy - e).abs() <= 1e-9 * e,
@@ -289,7 +295,7 @@ fn near_planar_bend_becomes_exact_and_is_a_kkt_point() {
     let r = run(&mesh, &setup, Energy::Arap, Space::Auto);
     assert_planar_and_exact("quadmesh bend", &mesh, &r);
     assert!(r.report.converged, "{:?}", r.report);
-    let (_, g) = edge_arap(&mesh, &r.held, &r.positions);
+    let (_, g) = rigidity_energy(&mesh, &r.held, &r.positions);
     let kkt = kkt_residual(&mesh, &r.held, &r.positions, &g);
     let reported = r.report.stationarity_residual.unwrap();
     assert!(
@@ -297,7 +303,7 @@ fn near_planar_bend_becomes_exact_and_is_a_kkt_point() {
         "independent stationarity {kkt:e} (reported {reported:e})"
     );
     let baseline = affine_then_planarize(&mesh, &r);
-    let (_, g0) = edge_arap(&mesh, &r.held, &baseline);
+    let (_, g0) = rigidity_energy(&mesh, &r.held, &baseline);
     let kkt0 = kkt_residual(&mesh, &r.held, &baseline, &g0);
     assert!(kkt0 > 0.1, "affine then planarize: {kkt0:e}");
     // One face is made only of held vertices: it is kept and reported.
@@ -380,4 +386,86 @@ fn hexagons_mixed_closed_asap_and_planar_curves() {
         "{}",
         polygon_planarity(&ring)
     );
+}
+
+/// Largest and smallest |e| / |e₀| over the mesh edges, computed here.
+fn edge_ratio_range(mesh: &PolyMesh, x: &[Vec3]) -> (f64, f64) {
+    let topo = Topology::new(mesh.faces(), mesh.num_vertices());
+    let p = &mesh.positions;
+    topo.edges
+        .iter()
+        .map(|e| {
+            let [a, b] = e.vertices;
+            (x[a] - x[b]).norm() / (p[a] - p[b]).norm()
+        })
+        .fold((0.0f64, f64::INFINITY), |(hi, lo), r| {
+            (hi.max(r), lo.min(r))
+        })
+}
+
+fn run_with_face_weight(mesh: &PolyMesh, setup: &ResolvedSetup, face_weight: f64) -> Run {
+    let space = PlanarSpaceOptions {
+        space: Space::Planar,
+        face_weight,
+        ..Default::default()
+    };
+    let mut d = PlanarSpaceDeformer::new(mesh, setup, &DeformOptions::default(), &space).unwrap();
+    let targets = d.affine().targets_from_setup(setup);
+    let sol = d.solve(&targets).unwrap();
+    let mut held = vec![false; mesh.num_vertices()];
+    for v in setup.constrained_vertices() {
+        held[v] = true;
+    }
+    Run {
+        positions: sol.positions,
+        affine: sol.affine.positions,
+        report: sol.report,
+        held,
+        targets: d.handle_vertices().iter().copied().zip(targets).collect(),
+    }
+}
+
+/// The edge-ratio bounds on the two edits in tests/data, met by the default energy
+/// (face weight 0.2: mostly edge lengths) and converged; the face-rotation term alone
+/// (face weight 1, the energy before) stretches a quadmesh edge beyond 1.25, so the bound
+/// tells the energies apart.
+#[test]
+fn default_energy_meets_the_edge_ratio_bounds() {
+    let six = data_mesh("six_planarized.obj");
+    let r = run_with_face_weight(&six, &resolve(&six, LIFT_HOLE), 0.2);
+    assert_planar_and_exact("six lift", &six, &r);
+    assert!(r.report.converged, "{:?}", r.report);
+    let (hi, lo) = edge_ratio_range(&six, &r.positions);
+    assert!(
+        hi <= 1.15 && lo >= 1.0 / 1.15,
+        "six lift: edge ratio {lo} .. {hi}"
+    );
+
+    let quad = data_mesh("quadmesh_planar.obj");
+    let setup = resolve(&quad, &bend(45.0));
+    let r = run_with_face_weight(&quad, &setup, 0.2);
+    assert_planar_and_exact("quadmesh bend", &quad, &r);
+    assert!(r.report.converged, "{:?}", r.report);
+    let (hi, _) = edge_ratio_range(&quad, &r.positions);
+    assert!(hi <= 1.25, "quadmesh bend: max edge ratio {hi}");
+    let face_only = run_with_face_weight(&quad, &setup, 1.0);
+    let (hi_face, _) = edge_ratio_range(&quad, &face_only.positions);
+    assert!(hi_face > 1.25, "face term only: max edge ratio {hi_face}");
+}
+
+/// A face weight outside [0, 1] is an error naming the option.
+#[test]
+fn face_weight_outside_the_unit_interval_is_an_error() {
+    let mesh = data_mesh("quadmesh_planar.obj");
+    let setup = resolve(&mesh, &bend(45.0));
+    for w in [-0.1, 1.5, f64::NAN] {
+        let space = PlanarSpaceOptions {
+            face_weight: w,
+            ..Default::default()
+        };
+        let err = PlanarSpaceDeformer::new(&mesh, &setup, &DeformOptions::default(), &space)
+            .err()
+            .unwrap();
+        assert!(err.to_string().contains("face weight"), "{err}");
+    }
 }

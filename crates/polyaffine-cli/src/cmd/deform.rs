@@ -74,6 +74,10 @@ pub struct Args {
     /// Iteration limit of the planar-space solve (--space planar|auto)
     #[arg(long, default_value_t = PlanarSpaceOptions::default().max_iterations)]
     pub planar_iters: usize,
+    /// Planar space: share of the face-rotation (edge ARAP/ASAP) term in the rigidity
+    /// energy, in [0, 1]; the rest is the edge-length (mass-spring) term
+    #[arg(long, default_value_t = PlanarSpaceOptions::default().face_weight)]
+    pub face_weight: f64,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -226,6 +230,7 @@ fn run_in_space(
             Space::Auto
         },
         max_iterations: args.planar_iters,
+        face_weight: args.face_weight,
         ..Default::default()
     };
     let mut deformer =

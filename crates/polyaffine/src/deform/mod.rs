@@ -25,6 +25,7 @@ mod anderson;
 pub(crate) mod global;
 mod handles;
 pub mod local;
+mod planar_energy;
 pub mod planar_space;
 pub mod weights;
 

@@ -11,18 +11,24 @@
 //!
 //! # Problem
 //! With `p` the rest positions and `x` the deformed ones (both on the copy scaled to a unit
-//! bounding-box diagonal), per face f a rotation R_f (ARAP) or a similarity s_f R_f (ASAP):
+//! bounding-box diagonal), per face f a rotation R_f (ARAP) or a similarity s_f R_f (ASAP),
+//! e = x_i − x_j, d = p_i − p_j:
 //!
 //! ```text
-//!   minimise   E(x) = min_{R_f} ½ Σ_f Σ_{(i,j) ∈ ∂f} w_ij |(x_i − x_j) − R_f (p_i − p_j)|²
+//!   minimise   E(x) = Σ_f Σ_{(i,j) ∈ ∂f} w_ij [ α ½ |e − R_f d|² + (1 − α) ½ (|e| − |d|)² ]
 //!   subject to every face (degree ≥ 4) and free-plane curve with a free vertex is planar,
 //!              handle vertices at their targets, vertices outside the ROI at the input,
 //! ```
 //!
 //! with w_ij = 1 / (N |p_i − p_j|²) (N the number of face edges): every edge counts by its
-//! relative strain, which is what the edge-strain measures report. This is the edge-based
-//! ARAP energy of Sorkine & Alexa ("As-rigid-as-possible surface modeling", 2007) with one
-//! rotation per face instead of per vertex.
+//! relative strain, which is what the edge-strain measures report. The first term is the
+//! edge-based ARAP energy of Sorkine & Alexa ("As-rigid-as-possible surface modeling",
+//! 2007) with one rotation per face instead of per vertex, the second the mass-spring
+//! (edge-length) energy; α is [`PlanarSpaceOptions::face_weight`], default 0.2, chosen by
+//! measurement (docs/planar-space.md): the face term alone stretches edges more (quadmesh
+//! bend 1.28×, YasIsland mean strain 0.018), the length term alone leaves the faces' shear
+//! free and did not converge in 100 iterations. The energy, its local step and Hessian are
+//! in `deform::planar_energy`.
 //!
 //! # Method
 //! For fixed rotations E is a quadratic ½xᵀKx − bᵀx with a constant K (the edge Laplacian
@@ -33,9 +39,15 @@
 //! by its optimality phase (`optimality_phase_with`): SQP on the planar set, each step
 //! retracted onto it by the planarizer's projection and kept if the true energy decreased.
 //! At every accepted point the local step (`local::best_map` on the face's 3×3
-//! cross-covariance) sets the targets, and for ARAP the exact per-face Hessian of E
-//! (K_f − BᵀG⁻¹B, see `arap_hessian_correction`, projected to ⪰ 0) replaces K_f, so the
-//! steps are (projected) Newton steps. ASAP keeps K (local-global steps).
+//! cross-covariance; e/|e| for the length springs) sets the targets, and the exact
+//! per-face Hessian of E (projected to ⪰ 0 where it is indefinite, see
+//! `PlanarEnergy::hessian_correction`) replaces K_f, so the steps are (projected) Newton
+//! steps. The SQP's penalty factor is the energy's (`planar_energy::PENALTY_FACTOR`, 1e-2
+//! instead of the planarizer's 1e2: the large penalty capped the steps along nearly
+//! dependent planarity constraints, and YasIsland's bend did not converge).
+//! (Measured and dropped: trying the unprojected Hessian first, used whenever the whole
+//! matrix factors, gave the same iteration counts; so did doubling the accepted step
+//! while E kept falling.)
 //!
 //! It starts from the affine Deformer's result (handles and held vertices put exactly at
 //! their targets, then retracted onto the planar set) and stops when every movable face is
@@ -53,14 +65,13 @@
 //! planar to the tolerance (a near-planar input is not: its affine images stay near-planar),
 //! else solves in the planar space. The report says which and why.
 
-use super::local::{Energy, best_map};
+use super::planar_energy::PlanarEnergy;
 use super::{DeformOptions, Deformer, Solution};
 use crate::error::{Error, Result};
 use crate::mesh::{PolyMesh, Vec3};
 use crate::planarize::{LocalStep, PlanarizeOptions, Planarizer};
 use crate::quality::{PlanarityStats, bounding_box};
 use crate::setup::ResolvedSetup;
-use nalgebra::{DMatrix, Matrix3};
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
 
@@ -101,6 +112,14 @@ pub struct PlanarSpaceOptions {
     pub stationarity: f64,
     /// Outer iteration limit.
     pub max_iterations: usize,
+    /// Share α ∈ [0, 1] of the face-map (edge ARAP/ASAP) term in the rigidity energy; the
+    /// rest is the edge-length (mass-spring) term (`deform::planar_energy`).
+    #[serde(default = "default_face_weight")]
+    pub face_weight: f64,
+}
+
+fn default_face_weight() -> f64 {
+    PlanarSpaceOptions::default().face_weight
 }
 
 impl Default for PlanarSpaceOptions {
@@ -110,6 +129,7 @@ impl Default for PlanarSpaceOptions {
             tolerance: 1e-8,
             stationarity: 1e-3,
             max_iterations: 100,
+            face_weight: 0.2,
         }
     }
 }
@@ -168,29 +188,11 @@ pub struct SpaceSolution {
     pub report: SpaceReport,
 }
 
-/// One face's vertex pairs: the springs `first..first + count`, with the pairs' positions
-/// in the face (local vertex indices).
-struct FacePairs {
-    first: usize,
-    count: usize,
-    degree: usize,
-    local: Vec<(usize, usize)>,
-}
-
-/// The pair springs of the rigidity energy and its local step.
-struct FaceRotations {
-    energy: Energy,
-    springs: Vec<(usize, usize, f64)>,
-    /// Per spring: normalized rest difference p_i − p_j.
-    spring_rest: Vec<Vec3>,
-    groups: Vec<FacePairs>,
-}
-
 /// A deformation setup solved in the affine or the planar space.
 pub struct PlanarSpaceDeformer {
     affine: Deformer,
     options: PlanarSpaceOptions,
-    local: FaceRotations,
+    local: PlanarEnergy,
     planarizer: Option<Planarizer>,
     rest: Vec<Vec3>,
     faces: crate::mesh::FaceList,
@@ -226,6 +228,12 @@ impl PlanarSpaceDeformer {
                 space.stationarity
             )));
         }
+        if !(0.0..=1.0).contains(&space.face_weight) {
+            return Err(Error::invalid_setup(format!(
+                "planar space: face weight must be in [0, 1], got {}",
+                space.face_weight
+            )));
+        }
         let affine = Deformer::new(mesh, setup, options)?;
         let nv = mesh.num_vertices();
         let mut held = vec![false; nv];
@@ -249,38 +257,13 @@ impl PlanarSpaceDeformer {
                     "planar curve {k} has a prescribed plane, which only the affine space supports"
                 )
             });
-        // Polygons whose pairs carry springs: faces, then free-plane curves (their vertex
-        // pairs are not coupled by a rotation of their own: curves only constrain).
-        let mut springs = Vec::new();
-        let mut spring_rest = Vec::new();
-        let mut groups = Vec::new();
-        for face in mesh.faces().iter() {
-            let first = springs.len();
-            let mut local = Vec::new();
-            if face.iter().any(|&v| !held[v]) {
-                let k = face.len();
-                for a in 0..k {
-                    let b = (a + 1) % k;
-                    {
-                        let (i, j) = (face[a], face[b]);
-                        let d = rest_n[i] - rest_n[j];
-                        springs.push((i, j, 1.0 / d.norm_squared()));
-                        spring_rest.push(d);
-                        local.push((a, b));
-                    }
-                }
-            }
-            groups.push(FacePairs {
-                first,
-                count: springs.len() - first,
-                degree: face.len(),
-                local,
-            });
-        }
-        let total = springs.len().max(1) as f64;
-        for s in &mut springs {
-            s.2 /= total;
-        }
+        let local = PlanarEnergy::new(
+            options.energy,
+            mesh.faces(),
+            &held,
+            &rest_n,
+            space.face_weight,
+        );
         let curves: Vec<Vec<usize>> = setup
             .planar_curves
             .iter()
@@ -306,7 +289,7 @@ impl PlanarSpaceDeformer {
                 mesh,
                 &curves,
                 &popts,
-                springs.clone(),
+                local.springs.clone(),
             )?)
         };
         let edges = crate::mesh::Topology::new(mesh.faces(), nv)
@@ -318,12 +301,7 @@ impl PlanarSpaceDeformer {
             handle_vertices: affine.handle_vertices().to_vec(),
             affine,
             options: space.clone(),
-            local: FaceRotations {
-                energy: options.energy,
-                springs,
-                spring_rest,
-                groups,
-            },
+            local,
             planarizer,
             rest: mesh.positions.clone(),
             faces: mesh.faces().clone(),
@@ -559,232 +537,5 @@ impl PlanarSpaceDeformer {
             })
             .collect();
         Ok((out, iterations, converged, stationarity))
-    }
-}
-
-impl FaceRotations {
-    /// The local step at normalized x: the spring targets r_ij = T_f (p_i − p_j) with T_f
-    /// the best rotation (ARAP) or similarity (ASAP) of each face, and the energy E(x) with
-    /// those maps (the true energy: the local step minimises over them exactly).
-    fn targets(&self, x: &[Vec3]) -> (Vec<Vec3>, f64) {
-        let mut targets = vec![Vec3::zeros(); self.springs.len()];
-        let mut e = 0.0;
-        for g in &self.groups {
-            let range = g.first..g.first + g.count;
-            if g.count == 0 {
-                continue;
-            }
-            // T maximising Σ w (x_i − x_j)·T d_ij: the cross-covariance S = Σ w e dᵀ. For
-            // ARAP the closest rotation to S (polar factor); for ASAP, min Σ w |e − sRd|²
-            // gives the same R and s = tr(RᵀS) / Σ w |d|².
-            let mut s = Matrix3::zeros();
-            let mut wd2 = 0.0;
-            for k in range.clone() {
-                let (i, j, w) = self.springs[k];
-                let d = self.spring_rest[k];
-                s += (x[i] - x[j]) * d.transpose() * w;
-                wd2 += w * d.norm_squared();
-            }
-            let r = best_map(Energy::Arap, &s);
-            let t = match self.energy {
-                Energy::Arap => r,
-                Energy::Asap => r * ((r.transpose() * s).trace().max(0.0) / wd2),
-            };
-            for k in range {
-                let (i, j, w) = self.springs[k];
-                targets[k] = t * self.spring_rest[k];
-                e += 0.5 * w * (x[i] - x[j] - targets[k]).norm_squared();
-            }
-        }
-        (targets, e)
-    }
-}
-
-impl FaceRotations {
-    /// The exact Hessian of face f's ARAP energy E_f(x) = min_R ½ Σ w |e − R d|² at x, minus
-    /// the springs' part K_f, projected so that K_f + correction ⪰ 0 (projected Newton).
-    ///
-    /// With S = Σ w e dᵀ, R its polar factor and P = RᵀS (symmetric), E_f = ½ Σ w (|e|² +
-    /// |d|²) − φ(S), φ(S) = max_R tr(RᵀS), ∇φ = R. Differentiating S = RP with Rᵀ dR =
-    /// [ω]×: the skew part of RᵀdS is [ω]×P + P[ω]× = [Gω]× with G = tr(P) I − P, so
-    /// d²φ = ⟨dR, dS⟩ = aᵀ G⁻¹ a with a = axial(RᵀdS − dSᵀR) = Σ w [d]× Rᵀ de. Hence the
-    /// Hessian is K_f − Bᵀ G⁻¹ B with B de = a (checked against finite differences of the
-    /// gradient in the tests below).
-    fn arap_hessian_correction(&self, g: &FacePairs, x: &[Vec3]) -> Option<DMatrix<f64>> {
-        if g.count == 0 {
-            return None;
-        }
-        let range = g.first..g.first + g.count;
-        let mut s = Matrix3::zeros();
-        for k in range.clone() {
-            let (i, j, w) = self.springs[k];
-            s += (x[i] - x[j]) * self.spring_rest[k].transpose() * w;
-        }
-        let r = best_map(Energy::Arap, &s);
-        let p = r.transpose() * s;
-        let p = (p + p.transpose()) * 0.5;
-        let gm = Matrix3::identity() * p.trace() - p;
-        let ginv = gm.cholesky()?.inverse();
-        let n = 3 * g.degree;
-        let mut b = DMatrix::<f64>::zeros(3, n);
-        let mut kf = DMatrix::<f64>::zeros(n, n);
-        for (k, &(la, lb)) in range.zip(&g.local) {
-            let (_, _, w) = self.springs[k];
-            let d = self.spring_rest[k];
-            let block = d.cross_matrix() * r.transpose() * w;
-            for (l, sign) in [(la, 1.0), (lb, -1.0)] {
-                let mut dst = b.fixed_view_mut::<3, 3>(0, 3 * l);
-                dst += block * sign;
-            }
-            for c in 0..3 {
-                kf[(3 * la + c, 3 * la + c)] += w;
-                kf[(3 * lb + c, 3 * lb + c)] += w;
-                kf[(3 * la + c, 3 * lb + c)] -= w;
-                kf[(3 * lb + c, 3 * la + c)] -= w;
-            }
-        }
-        let ginv = DMatrix::from_column_slice(3, 3, ginv.as_slice());
-        let h = &kf - b.transpose() * ginv * &b;
-        // Nothing to project when H + εI has a Cholesky factorization (H ⪰ −εI; H is at
-        // best semi-definite, the translations are in its null space): this skips the eigen
-        // decomposition where it would change nothing. ε = 1e-12 ×
-        // the mean diagonal, far below the scale of the step's matrix.
-        let eps = 1e-12 * kf.trace() / n as f64;
-        let shifted = &h + DMatrix::<f64>::identity(n, n) * eps;
-        if shifted.cholesky().is_some() {
-            return Some(h - kf);
-        }
-        let eig = h.symmetric_eigen();
-        let clamped = eig.eigenvalues.map(|l| l.max(0.0));
-        let hc =
-            &eig.eigenvectors * DMatrix::from_diagonal(&clamped) * eig.eigenvectors.transpose();
-        Some(hc - kf)
-    }
-}
-
-impl LocalStep for FaceRotations {
-    fn targets(&self, x: &[Vec3]) -> Vec<Vec3> {
-        FaceRotations::targets(self, x).0
-    }
-
-    /// ARAP: the exact per-face Hessian (projected); ASAP: none (the springs' matrix, a
-    /// majoriser, so the steps are local-global steps).
-    fn hessian_corrections(&self, x: &[Vec3], _targets: &[Vec3]) -> Vec<Option<DMatrix<f64>>> {
-        match self.energy {
-            Energy::Arap => self
-                .groups
-                .iter()
-                .map(|g| self.arap_hessian_correction(g, x))
-                .collect(),
-            Energy::Asap => Vec::new(),
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The springs' gradient at x with the best rotations there (envelope theorem).
-    fn gradient(local: &FaceRotations, x: &[Vec3]) -> Vec<Vec3> {
-        let (targets, _) = local.targets(x);
-        let mut g = vec![Vec3::zeros(); x.len()];
-        for (&(i, j, w), r) in local.springs.iter().zip(&targets) {
-            let f = (x[i] - x[j] - r) * w;
-            g[i] += f;
-            g[j] -= f;
-        }
-        g
-    }
-
-    /// K_f − BᵀG⁻¹B is the Hessian of the face's ARAP energy: compared with central
-    /// differences of the gradient on a deformed pentagon, along several directions, where
-    /// the projection to ⪰ 0 is inactive (the pentagon is only mildly deformed).
-    #[test]
-    fn arap_hessian_matches_finite_differences_of_the_gradient() {
-        let rest: Vec<Vec3> = (0..5)
-            .map(|k| {
-                let t = k as f64 * std::f64::consts::TAU / 5.0;
-                Vec3::new(t.cos(), 0.8 * t.sin(), 0.05 * (2.0 * t).sin())
-            })
-            .collect();
-        let mut springs = Vec::new();
-        let mut spring_rest = Vec::new();
-        let mut local = Vec::new();
-        for a in 0..5 {
-            let b = (a + 1) % 5;
-            let d = rest[a] - rest[b];
-            springs.push((a, b, 1.0 / d.norm_squared()));
-            spring_rest.push(d);
-            local.push((a, b));
-        }
-        let faces = FaceRotations {
-            energy: Energy::Arap,
-            springs,
-            spring_rest,
-            groups: vec![FacePairs {
-                first: 0,
-                count: 5,
-                degree: 5,
-                local,
-            }],
-        };
-        let rot = *nalgebra::Rotation3::from_euler_angles(0.4, -0.3, 0.9).matrix();
-        let x: Vec<Vec3> = rest
-            .iter()
-            .enumerate()
-            .map(|(k, p)| rot * p * 1.1 + Vec3::new(0.03 * k as f64, -0.02, 0.04 * (k % 2) as f64))
-            .collect();
-        let correction = faces.arap_hessian_correction(&faces.groups[0], &x).unwrap();
-        let mut kf = DMatrix::<f64>::zeros(15, 15);
-        for &(i, j, w) in &faces.springs {
-            for c in 0..3 {
-                kf[(3 * i + c, 3 * i + c)] += w;
-                kf[(3 * j + c, 3 * j + c)] += w;
-                kf[(3 * i + c, 3 * j + c)] -= w;
-                kf[(3 * j + c, 3 * i + c)] -= w;
-            }
-        }
-        let h = &kf + &correction;
-        // The exact Hessian differs from K_f (else this test could not fail).
-        assert!(
-            correction.norm() > 1e-2 * kf.norm(),
-            "{}",
-            correction.norm()
-        );
-        let eps = 1e-6;
-        for dir in 0..6 {
-            let v: Vec<Vec3> = (0..5)
-                .map(|k| {
-                    let s = (dir * 5 + k) as f64;
-                    Vec3::new((1.3 * s).sin(), (0.7 * s).cos(), (2.1 * s).sin())
-                })
-                .collect();
-            let shifted = |sign: f64| -> Vec<Vec3> {
-                x.iter()
-                    .zip(&v)
-                    .map(|(p, d)| p + d * (sign * eps))
-                    .collect()
-            };
-            let (gp, gm) = (
-                gradient(&faces, &shifted(1.0)),
-                gradient(&faces, &shifted(-1.0)),
-            );
-            let vv = nalgebra::DVector::from_iterator(15, v.iter().flat_map(|p| [p.x, p.y, p.z]));
-            let hv = &h * &vv;
-            let mut err = 0.0f64;
-            let mut scale = 0.0f64;
-            for k in 0..5 {
-                let fd = (gp[k] - gm[k]) / (2.0 * eps);
-                for c in 0..3 {
-                    err = err.max((fd[c] - hv[3 * k + c]).abs());
-                    scale = scale.max(fd[c].abs());
-                }
-            }
-            assert!(
-                err <= 1e-6 * scale.max(1.0),
-                "direction {dir}: {err:e} (scale {scale:e})"
-            );
-        }
     }
 }

@@ -133,7 +133,10 @@ impl Planarizer {
     ) -> Result<(usize, f64)> {
         let nv = self.num_vertices;
         self.apply_local_step(local, x);
-        self.penalty = self.base_penalty * OPTIMALITY_PENALTY_FACTOR;
+        let factor = local
+            .and_then(|l| l.penalty_factor())
+            .unwrap_or(OPTIMALITY_PENALTY_FACTOR);
+        self.penalty = self.base_penalty * factor;
         self.lambda.iter_mut().for_each(|l| *l = 0.0);
         self.fit_planes(x)?;
         let mut step = vec![Vec3::zeros(); nv];
@@ -292,6 +295,11 @@ pub(crate) trait LocalStep {
     /// Per mesh face (and polygon), a correction added to the springs' Hessian at x with
     /// these targets (dense over the face's vertices in face order, 3k × 3k), or None.
     fn hessian_corrections(&self, x: &[Vec3], targets: &[Vec3]) -> Vec<Option<DMatrix<f64>>>;
+    /// Penalty factor of the optimality phase for this objective (relative to the optimize
+    /// phase), if it needs another than `OPTIMALITY_PENALTY_FACTOR`.
+    fn penalty_factor(&self) -> Option<f64> {
+        None
+    }
 }
 
 /// Entry points for solvers that drive the SQP themselves with their own objective
