@@ -23,10 +23,13 @@ setup written as explicit vertex lists.
 Measured on the result: planarity max (percent, the paper's measure as polyaffine computes
 it) over the faces with a free vertex, mean and max edge strain | |e|/|e0| - 1 |, max and
 min edge ratio, max vertex move over the handle move, max handle error over the diagonal,
-and time (polyaffine: the report's time of the affine + planar solve, without reading and
-writing; ShapeOp: init + solve). Prints one JSON line per (edit, solver).
+and time (polyaffine: the whole `deform` command, its report's timings_ms.total: read,
+affine warm start, planar solve, write; ShapeOp: init + solve); for polyaffine also its
+SQP iterations, factorizations, convergence and stationarity. Prints one JSON line per
+(edit, solver).
 
     /tmp/venv/bin/python scripts/compare_shapeop.py [--data DIR] [--iterations 1000]
+        [--no-shapeop] [--only NAME] [--deform-args "--face-weight 0.5"]
 """
 
 import argparse

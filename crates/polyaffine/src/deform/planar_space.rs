@@ -158,7 +158,7 @@ pub struct SpaceReport {
     pub held_faces: usize,
     /// Their face indices.
     pub held_face_list: Vec<usize>,
-    /// The pair-ARAP (or ASAP) energy E of the result and of the affine result.
+    /// The rigidity energy E (`deform::planar_energy`) of the result.
     pub energy: f64,
     /// The same energy at the affine result.
     pub affine_energy: f64,
