@@ -125,6 +125,12 @@ pub fn run(args: Args) -> Result<()> {
     );
     // Option errors name the option, not the setup file.
     polyaffine::deform::check_options(&opts).map_err(as_option_error)?;
+    if !(0.0..=1.0).contains(&args.face_weight) {
+        return Err(crate::common::usage_error(format!(
+            "--face-weight must be in [0, 1], got {}",
+            args.face_weight
+        )));
+    }
     let mesh = read_mesh(&args.mesh)?.mesh;
     let topo = Topology::new(mesh.faces(), mesh.num_vertices());
     let setup = Setup::load(&args.setup)?
