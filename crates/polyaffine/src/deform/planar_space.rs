@@ -56,8 +56,9 @@
 //! [`PlanarSpaceOptions::stationarity`] (default 1e-3: the residual force is a thousandth
 //! of the constraint forces). The reported residual
 //! uses multipliers re-estimated at the final mesh (as `planarize` reports it).
-//! (Measured and dropped: an unconstrained local-global warm start. Its faces are far from
-//! planar, and their projection cost more constrained iterations than it saved.)
+//! (Measured and dropped, for the face energy and again for this one: an unconstrained
+//! local-global warm start. Its faces are far from planar; on the six lift their
+//! projection cost three times the constrained iterations, docs/planar-space.md.)
 //!
 //! # auto
 //! [`Space::Auto`] keeps the affine solution when the handles are consistent with the
