@@ -75,6 +75,10 @@ pub struct Args {
     /// Iteration limit of the planar-space solve (--space planar|auto)
     #[arg(long, default_value_t = PlanarSpaceOptions::default().max_iterations)]
     pub planar_iters: usize,
+    /// Planar space: share of the face-rotation (edge ARAP/ASAP) term in the rigidity
+    /// energy, in [0, 1]; the rest is the edge-length (mass-spring) term
+    #[arg(long, default_value_t = PlanarSpaceOptions::default().face_weight)]
+    pub face_weight: f64,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -126,6 +130,12 @@ pub fn run(args: Args) -> Result<()> {
         // Zero iterations would return the retracted warm start as if it were a solve.
         return Err(as_option_error(Error::invalid_setup(
             "planar-iters must be at least 1",
+        )));
+    }
+    if !(0.0..=1.0).contains(&args.face_weight) {
+        return Err(crate::common::usage_error(format!(
+            "--face-weight must be in [0, 1], got {}",
+            args.face_weight
         )));
     }
     let mesh = read_mesh(&args.mesh)?.mesh;
@@ -234,6 +244,7 @@ fn run_in_space(
             Space::Auto
         },
         max_iterations: args.planar_iters,
+        face_weight: args.face_weight,
         ..Default::default()
     };
     let mut deformer =
