@@ -60,6 +60,17 @@ fn nearest_picks_the_closest_vertex_to_each_point() {
 }
 
 #[test]
+fn nearest_breaks_ties_by_the_lowest_index() {
+    let mesh = grid();
+    // (0.5, 0, 0.25) is at distance² 0.3125 from both vertex 0 = (0,0,0) and 1 = (1,0,0.5)
+    // (exact in binary), and (1.5, 0, 0.75) from both 1 and 2 = (2,0,1).
+    let v = handle_vertices(&mesh, r#"{"handles":[{"nearest":[[0.5,0,0.25]]}]}"#).unwrap();
+    assert_eq!(v, vec![0]);
+    let v = handle_vertices(&mesh, r#"{"handles":[{"nearest":[[1.5,0,0.75]]}]}"#).unwrap();
+    assert_eq!(v, vec![1]);
+}
+
+#[test]
 fn plane_selects_one_side_including_the_plane() {
     let mesh = grid();
     // x >= 2: columns 2 and 3 (vertices on the plane x = 2 included).

@@ -284,7 +284,9 @@ def planarize(
     fairness: float = 0.0,
     max_iters: int = 100,
 ) -> Tuple[_np.ndarray, Dict[str, Any]]:
-    """Makes every face planar to ``tol`` percent with the least vertex movement.
+    """Makes every face planar to ``tol`` percent, with a closeness term that keeps the
+    vertices near the input (the CLI's default ``planarize``; not the least-movement KKT
+    point, which only ``planarize --least-movement`` computes).
 
     ``fixed``: None, vertex indices that must not move, or a setup (dict, JSON text or
     path) as ``planarize --fixed``: handles go to their targets and stay there, vertices
@@ -349,7 +351,10 @@ class Interpolator:
 
 
 class ShapeSpace:
-    """The shape space of a planar mesh (paper §5): exact affine null space and its modes.
+    """The shape space of a planar mesh (paper §5): its affine null space and its modes. The
+    dimension is the numerical rank at a singular-value gap; ``.report["dimension_exact"]``
+    is true only for a gap of at least 1e3 (and false in the sparse solver, whose dimension
+    is the App. B count).
 
     ``ShapeSpace(V, F, energy="similarity+dirichlet", modes=8, tol=None,
     trivial="affine", solver="auto")``. ``energy`` is the mix of ``explore --energy`` as a

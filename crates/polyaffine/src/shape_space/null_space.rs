@@ -170,10 +170,11 @@ pub(crate) fn random_block(n: usize, k: usize, seed: u64) -> Mat<f64> {
 }
 
 /// The most multiply-adds forming CᵀC may take (Σ over rows of the row length squared):
-/// one 1000-gon passes, a 1050-gon does not. The energies' Hessian of such a face costs
-/// more (one 1000-gon: 8–10 s and 0.7 GB for the whole `explore`, release build: `/usr/bin/time
-/// -v polyaffine explore ngon1000.obj -o DIR` on a single planar 1000-gon), growing with the
-/// cube of its size, so this is where a single face stops being a reasonable problem.
+/// one 1000-gon passes, a 1050-gon does not (test `one_thousand_gon_passes_the_budget`). The
+/// energies' Hessian of such a face costs more (one 1000-gon: 3.1 s and 0.73 GB for the whole
+/// `explore`, release build, load average 4.3: `python3 scripts/make_ngon.py 1000 ngon1000.obj`
+/// then `/usr/bin/time -v polyaffine explore ngon1000.obj -o DIR`), growing with the cube of
+/// its size, so this is where a single face stops being a reasonable problem.
 pub const MAX_PRODUCT_WORK: f64 = 1.1e9;
 
 fn too_large(work: f64, widest: usize) -> Error {
@@ -445,4 +446,24 @@ fn grow_block(ritz: &Mat<f64>, n: usize, b: usize, iterations: usize) -> Mat<f64
         grown.col_mut(b + j).copy_from(r.col(j));
     }
     grown
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::FaceList;
+
+    fn one_face(n: usize) -> FaceList {
+        let mut faces = FaceList::new();
+        faces.push(&(0..n).collect::<Vec<_>>());
+        faces
+    }
+
+    #[test]
+    fn one_thousand_gon_passes_the_budget() {
+        // The figures in MAX_PRODUCT_WORK's doc: (n − 3)·n² products for one n-gon.
+        assert!(check_problem_size(&one_face(1000)).is_ok());
+        let err = check_problem_size(&one_face(1050)).unwrap_err().to_string();
+        assert!(err.contains("1050 vertices"), "{err}");
+    }
 }
