@@ -28,7 +28,7 @@ enum Command {
     Demo(cmd::demo::Args),
     /// Handle-driven ARAP/ASAP deformation with exact planarity (paper §3)
     Deform(cmd::deform::Args),
-    /// Make every face planar (to round-off); with --least-movement, with the least vertex movement
+    /// Make every face planar (to --tol, default 1e-8 %); with --least-movement, at a KKT point of least vertex movement
     Planarize(cmd::planarize::Args),
     /// Interpolate, extrapolate or blend meshes of the same connectivity (paper §4)
     Interpolate(cmd::interpolate::Args),

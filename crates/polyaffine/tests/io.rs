@@ -705,3 +705,36 @@ fn write_ply_with_custom_face_scalars_validates_lengths() {
     assert!(err.to_string().contains("1 values for 2 faces"), "{err}");
     assert!(!dir.join("b.ply").exists());
 }
+
+/// One regular n-gon in the plane z = 0.
+fn ngon(n: usize) -> PolyMesh {
+    let positions = (0..n)
+        .map(|i| {
+            let a = std::f64::consts::TAU * i as f64 / n as f64;
+            Vec3::new(a.cos(), a.sin(), 0.0)
+        })
+        .collect();
+    let mut faces = FaceList::new();
+    faces.push(&(0..n).collect::<Vec<_>>());
+    PolyMesh::new(positions, faces).unwrap()
+}
+
+#[test]
+fn ply_face_count_is_uchar_up_to_255_corners_and_uint_beyond() {
+    // `io::ply::to_bytes`' doc: the count type is uchar when every face has at most 255
+    // vertices, else uint, and both read back to the same face.
+    for (n, count_ty) in [(255, "uchar"), (256, "uint")] {
+        let mesh = ngon(n);
+        for enc in [
+            io::ply::Encoding::Ascii,
+            io::ply::Encoding::BinaryLittleEndian,
+        ] {
+            let bytes = io::ply::to_bytes(&mesh, &[], enc).unwrap();
+            let header = String::from_utf8_lossy(&bytes[..bytes.len().min(400)]).to_string();
+            let expected = format!("property list {count_ty} int vertex_indices");
+            assert!(header.contains(&expected), "{n}-gon, {enc:?}: {header}");
+            let back = parse("m.ply", &bytes).unwrap().mesh;
+            assert_eq!(faces_of(&back), faces_of(&mesh), "{n}-gon, {enc:?}");
+        }
+    }
+}
