@@ -206,4 +206,91 @@ mod tests {
         apart.positions[1].x += 1e-9;
         assert_eq!(apart.weld(1e-12).vertices_after, 9);
     }
+
+    /// The groups of original vertices that `weld` merged (each sorted, the list sorted).
+    fn weld_groups(mut m: PolyMesh, cell: f64, original: &[usize]) -> Vec<Vec<usize>> {
+        let n = m.num_vertices();
+        // One triangle per vertex (v, v, v) records where each vertex went.
+        let mut faces = FaceList::new();
+        for v in 0..n {
+            faces.push(&[v, v, v]);
+        }
+        m.faces = faces;
+        m.weld(cell);
+        let mut groups: std::collections::BTreeMap<usize, Vec<usize>> = Default::default();
+        for v in 0..n {
+            groups.entry(m.face(v)[0]).or_default().push(original[v]);
+        }
+        let mut out: Vec<Vec<usize>> = groups
+            .into_values()
+            .map(|mut g| {
+                g.sort();
+                g
+            })
+            .collect();
+        out.sort();
+        out
+    }
+
+    #[test]
+    fn welding_is_order_independent_and_cell_boundaries_can_split_close_points() {
+        // Seven points: 0, 1, 2 within 1e-9 of each other, 3 and 4 likewise, 5 and 6 apart.
+        let p = [
+            [0.0, 0.0, 0.0],
+            [1e-9, 0.0, 0.0],
+            [0.0, -1e-9, 1e-9],
+            [1.0, 2.0, 3.0],
+            [1.0, 2.0 + 1e-9, 3.0],
+            [5.0, 0.0, 0.0],
+            [0.0, 5.0, 0.0],
+        ];
+        let mesh = |order: &[usize]| {
+            let pos = order
+                .iter()
+                .map(|&i| Vec3::new(p[i][0], p[i][1], p[i][2]))
+                .collect();
+            PolyMesh::from_faces(pos, &[vec![0, 1, 2]]).unwrap()
+        };
+        let forward: Vec<usize> = (0..7).collect();
+        let shuffled = [6, 4, 1, 5, 3, 2, 0];
+        let expected = vec![vec![0, 1, 2], vec![3, 4], vec![5], vec![6]];
+        assert_eq!(weld_groups(mesh(&forward), 1e-6, &forward), expected);
+        assert_eq!(weld_groups(mesh(&shuffled), 1e-6, &shuffled), expected);
+        // x = 0.49 and 0.51 are 0.02 apart, closer than a cell of 1, but round to 0 and 1;
+        // a cell of 2 merges them.
+        let pair = || {
+            PolyMesh::from_faces(
+                vec![
+                    Vec3::new(0.49, 0.0, 0.0),
+                    Vec3::new(0.51, 0.0, 0.0),
+                    Vec3::new(9.0, 9.0, 9.0),
+                ],
+                &[vec![0, 1, 2]],
+            )
+            .unwrap()
+        };
+        assert_eq!(pair().weld(1.0).vertices_after, 3);
+        assert_eq!(pair().weld(2.0).vertices_after, 2);
+    }
+
+    #[test]
+    fn a_face_that_welding_collapses_keeps_its_corners_and_reads_degenerate() {
+        let mut m = PolyMesh::from_faces(
+            vec![
+                Vec3::new(0.0, 0.0, 0.0),
+                Vec3::new(1.0, 0.0, 0.0),
+                Vec3::new(1.0, 1e-9, 0.0),
+                Vec3::new(0.0, 1.0, 0.0),
+            ],
+            &[vec![0, 1, 2], vec![0, 1, 3]],
+        )
+        .unwrap();
+        m.weld(1e-6);
+        assert_eq!(m.num_faces(), 2);
+        assert_eq!(m.face(0), &[0, 1, 1]);
+        assert_eq!(
+            crate::info::MeshInfo::compute(&m, false).degenerate_faces,
+            1
+        );
+    }
 }
