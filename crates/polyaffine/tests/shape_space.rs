@@ -928,3 +928,45 @@ fn recentering_at_a_mesh_projects_it_onto_the_space() {
     // Wrong size: an error, not a panic.
     assert!(space.recenter_at(&off[1..]).is_err());
 }
+
+#[test]
+fn a_unit_mode_amplitude_moves_the_farthest_vertex_one_diagonal() {
+    // `ShapeSpace::at`'s doc: u, v are in bounding-box diagonals, each mode's largest
+    // vertex displacement being one diagonal. Checked in mesh units on a mesh that is not
+    // unit-sized, for both solvers.
+    let mesh = TranslationalParams {
+        nx: 7,
+        ny: 5,
+        size_x: 3.0,
+        size_y: 2.0,
+        ..Default::default()
+    }
+    .build()
+    .unwrap();
+    let diag = polyaffine::quality::bounding_box_diagonal(&mesh.positions);
+    for solver in [EigenSolver::Dense, EigenSolver::Sparse] {
+        let space = ShapeSpace::new(
+            &mesh,
+            &ShapeSpaceOptions {
+                solver,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let origin = space.origin();
+        for i in 0..space.modes().len().min(4) {
+            for u in [1.0, -0.25] {
+                let moved = space.at((i, i), u, 0.0).unwrap();
+                let largest = moved
+                    .iter()
+                    .zip(&origin)
+                    .map(|(a, b)| (a - b).norm())
+                    .fold(0.0, f64::max);
+                assert!(
+                    (largest - u.abs() * diag).abs() <= 1e-9 * diag,
+                    "{solver:?} mode {i}, u = {u}: largest move {largest}, diagonal {diag}"
+                );
+            }
+        }
+    }
+}
