@@ -5,18 +5,24 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
 import './style.css';
 
-// Planarity colour scale: viridis over [0, 1] % (values above 1 % take the top colour),
-// the same scale as the `render` command. The nine standard matplotlib viridis stops.
-const VIRIDIS = ['#440154', '#472d7b', '#3b528b', '#2c728e', '#21918c', '#28ae80', '#5ec962', '#addc30', '#fde725']
-  .map((h) => new THREE.Color(h));
+// Planarity colour scale: viridis over [0, 1] % (values above 1 % and NaN take the top
+// colour), the same scale as the `render` command: the eleven stops at t = 0, 0.1, …, 1 of
+// VIRIDIS_STOPS in crates/polyaffine-render/src/colormap.rs, interpolated linearly in sRGB
+// (crates/polyaffine-render/tests/web_scale.rs checks that this list equals those stops).
+const VIRIDIS = ['#440154', '#482475', '#414487', '#355f8d', '#2a788e', '#21918c', '#22a884', '#44bf70', '#7ad151', '#bddf26', '#fde725'];
+const VIRIDIS_SRGB = VIRIDIS.map((h) => [1, 3, 5].map((k) => parseInt(h.slice(k, k + 2), 16) / 255));
 const SCALE_MAX_PERCENT = 1.0;
 function viridis(value, out) {
-  const x = Math.min(Math.max(value / SCALE_MAX_PERCENT, 0), 1) * (VIRIDIS.length - 1);
+  const t = Number.isNaN(value) ? 1 : Math.min(Math.max(value / SCALE_MAX_PERCENT, 0), 1);
+  const x = t * (VIRIDIS.length - 1);
   const i = Math.min(Math.floor(x), VIRIDIS.length - 2);
-  return out.copy(VIRIDIS[i]).lerp(VIRIDIS[i + 1], x - i);
+  const s = x - i;
+  const [a, b] = [VIRIDIS_SRGB[i], VIRIDIS_SRGB[i + 1]];
+  return out.setRGB(...[0, 1, 2].map((k) => a[k] * (1 - s) + b[k] * s), THREE.SRGBColorSpace);
 }
+// CSS gradients interpolate in sRGB too.
 document.getElementById('legend-bar').style.background =
-  `linear-gradient(to right, ${VIRIDIS.map((c) => '#' + c.getHexString()).join(', ')})`;
+  `linear-gradient(to right, ${VIRIDIS.join(', ')})`;
 
 const $ = (id) => document.getElementById(id);
 const view = $('view');
