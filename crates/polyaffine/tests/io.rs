@@ -738,3 +738,24 @@ fn ply_face_count_is_uchar_up_to_255_corners_and_uint_beyond() {
         }
     }
 }
+
+#[test]
+fn obj_face_may_refer_forward_and_off_variants_with_texture_and_colour_parse() {
+    // obj.rs: positive indices may refer to vertices defined later in the file.
+    let m = parse("fwd.obj", b"f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n").unwrap();
+    assert_eq!(faces_of(&m.mesh), vec![vec![0, 1, 2]]);
+    assert_positions(&m.mesh, &[[0., 0., 0.], [1., 0., 0.], [0., 1., 0.]]);
+    // off.rs: STOFF (2 texture values per vertex) and CNOFF / NCOFF (normal, then a colour
+    // that ends the vertex's line) read the same triangle.
+    let variants: [&[u8]; 3] = [
+        b"STOFF\n3 1 0\n0 0 0 0.5 0.5\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 2\n",
+        b"CNOFF\n3 1 0\n0 0 0 0 0 1 255 0 0\n1 0 0 0 0 1 0 255 0\n0 1 0 0 0 1 0 0 255\n3 0 1 2\n",
+        b"NCOFF\n3 1 0\n0 0 0 0 0 1 1 0 0 1\n1 0 0 0 0 1 0 1 0 1\n0 1 0 0 0 1 0 0 1 1\n3 0 1 2\n",
+    ];
+    for bytes in variants {
+        let name = String::from_utf8_lossy(&bytes[..5]).to_string();
+        let m = parse("v.off", bytes).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_positions(&m.mesh, &[[0., 0., 0.], [1., 0., 0.], [0., 1., 0.]]);
+        assert_eq!(faces_of(&m.mesh), vec![vec![0, 1, 2]], "{name}");
+    }
+}
