@@ -23,12 +23,14 @@
 //! a thin SVD of C X (not XᵀKX, whose eigenvalues σ² would lose everything below
 //! √ε ≈ 1e-8). If every vector of the block is null, the block was too small
 //! (dependent constraints: the dimension exceeds the App. B count) and it grows.
-//! Work and memory are O(nnz(L)·b + |V|·b²); nothing of size |V|² is formed.
+//! What is stored is the factor L and a few |V| × b blocks (b the block width); nothing of
+//! size |V|² is formed (`bench explore` reports the peak memory, `peak_rss_mb`).
 //!
 //! # Where the null space ends: the rank at a gap
 //! A fixed threshold τ lands inside a continuum of singular values on real, nearly planar
-//! meshes (six.off: 1.2e-4, 2.6e-4, 7.8e-4, 1.7e-3, … with τ = 1.8e-2 in between), so the
-//! count would depend on τ. [`RankRule::Gap`] (the default) instead cuts the computed
+//! meshes (six.off: 1.2e-4, 2.6e-4, 7.8e-4, … above the gap, `sigma_above_gap` in the
+//! modes.json of `polyaffine explore six.off -o DIR`), so a count at a fixed τ among them
+//! would depend on τ. [`RankRule::Gap`] (the default) instead cuts the computed
 //! spectrum σ_0 ≤ σ_1 ≤ … at the largest ratio σ_k / max(σ_{k−1}, σ_floor) of
 //! consecutive values inside a scale-aware window:
 //! - σ_floor = [`SIGMA_FLOOR`] × max column norm of C is the round-off level; values below
