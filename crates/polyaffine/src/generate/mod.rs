@@ -6,7 +6,10 @@
 //! few ulps of the coordinates (each vertex is computed exactly once, from precomputed
 //! per-row / per-column / per-angle terms). Measured with the paper's planarity
 //! ([`crate::quality::face_planarity`]: distance between the diagonal lines over the mean
-//! diagonal length, in percent) every face is far below 1e-10 %, even at 10^5..10^6 faces.
+//! diagonal length, in percent) every face is far below 1e-10 %, even at 10^5..10^6 faces
+//! (tests/generate.rs checks 1e-10 % on every generator, `hundred_thousand_faces` at 10^5;
+//! at 10^6, `polyaffine generate KIND --faces 1000000 -o m.ply --json` gives at most
+//! 1.1e-11 % over the six kinds, polygon-mix being the largest).
 //!
 //! These are the default meshes for tests, benchmarks and the demo. Each generator comes
 //! as a parameter struct with `Default`, a `build()` that returns a [`PolyMesh`] (or
