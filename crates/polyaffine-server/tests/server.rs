@@ -886,3 +886,60 @@ fn roi_keeps_outside_vertices_and_planar_loop_reaches_the_deformer() {
     );
     assert!(errors_of(&r)[0].contains("boundary loop 5"));
 }
+
+#[test]
+fn a_rejected_message_leaves_the_session_as_it_was() {
+    // `Session::apply`'s doc: an error leaves the session as it was. Two sessions get the
+    // same edits; one also gets bad messages in between. The next drag, the states that
+    // three undos go back to, and the factorization count must be the same in both.
+    let edits = |s: &mut Session, bad: bool| {
+        let r = process_batch(
+            s,
+            vec![ClientMsg::SetHandles {
+                groups: vec![vec![CORNER], vec![CENTRE]],
+            }],
+        );
+        assert!(errors_of(&r).is_empty());
+        process_batch(s, vec![drag(1, [0.0, 0.0, 0.2])]);
+        refine(s);
+        process_batch(s, vec![ClientMsg::DragEnd]);
+        if bad {
+            let before = s.positions().to_vec();
+            let factorizations = s.factorizations();
+            for msg in [
+                ClientMsg::SetRoi {
+                    vertices: Some(vec![100_000]),
+                },
+                ClientMsg::SetRoi {
+                    vertices: Some(vec![]),
+                },
+                ClientMsg::SetHandles {
+                    groups: vec![vec![CORNER, 999_999]],
+                },
+                drag(7, [0.0, 0.0, 1.0]),
+                ClientMsg::SetLambda { lambda: -1.0 },
+                ClientMsg::SetEnergy {
+                    energy: "elastic".into(),
+                },
+            ] {
+                let what = format!("{msg:?}");
+                assert!(s.apply(msg).is_err(), "{what} was accepted");
+                assert_eq!(s.positions(), &before[..], "{what} moved the mesh");
+                assert_eq!(s.factorizations(), factorizations, "{what}");
+                assert!(!s.needs_refinement(), "{what}");
+            }
+        }
+        process_batch(s, vec![drag(1, [0.0, 0.1, 0.3])]);
+        refine(s);
+        process_batch(s, vec![ClientMsg::DragEnd]);
+        let mut states = vec![s.positions().to_vec()];
+        for _ in 0..3 {
+            process_batch(s, vec![ClientMsg::Undo]);
+            states.push(s.positions().to_vec());
+        }
+        (states, s.factorizations())
+    };
+    let clean = edits(&mut session(), false);
+    let with_errors = edits(&mut session(), true);
+    assert_eq!(clean, with_errors);
+}
