@@ -970,3 +970,51 @@ fn a_unit_mode_amplitude_moves_the_farthest_vertex_one_diagonal() {
         }
     }
 }
+
+#[test]
+fn any_threshold_inside_the_gap_gives_the_gap_dimension() {
+    // ShapeSpaceReport::tolerance's doc: under the gap rule it is the geometric mean of the
+    // two sides of the gap, and any threshold inside the gap gives the same dimension.
+    let mesh = test_mesh("six_planarized.obj");
+    let r = ShapeSpace::new(&mesh, &ShapeSpaceOptions::default())
+        .unwrap()
+        .report()
+        .clone();
+    assert_eq!(r.rank_rule, "gap");
+    let dropped = r.sigma_dropped_min.unwrap();
+    let kept_side = dropped / r.gap.unwrap();
+    assert!(
+        kept_side >= r.sigma_kept_max && kept_side < dropped,
+        "{r:?}"
+    );
+    assert!(
+        (r.tolerance - (kept_side * dropped).sqrt()).abs() <= 1e-9 * r.tolerance,
+        "{r:?}"
+    );
+    for tol in [2.0 * kept_side, r.tolerance, 0.5 * dropped] {
+        let t = ShapeSpace::new(
+            &mesh,
+            &ShapeSpaceOptions {
+                tol: Some(tol),
+                ..Default::default()
+            },
+        )
+        .unwrap()
+        .report()
+        .clone();
+        assert_eq!(t.rank_rule, "tolerance");
+        assert_eq!(t.dimension, r.dimension, "tol {tol:e}: {t:?}");
+    }
+    // Just above the smallest dropped value, the count changes: the gap is where it ends.
+    let t = ShapeSpace::new(
+        &mesh,
+        &ShapeSpaceOptions {
+            tol: Some(1.01 * dropped),
+            ..Default::default()
+        },
+    )
+    .unwrap()
+    .report()
+    .clone();
+    assert!(t.dimension > r.dimension, "{t:?}");
+}
