@@ -102,6 +102,20 @@ fn deform_and_planarize_check_every_output_before_writing() {
         &["planarize", "m.obj", "-o", "./m.obj"],
         "refusing to overwrite the input",
     );
+    // A symlink is its target (common.rs): writing through a link to the input is refused,
+    // and the link and the input stay as they were.
+    std::os::unix::fs::symlink(dir.join("m.obj"), dir.join("link.obj")).unwrap();
+    fails_without_trace(
+        &dir,
+        &["planarize", "m.obj", "-o", "link.obj"],
+        "refusing to overwrite the input",
+    );
+    fails_without_trace(
+        &dir,
+        &["planarize", "link.obj", "-o", "m.obj"],
+        "refusing to overwrite the input",
+    );
+    std::fs::remove_file(dir.join("link.obj")).unwrap();
     // And with good paths both files appear.
     let mut args = deform.to_vec();
     args.push("r.json");
