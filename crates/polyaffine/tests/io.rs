@@ -705,3 +705,57 @@ fn write_ply_with_custom_face_scalars_validates_lengths() {
     assert!(err.to_string().contains("1 values for 2 faces"), "{err}");
     assert!(!dir.join("b.ply").exists());
 }
+
+/// One regular n-gon in the plane z = 0.
+fn ngon(n: usize) -> PolyMesh {
+    let positions = (0..n)
+        .map(|i| {
+            let a = std::f64::consts::TAU * i as f64 / n as f64;
+            Vec3::new(a.cos(), a.sin(), 0.0)
+        })
+        .collect();
+    let mut faces = FaceList::new();
+    faces.push(&(0..n).collect::<Vec<_>>());
+    PolyMesh::new(positions, faces).unwrap()
+}
+
+#[test]
+fn ply_face_count_is_uchar_up_to_255_corners_and_uint_beyond() {
+    // `io::ply::to_bytes`' doc: the count type is uchar when every face has at most 255
+    // vertices, else uint, and both read back to the same face.
+    for (n, count_ty) in [(255, "uchar"), (256, "uint")] {
+        let mesh = ngon(n);
+        for enc in [
+            io::ply::Encoding::Ascii,
+            io::ply::Encoding::BinaryLittleEndian,
+        ] {
+            let bytes = io::ply::to_bytes(&mesh, &[], enc).unwrap();
+            let header = String::from_utf8_lossy(&bytes[..bytes.len().min(400)]).to_string();
+            let expected = format!("property list {count_ty} int vertex_indices");
+            assert!(header.contains(&expected), "{n}-gon, {enc:?}: {header}");
+            let back = parse("m.ply", &bytes).unwrap().mesh;
+            assert_eq!(faces_of(&back), faces_of(&mesh), "{n}-gon, {enc:?}");
+        }
+    }
+}
+
+#[test]
+fn obj_face_may_refer_forward_and_off_variants_with_texture_and_colour_parse() {
+    // obj.rs: positive indices may refer to vertices defined later in the file.
+    let m = parse("fwd.obj", b"f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n").unwrap();
+    assert_eq!(faces_of(&m.mesh), vec![vec![0, 1, 2]]);
+    assert_positions(&m.mesh, &[[0., 0., 0.], [1., 0., 0.], [0., 1., 0.]]);
+    // off.rs: STOFF (2 texture values per vertex) and CNOFF / NCOFF (normal, then a colour
+    // that ends the vertex's line) read the same triangle.
+    let variants: [&[u8]; 3] = [
+        b"STOFF\n3 1 0\n0 0 0 0.5 0.5\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 2\n",
+        b"CNOFF\n3 1 0\n0 0 0 0 0 1 255 0 0\n1 0 0 0 0 1 0 255 0\n0 1 0 0 0 1 0 0 255\n3 0 1 2\n",
+        b"NCOFF\n3 1 0\n0 0 0 0 0 1 1 0 0 1\n1 0 0 0 0 1 0 1 0 1\n0 1 0 0 0 1 0 0 1 1\n3 0 1 2\n",
+    ];
+    for bytes in variants {
+        let name = String::from_utf8_lossy(&bytes[..5]).to_string();
+        let m = parse("v.off", bytes).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_positions(&m.mesh, &[[0., 0., 0.], [1., 0., 0.], [0., 1., 0.]]);
+        assert_eq!(faces_of(&m.mesh), vec![vec![0, 1, 2]], "{name}");
+    }
+}

@@ -928,3 +928,93 @@ fn recentering_at_a_mesh_projects_it_onto_the_space() {
     // Wrong size: an error, not a panic.
     assert!(space.recenter_at(&off[1..]).is_err());
 }
+
+#[test]
+fn a_unit_mode_amplitude_moves_the_farthest_vertex_one_diagonal() {
+    // `ShapeSpace::at`'s doc: u, v are in bounding-box diagonals, each mode's largest
+    // vertex displacement being one diagonal. Checked in mesh units on a mesh that is not
+    // unit-sized, for both solvers.
+    let mesh = TranslationalParams {
+        nx: 7,
+        ny: 5,
+        size_x: 3.0,
+        size_y: 2.0,
+        ..Default::default()
+    }
+    .build()
+    .unwrap();
+    let diag = polyaffine::quality::bounding_box_diagonal(&mesh.positions);
+    for solver in [EigenSolver::Dense, EigenSolver::Sparse] {
+        let space = ShapeSpace::new(
+            &mesh,
+            &ShapeSpaceOptions {
+                solver,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let origin = space.origin();
+        for i in 0..space.modes().len().min(4) {
+            for u in [1.0, -0.25] {
+                let moved = space.at((i, i), u, 0.0).unwrap();
+                let largest = moved
+                    .iter()
+                    .zip(&origin)
+                    .map(|(a, b)| (a - b).norm())
+                    .fold(0.0, f64::max);
+                assert!(
+                    (largest - u.abs() * diag).abs() <= 1e-9 * diag,
+                    "{solver:?} mode {i}, u = {u}: largest move {largest}, diagonal {diag}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn any_threshold_inside_the_gap_gives_the_gap_dimension() {
+    // ShapeSpaceReport::tolerance's doc: under the gap rule it is the geometric mean of the
+    // two sides of the gap, and any threshold inside the gap gives the same dimension.
+    let mesh = test_mesh("six_planarized.obj");
+    let r = ShapeSpace::new(&mesh, &ShapeSpaceOptions::default())
+        .unwrap()
+        .report()
+        .clone();
+    assert_eq!(r.rank_rule, "gap");
+    let dropped = r.sigma_dropped_min.unwrap();
+    let kept_side = dropped / r.gap.unwrap();
+    assert!(
+        kept_side >= r.sigma_kept_max && kept_side < dropped,
+        "{r:?}"
+    );
+    assert!(
+        (r.tolerance - (kept_side * dropped).sqrt()).abs() <= 1e-9 * r.tolerance,
+        "{r:?}"
+    );
+    for tol in [2.0 * kept_side, r.tolerance, 0.5 * dropped] {
+        let t = ShapeSpace::new(
+            &mesh,
+            &ShapeSpaceOptions {
+                tol: Some(tol),
+                ..Default::default()
+            },
+        )
+        .unwrap()
+        .report()
+        .clone();
+        assert_eq!(t.rank_rule, "tolerance");
+        assert_eq!(t.dimension, r.dimension, "tol {tol:e}: {t:?}");
+    }
+    // Just above the smallest dropped value, the count changes: the gap is where it ends.
+    let t = ShapeSpace::new(
+        &mesh,
+        &ShapeSpaceOptions {
+            tol: Some(1.01 * dropped),
+            ..Default::default()
+        },
+    )
+    .unwrap()
+    .report()
+    .clone();
+    assert!(t.dimension > r.dimension, "{t:?}");
+}

@@ -23,12 +23,14 @@
 //! a thin SVD of C X (not XᵀKX, whose eigenvalues σ² would lose everything below
 //! √ε ≈ 1e-8). If every vector of the block is null, the block was too small
 //! (dependent constraints: the dimension exceeds the App. B count) and it grows.
-//! Work and memory are O(nnz(L)·b + |V|·b²); nothing of size |V|² is formed.
+//! What is stored is the factor L and a few |V| × b blocks (b the block width); nothing of
+//! size |V|² is formed (`bench explore` reports the peak memory, `peak_rss_mb`).
 //!
 //! # Where the null space ends: the rank at a gap
 //! A fixed threshold τ lands inside a continuum of singular values on real, nearly planar
-//! meshes (six.off: 1.2e-4, 2.6e-4, 7.8e-4, 1.7e-3, … with τ = 1.8e-2 in between), so the
-//! count would depend on τ. [`RankRule::Gap`] (the default) instead cuts the computed
+//! meshes (six.off: 1.2e-4, 2.6e-4, 7.8e-4, … above the gap, `sigma_above_gap` in the
+//! modes.json of `polyaffine explore six.off -o DIR`), so a count at a fixed τ among them
+//! would depend on τ. [`RankRule::Gap`] (the default) instead cuts the computed
 //! spectrum σ_0 ≤ σ_1 ≤ … at the largest ratio σ_k / max(σ_{k−1}, σ_floor) of
 //! consecutive values inside a scale-aware window:
 //! - σ_floor = [`SIGMA_FLOOR`] × max column norm of C is the round-off level; values below
@@ -170,10 +172,11 @@ pub(crate) fn random_block(n: usize, k: usize, seed: u64) -> Mat<f64> {
 }
 
 /// The most multiply-adds forming CᵀC may take (Σ over rows of the row length squared):
-/// one 1000-gon passes, a 1050-gon does not. The energies' Hessian of such a face costs
-/// more (one 1000-gon: 8–10 s and 0.7 GB for the whole `explore`, release build: `/usr/bin/time
-/// -v polyaffine explore ngon1000.obj -o DIR` on a single planar 1000-gon), growing with the
-/// cube of its size, so this is where a single face stops being a reasonable problem.
+/// one 1000-gon passes, a 1050-gon does not (test `one_thousand_gon_passes_the_budget`). The
+/// energies' Hessian of such a face costs more (one 1000-gon: 3.1 s and 0.73 GB for the whole
+/// `explore`, release build, load average 4.3: `python3 scripts/make_ngon.py 1000 ngon1000.obj`
+/// then `/usr/bin/time -v polyaffine explore ngon1000.obj -o DIR`), growing with the cube of
+/// its size, so this is where a single face stops being a reasonable problem.
 pub const MAX_PRODUCT_WORK: f64 = 1.1e9;
 
 fn too_large(work: f64, widest: usize) -> Error {
@@ -445,4 +448,24 @@ fn grow_block(ritz: &Mat<f64>, n: usize, b: usize, iterations: usize) -> Mat<f64
         grown.col_mut(b + j).copy_from(r.col(j));
     }
     grown
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::FaceList;
+
+    fn one_face(n: usize) -> FaceList {
+        let mut faces = FaceList::new();
+        faces.push(&(0..n).collect::<Vec<_>>());
+        faces
+    }
+
+    #[test]
+    fn one_thousand_gon_passes_the_budget() {
+        // The figures in MAX_PRODUCT_WORK's doc: (n − 3)·n² products for one n-gon.
+        assert!(check_problem_size(&one_face(1000)).is_ok());
+        let err = check_problem_size(&one_face(1050)).unwrap_err().to_string();
+        assert!(err.contains("1050 vertices"), "{err}");
+    }
 }
