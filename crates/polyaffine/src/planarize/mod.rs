@@ -131,6 +131,18 @@ const OPTIMALITY_PENALTY_FACTOR: f64 = 1e2;
 /// Iteration limit of one retraction onto the planar set.
 const PROJECTION_MAX_ITERATIONS: usize = 8;
 
+/// Solves of one chord-method retraction (`Planarizer::project_chord`) before it falls back
+/// to the refactoring projection.
+const CHORD_MAX_SOLVES: usize = 20;
+
+/// A chord-method solve must shrink the worst face's violation at least by this factor
+/// (it converges linearly; a slower rate means its matrix is too far from the current one).
+const CHORD_MIN_CONTRACTION: f64 = 0.8;
+
+/// After the exact Lagrangian curvature failed to factor, the optimality phase goes
+/// straight to the per-face projection for this many iterations before trying it again.
+const EXACT_RETRY_INTERVAL: usize = 4;
+
 /// Proximal refinements of the final multiplier estimate (solves with one factorization).
 const MULTIPLIER_REFINEMENTS: usize = 2;
 
@@ -322,6 +334,8 @@ pub struct Planarizer {
     /// While retracting onto the planar set (`project`), the objective is closeness
     /// (weight `scale`) anchored at the current iterate plus fairness, without springs.
     projecting: bool,
+    /// Penalty of the system whose factorization `project_chord` reuses.
+    chord_penalty: f64,
     /// Per face: a correction of the objective's Hessian, dense over the face's vertices
     /// (set by a [`optimality::LocalStep`]; empty otherwise).
     face_hessian: Vec<Option<DMatrix<f64>>>,

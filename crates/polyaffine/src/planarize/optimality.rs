@@ -141,9 +141,14 @@ impl Planarizer {
         // Least-squares multipliers first, so the SQP steps start with the right curvature.
         self.least_squares_multipliers(x, x0, &[0.0, 1e4 * w], &mut step)?;
         let mut kkt = self.stationarity(x, x0);
+        if trace {
+            eprintln!("planarize optimality start: stationarity {kkt:.3e}");
+        }
         let mut trial = x.clone();
         let mut iterations = 0;
         let mut shift = 0.0f64;
+        // Iterations left before the exact curvature is tried again after it failed.
+        let mut skip_exact = 0usize;
         while iterations < max_iterations
             && !(kkt <= stationarity_tolerance && self.movable_planarity(x).max <= tol)
         {
@@ -151,8 +156,15 @@ impl Planarizer {
             let mut trial_shift = if shift < 1e-2 * w { 0.0 } else { shift / 4.0 };
             // Exact Lagrangian curvature first; where it is indefinite, the per-face
             // projection (and only then a proximal shift).
+            // An indefinite matrix tends to stay indefinite for a while, so after a failure
+            // the doomed factorization is skipped for `EXACT_RETRY_INTERVAL` − 1 iterations.
+            let try_exact = trial_shift == 0.0 && skip_exact == 0;
+            skip_exact = skip_exact.saturating_sub(1);
             self.convexify = false;
-            let mut ok = trial_shift == 0.0 && self.shifted_step(x, x0, true, 0.0, &mut step)?;
+            let mut ok = try_exact && self.shifted_step(x, x0, true, 0.0, &mut step)?;
+            if try_exact && !ok {
+                skip_exact = EXACT_RETRY_INTERVAL - 1;
+            }
             self.convexify = true;
             while !ok && trial_shift <= 1e4 * w {
                 if self.shifted_step(x, x0, true, trial_shift, &mut step)? {
@@ -169,31 +181,75 @@ impl Planarizer {
                 break;
             }
             shift = if ok { trial_shift } else { 1e4 * w };
-            // The step is tangent to the linearised constraints; the snap projection
-            // (quadratically convergent, at most 8 factorizations) takes it back
+            // The step is tangent to the linearised constraints; a projection takes it back
             // onto the planar set, which also avoids the Maratos effect of a penalty merit.
-            // On the planar set E itself is the merit: the step is kept if E decreased
-            // (allowing round-off), else halved.
+            // The projection reuses a factorization for all its solves and trials (chord
+            // method, `project_chord`: the trial points are close to x): the step's own,
+            // else the snap projection's at x (one factorization), and only if neither
+            // converges it refactors at the trial point (`project`, at most 8).
+            // The merit is the Lagrangian E + λ⁺ᵀc with the step's multipliers: on the
+            // planar set it is E itself, and off it the λ⁺ᵀc term cancels, to first order,
+            // the change of E caused by the violation the retraction leaves (up to `tol`),
+            // which near the solution is larger than the decrease of E to be measured. The
+            // step is kept if the merit decreased (allowing round-off), else halved.
             let rho = self.penalty;
             let new_lambda: Vec<f64> = (0..self.lambda.len())
                 .map(|h| self.lambda[h] + rho * self.lin_residual[h])
                 .collect();
             let saved_planes = self.planes.clone();
             let current_e = self.objective(x, x0);
+            let current_merit = current_e + self.constraint_term(x, &saved_planes, &new_lambda);
+            let noise = self.merit_noise(x, x0, &new_lambda);
             let mut accepted = None;
             let mut alpha = 1.0;
+            // Which factorization the chord retraction uses (see `Chord`).
+            self.chord_penalty = self.penalty;
+            let mut chord = Chord::Step;
             for _ in 0..20 {
                 for &v in &self.free_vertices {
                     trial[v] = x[v] + step[v] * alpha;
                 }
-                let feasible = self.project(&mut trial, tol)?;
+                let mut feasible =
+                    chord != Chord::None && self.project_chord(&mut trial, alpha, tol)?;
+                if !feasible && chord == Chord::Step {
+                    // The step's matrix (Lagrangian curvature, convexified) did not serve:
+                    // the projection's matrix at x, from the same trial point.
+                    chord = if self.factor_projection_at(x)? {
+                        Chord::Projection
+                    } else {
+                        Chord::None
+                    };
+                    for &v in &self.free_vertices {
+                        trial[v] = x[v] + step[v] * alpha;
+                    }
+                    feasible =
+                        chord == Chord::Projection && self.project_chord(&mut trial, alpha, tol)?;
+                }
+                // Neither converged (a long step): the refactoring projection, which
+                // overwrites the chord's factorization.
+                if !feasible {
+                    chord = Chord::None;
+                    feasible = self.project(&mut trial, tol)?;
+                }
                 // With a local step, E at the trial point with its own best targets.
                 let saved_targets = local.map(|l| {
                     let t = l.targets(&trial);
                     std::mem::replace(&mut self.spring_targets, t)
                 });
-                let e = self.objective(&trial, x0);
-                if feasible && e < current_e + 1e-13 * current_e.abs() {
+                let e = self.objective(&trial, x0)
+                    + self.constraint_term(&trial, &self.planes, &new_lambda);
+                // A change within the merit's rounding noise cannot show descent (on meshes
+                // that move by 1e-6 of the diagonal the noise is ~1e-11 of E, while a Newton
+                // step at stationarity r decreases E by ~r²E): the step is then kept if it
+                // lowers the stationarity residual (with λ⁺ and the trial's planes).
+                let decreased = e < current_merit + 1e-13 * current_e.abs();
+                let within_noise = !decreased && e <= current_merit + noise && {
+                    let saved = std::mem::replace(&mut self.lambda, new_lambda.clone());
+                    let r = self.stationarity(&trial, x0);
+                    self.lambda = saved;
+                    r < kkt
+                };
+                if feasible && (decreased || within_noise) {
                     accepted = Some(alpha);
                     break;
                 }
@@ -221,9 +277,10 @@ impl Planarizer {
             if trace {
                 eprintln!(
                     "planarize optimality iter {iterations}: curvature {ok} shift {shift:.2e} alpha {alpha} \
-                     E {:.9e} stationarity {kkt:.3e} max {:.3e} %",
+                     E {:.9e} stationarity {kkt:.3e} max {:.3e} % factorizations {}",
                     self.objective(x, x0),
-                    self.movable_planarity(x).max
+                    self.movable_planarity(x).max,
+                    self.factorizations
                 );
             }
         }
@@ -282,6 +339,15 @@ impl Planarizer {
             0.0
         }
     }
+}
+
+/// The factorization the chord retraction of a line search reuses: the SQP step's, the
+/// snap projection's at the current iterate, or none (the refactoring projection).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Chord {
+    Step,
+    Projection,
+    None,
 }
 
 /// The local variables of an objective with springs (the rotations of the planar-space

@@ -289,6 +289,7 @@ impl Planarizer {
             scale,
             projecting: false,
             face_hessian: Vec::new(),
+            chord_penalty: penalty,
         };
         // Degenerate faces are rejected up front, in the mesh's own positions.
         let (centre, scale) = normalization(&mesh.positions);

@@ -126,6 +126,139 @@ impl Planarizer {
         result
     }
 
+    /// Retraction by the chord method (a second-order correction repeated): right after an
+    /// SQP step (`self.ldlt` holds its factorization and the face data its linearization at
+    /// (x, planes)), takes `x` = x + α Δx, planes = planes + α Δq back onto the planar set by
+    /// solves of the step's own system, (H + ρJᵀJ) δz = −ρJᵀc(z) with the step's J and the
+    /// constraint values c at the current point z (plane steps in the step's chart). The
+    /// right-hand side lies in the range of Jᵀ, so the large penalty cancels as in the step
+    /// (a right-hand side built with the Jacobian at z would not: its component outside the
+    /// old range would be amplified by ρ/w). Each solve contracts the violation by about the
+    /// change of J since the factorization (O(|z − z_step|)) plus w/(w + ρσ²); the limit is
+    /// c = 0, so the matrix changes the path of the projection, not the planar set it
+    /// reaches. On success (every movable face within `tol`) the planes are set to the
+    /// projected ones and true is returned; after `CHORD_MAX_SOLVES` solves, or when a solve
+    /// does not halve the worst face's violation, false (x partly projected, planes
+    /// untouched): the caller then uses [`Self::project`]. The step's factorization and
+    /// linearization are kept either way, so further trial lengths can use it again.
+    pub(super) fn project_chord(&mut self, x: &mut [Vec3], alpha: f64, tol: f64) -> Result<bool> {
+        let nf = self.free_vertices.len();
+        let rho = self.chord_penalty;
+        let mut q: Vec<Vector3<f64>> = self.face_local.iter().map(|l| l.dq * alpha).collect();
+        let mut planes = self.planes.clone();
+        let mut gq = vec![Vector3::zeros(); self.face_local.len()];
+        let mut rhs = vec![0.0; 3 * nf];
+        let mut dx = vec![Vec3::zeros(); self.num_vertices];
+        let mut worst = self.movable_planarity(x).max;
+        let mut solves = 0;
+        while worst > tol {
+            if solves == CHORD_MAX_SOLVES {
+                return Ok(false);
+            }
+            solves += 1;
+            rhs.iter_mut().for_each(|v| *v = 0.0);
+            for &f in &self.active_faces {
+                let s = self.faces.first_corner(f);
+                let face = self.faces.face(f);
+                let loc = &self.face_local[f];
+                let n0 = self.planes[f].n;
+                let n = (n0 + loc.t1 * q[f][0] + loc.t2 * q[f][1]).normalize();
+                let d = n.dot(&loc.m) + loc.e + q[f][2];
+                let mut g = Vector3::zeros();
+                for (i, &v) in face.iter().enumerate() {
+                    g += self.corner_g[s + i] * (rho * (n.dot(&x[v]) - d));
+                }
+                gq[f] = g;
+                let hinv_gq = loc.hinv * g;
+                for (i, &v) in face.iter().enumerate() {
+                    let k = self.free_index[v];
+                    if k != NOT_FREE {
+                        let y = rho * (n.dot(&x[v]) - d);
+                        let r = n0 * y - self.corner_m[s + i] * hinv_gq;
+                        for c in 0..3 {
+                            rhs[3 * k + c] -= r[c];
+                        }
+                    }
+                }
+            }
+            self.ldlt
+                .solve_in_place(faer::MatMut::from_column_major_slice_mut(
+                    &mut rhs,
+                    3 * nf,
+                    1,
+                ));
+            if !rhs.iter().all(|v| v.is_finite()) {
+                return Ok(false);
+            }
+            for (k, &v) in self.free_vertices.iter().enumerate() {
+                dx[v] = Vec3::new(rhs[3 * k], rhs[3 * k + 1], rhs[3 * k + 2]);
+                x[v] += dx[v];
+            }
+            for &f in &self.active_faces {
+                let s = self.faces.first_corner(f);
+                let mut acc = gq[f];
+                for (i, &v) in self.faces.face(f).iter().enumerate() {
+                    if self.free_index[v] != NOT_FREE {
+                        acc += self.corner_m[s + i].transpose() * dx[v];
+                    }
+                }
+                q[f] -= self.face_local[f].hinv * acc;
+            }
+            let now = self.movable_planarity(x).max;
+            if !(now <= CHORD_MIN_CONTRACTION * worst) && now > tol {
+                return Ok(false);
+            }
+            worst = now;
+        }
+        for &f in &self.active_faces {
+            let loc = &self.face_local[f];
+            let n = (self.planes[f].n + loc.t1 * q[f][0] + loc.t2 * q[f][1]).normalize();
+            planes[f] = Plane {
+                n,
+                d: n.dot(&loc.m) + loc.e + q[f][2],
+            };
+        }
+        self.planes = planes;
+        Ok(true)
+    }
+
+    /// Replaces the factorization of the SQP step just taken at `x` by that of the snap
+    /// projection's matrix at `x` (closeness of weight `scale` and fairness, no springs, no
+    /// multipliers, the snap penalty), keeping the step's plane steps, for
+    /// [`Self::project_chord`]. Its matrix is closer to the one of the snap projection
+    /// started at a trial point than the step's (no Lagrangian curvature, no per-face
+    /// convexification): only the Jacobian is the one at `x`, so the chord converges where
+    /// the step's matrix does not (on the 4/6/8 mixed mesh of the tests, for one). Returns
+    /// false if the factorization fails.
+    pub(super) fn factor_projection_at(&mut self, x: &[Vec3]) -> Result<bool> {
+        let saved_lambda = std::mem::take(&mut self.lambda);
+        let saved_penalty = self.penalty;
+        let saved_dq: Vec<Vector3<f64>> = self.face_local.iter().map(|l| l.dq).collect();
+        self.lambda = vec![0.0; saved_lambda.len()];
+        self.penalty = self.base_penalty * SNAP_PENALTY_FACTOR;
+        self.chord_penalty = self.penalty;
+        self.set_projecting(true);
+        let nf = self.free_vertices.len();
+        let mut rhs = vec![0.0; 3 * nf];
+        let linearized = self.linearize(x, x, false, &mut rhs);
+        let w = self.current_closeness();
+        for v in &mut self.values[self.closeness_offset..self.closeness_offset + 3 * nf] {
+            *v = w;
+        }
+        let factored = linearized.and_then(|_| {
+            let matrix = self.pattern.matrix(&self.values)?;
+            self.factorizations += 1;
+            self.ldlt.factorize(&matrix)
+        });
+        self.set_projecting(false);
+        self.lambda = saved_lambda;
+        self.penalty = saved_penalty;
+        for (l, dq) in self.face_local.iter_mut().zip(saved_dq) {
+            l.dq = dq;
+        }
+        Ok(factored.is_ok())
+    }
+
     fn project_inner(&mut self, x: &mut [Vec3], tol: f64) -> Result<bool> {
         self.fit_planes(x)?;
         let mut step = vec![Vec3::zeros(); self.num_vertices];
@@ -436,6 +569,41 @@ impl Planarizer {
                 }
             }
         }
+    }
+
+    /// Σ λ_i c_i over the corners of the active faces, c_i = n_f·x_i − d_f with `planes`
+    /// (the constraint part of the Lagrangian E + λᵀc).
+    pub(super) fn constraint_term(&self, x: &[Vec3], planes: &[Plane], lambda: &[f64]) -> f64 {
+        let mut t = 0.0;
+        for &f in &self.active_faces {
+            let s = self.faces.first_corner(f);
+            let Plane { n, d } = planes[f];
+            for (i, &v) in self.faces.face(f).iter().enumerate() {
+                t += lambda[s + i] * (n.dot(&x[v]) - d);
+            }
+        }
+        t
+    }
+
+    /// Rounding noise of the Lagrangian E + λᵀc at `x`: the first-order change caused by
+    /// rounding every coordinate by its unit roundoff, 16 ε Σ_v |x_v| (|∇E_v| + Σ_i |λ_i|)
+    /// (the sum over v's corners). Differences of the merit below it do not show descent.
+    pub(super) fn merit_noise(&self, x: &[Vec3], x0: &[Vec3], lambda: &[f64]) -> f64 {
+        let mut g = vec![Vec3::zeros(); self.num_vertices];
+        self.objective_gradient(x, x0, &mut g);
+        let mut weight: Vec<f64> = g.iter().map(|v| v.abs().sum()).collect();
+        for &f in &self.active_faces {
+            let s = self.faces.first_corner(f);
+            for (i, &v) in self.faces.face(f).iter().enumerate() {
+                weight[v] += lambda[s + i].abs();
+            }
+        }
+        let sum: f64 = self
+            .free_vertices
+            .iter()
+            .map(|&v| weight[v] * x[v].abs().max())
+            .sum();
+        16.0 * f64::EPSILON * sum
     }
 
     /// Augmented-Lagrangian merit E(x) + Σ λ c + ½ ρ Σ c², c_i = n_f·x_i − d_f.
