@@ -14,6 +14,13 @@ paper's diagonal distance over the mean diagonal length, with polyaffine's conti
 fallback for near-parallel diagonals, mean over the 4-vertex windows of an n-gon) and the
 movement Σ|d|² in units of the squared bounding-box diagonal. Prints a Markdown table.
 
+mpfp stops at 1e-7 %–1e-6 % planarity, a looser constraint than polyaffine's 1e-8 %, which
+can allow a little less movement. For a comparison at equal planarity, mpfp's output is also
+made exactly planar (`polyaffine planarize` with default options started from mpfp's output:
+its snap projection, which moves the vertices by the order of the remaining violation), and
+that mesh's Σ|d|² is measured from the *original* input (column "mpfp exact Σ|d|²"; the
+last ratio is polyaffine's Σ|d|² over it).
+
     python3 scripts/compare_mpfp.py [--data ../shared/data] [MESH ...]
 """
 
@@ -63,6 +70,14 @@ def read_obj_vertices(path):
                      for line in open(path) if line.startswith("v ")])
 
 
+def write_obj(path, V, faces):
+    with open(path, "w") as f:
+        for p in V:
+            f.write(f"v {float(p[0])!r} {float(p[1])!r} {float(p[2])!r}\n")
+        for face in faces:
+            f.write("f " + " ".join(str(v + 1) for v in face) + "\n")
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     root = os.path.dirname(here)
@@ -89,22 +104,31 @@ def main():
                             "--report", rep], check=True, capture_output=True)
             Q = read_obj_vertices(out)
             report = json.load(open(rep))
+            # mpfp's output made exactly planar (see the module docs).
+            mp, mp_out = os.path.join(tmp, "mpfp.obj"), os.path.join(tmp, "mpfp_exact.obj")
+            write_obj(mp, W, faces)
+            subprocess.run([args.binary, "planarize", mp, "-o", mp_out], check=True,
+                           capture_output=True)
+            X = read_obj_vertices(mp_out)
         used = sorted({v for f in faces for v in f})
         move = lambda X: float(np.sum(np.linalg.norm((X - V)[used], axis=1) ** 2) / diag ** 2)
         pm, po = planarity(W, faces), planarity(Q, faces)
         rows.append((name, len(faces), planarity(V, faces)[0], t_mpfp, pm[0], move(W),
                      # The solve alone (timings_ms.total would add reading the mesh).
                      (report["timings_ms"]["per_iteration"] or 0.0) * report["iterations"],
-                     po[0], move(Q), report.get("stationarity_residual")))
+                     po[0], move(Q), report.get("stationarity_residual"),
+                     planarity(X, faces)[0], move(X)))
         print(f"done {name}", file=sys.stderr)
 
     print("| mesh | faces | input max % | mpfp ms | mpfp max % | mpfp Σ|d|² | polyaffine ms |"
-          " polyaffine max % | polyaffine Σ|d|² | stationarity | Σ|d|² ratio | speed-up |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+          " polyaffine max % | polyaffine Σ|d|² | stationarity | Σ|d|² ratio | speed-up |"
+          " mpfp exact max % | mpfp exact Σ|d|² | Σ|d|² ratio at equal planarity |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         stat = "–" if r[9] is None else f"{r[9]:.1e}"
         print(f"| {r[0]} | {r[1]} | {r[2]:.3g} | {r[3]:.0f} | {r[4]:.2g} | {r[5]:.3e} | {r[6]:.0f} |"
-              f" {r[7]:.2g} | {r[8]:.3e} | {stat} | {r[8] / r[5]:.3f} | {r[3] / r[6]:.1f}× |")
+              f" {r[7]:.2g} | {r[8]:.3e} | {stat} | {r[8] / r[5]:.3f} | {r[3] / r[6]:.1f}× |"
+              f" {r[10]:.2g} | {r[11]:.4e} | {r[8] / r[11]:.4f} |")
 
 
 if __name__ == "__main__":

@@ -204,7 +204,15 @@ impl Planarizer {
             let mut alpha = 1.0;
             // Which factorization the chord retraction uses (see `Chord`).
             self.chord_penalty = self.penalty;
-            let mut chord = Chord::Step;
+            // Only for the plain planarizer: with springs (the planar-space deformer) the
+            // steps are long and the chord's landing points, which differ from the snap
+            // projection's at third order in the step, cost iterations (quadmesh_planar bend:
+            // 34 instead of 23, with the projection's matrix as well as the step's).
+            let mut chord = if self.springs.is_empty() {
+                Chord::Step
+            } else {
+                Chord::None
+            };
             for _ in 0..20 {
                 for &v in &self.free_vertices {
                     trial[v] = x[v] + step[v] * alpha;

@@ -153,7 +153,7 @@ impl Planarizer {
         let mut solves = 0;
         while worst > tol {
             if solves == CHORD_MAX_SOLVES {
-                return Ok(false);
+                break;
             }
             solves += 1;
             rhs.iter_mut().for_each(|v| *v = 0.0);
@@ -205,10 +205,14 @@ impl Planarizer {
                 q[f] -= self.face_local[f].hinv * acc;
             }
             let now = self.movable_planarity(x).max;
-            if !(now <= CHORD_MIN_CONTRACTION * worst) && now > tol {
-                return Ok(false);
-            }
+            let contracted = now <= CHORD_MIN_CONTRACTION * worst;
             worst = now;
+            if !contracted {
+                break;
+            }
+        }
+        if !(worst <= tol) {
+            return Ok(false);
         }
         for &f in &self.active_faces {
             let loc = &self.face_local[f];
