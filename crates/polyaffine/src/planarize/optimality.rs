@@ -158,7 +158,9 @@ impl Planarizer {
             // projection (and only then a proximal shift).
             // An indefinite matrix tends to stay indefinite for a while, so after a failure
             // the doomed factorization is skipped for `EXACT_RETRY_INTERVAL` − 1 iterations.
-            let try_exact = trial_shift == 0.0 && skip_exact == 0;
+            // (Plain planarizer only: with springs the exact matrix fails only now and then,
+            // and skipping it cost iterations, six_planarized lift 45 instead of 35.)
+            let try_exact = trial_shift == 0.0 && (skip_exact == 0 || !self.springs.is_empty());
             skip_exact = skip_exact.saturating_sub(1);
             self.convexify = false;
             let mut ok = try_exact && self.shifted_step(x, x0, true, 0.0, &mut step)?;
