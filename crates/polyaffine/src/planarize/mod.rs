@@ -60,9 +60,20 @@
 //! factorization fails), each face's block of it (with the face's share of the closeness
 //! diagonal) is projected onto the positive semi-definite cone by a small eigen
 //! decomposition ("projected Newton", so no global shift slows every direction; a proximal
-//! shift μI is only the last resort). The step is retracted onto the planar set by the snap
-//! projection; it is kept only if the retraction reaches the tolerance and E decreased
-//! (up to a 1e-13 relative round-off allowance), and halved otherwise.
+//! shift μI is only the last resort; in `planarize`, after the exact matrix failed it is
+//! tried again only every `EXACT_RETRY_INTERVAL` iterations). The step is retracted onto
+//! the planar set by the chord method (`project_chord`): solves of the step's own system with
+//! the step's Jacobian and the constraint values at the current point (so the right-hand
+//! side −ρJᵀc stays in the range of Jᵀ and the penalty cancels), else with the snap
+//! projection's matrix factored once at the current mesh, and only if neither contracts the
+//! violation the refactoring snap projection at the trial point. (The planar space of
+//! `deform`, with springs, uses the snap projection and tries the exact matrix every
+//! iteration: there the chord and the skip cost iterations, docs/planarize.md.) A step is
+//! kept only if the retraction reaches the tolerance and the Lagrangian E + λ⁺ᵀc decreased
+//! (up to a 1e-13 relative round-off allowance; λ⁺ of the step, so the violation left under
+//! the tolerance does not count at first order), or, when the change is within the merit's
+//! rounding noise (`merit_noise`), if the stationarity residual decreased; it is halved
+//! otherwise. None of this changes the KKT conditions the phase stops on.
 //! The multipliers are updated by the step (λ⁺), with no refit per iteration. It stops
 //! when the relative stationarity residual ‖∇E + Jᵀλ⁺‖ / ‖∇E‖ is ≤ 1e-7, after 60
 //! iterations, or when no step decreases E. The reported `stationarity_residual` is then
@@ -168,9 +179,9 @@ pub struct PlanarizeOptions {
     /// Maximum number of Gauss–Newton iterations.
     pub max_iterations: usize,
     /// Run the optimality phase after reaching the tolerance, so that the result is a KKT
-    /// point of the least-movement problem (slower: two or more factorizations per
-    /// iteration, up to 60 iterations). Off, the result is planar but not the closest
-    /// planar mesh.
+    /// point of the least-movement problem (slower: one or two factorizations per
+    /// iteration, more where the chord retraction does not converge, up to 60 iterations).
+    /// Off, the result is planar but not the closest planar mesh.
     #[serde(default)]
     pub least_movement: bool,
 }
