@@ -615,6 +615,24 @@ fn result_is_a_kkt_point_of_least_movement() {
     );
 }
 
+/// A near-planar mesh (0.006 %) whose least-movement result moves by only 1e-5 of the
+/// diagonal: near the solution the decrease of E per Newton step falls below the rounding
+/// noise of E, so only a line search that looks past round-off (the optimality phase's
+/// Lagrangian merit and its noise rule) reaches the 1e-6 target (with a plain E comparison
+/// the reported residual was 1.9e-6, `bench planarize --least-movement` on main 994a370).
+#[test]
+fn tiny_movement_result_is_a_kkt_point() {
+    let options = PlanarizeOptions {
+        least_movement: true,
+        ..Default::default()
+    };
+    assert_kkt_point(
+        "six_planarized.obj",
+        &data_mesh("six_planarized.obj"),
+        &options,
+    );
+}
+
 /// Issue 12 §1 on a mixed 4/6/8 mesh whose hexagons and octagons have collinear runs of
 /// vertices (weakly constrained directions, strongly indefinite Lagrangian Hessian).
 #[test]
