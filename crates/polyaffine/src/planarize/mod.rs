@@ -60,9 +60,20 @@
 //! factorization fails), each face's block of it (with the face's share of the closeness
 //! diagonal) is projected onto the positive semi-definite cone by a small eigen
 //! decomposition ("projected Newton", so no global shift slows every direction; a proximal
-//! shift μI is only the last resort). The step is retracted onto the planar set by the snap
-//! projection; it is kept only if the retraction reaches the tolerance and E decreased
-//! (up to a 1e-13 relative round-off allowance), and halved otherwise.
+//! shift μI is only the last resort; in `planarize`, after the exact matrix failed it is
+//! tried again only every `EXACT_RETRY_INTERVAL` iterations). The step is retracted onto
+//! the planar set by the chord method (`project_chord`): solves of the step's own system with
+//! the step's Jacobian and the constraint values at the current point (so the right-hand
+//! side −ρJᵀc stays in the range of Jᵀ and the penalty cancels), else with the snap
+//! projection's matrix factored once at the current mesh, and only if neither contracts the
+//! violation the refactoring snap projection at the trial point. (The planar space of
+//! `deform`, with springs, uses the snap projection and tries the exact matrix every
+//! iteration: there the chord and the skip cost iterations, docs/planarize.md.) A step is
+//! kept only if the retraction reaches the tolerance and the Lagrangian E + λ⁺ᵀc decreased
+//! (up to a 1e-13 relative round-off allowance; λ⁺ of the step, so the violation left under
+//! the tolerance does not count at first order), or, when the change is within the merit's
+//! rounding noise (`merit_noise`), if the stationarity residual decreased; it is halved
+//! otherwise. None of this changes the KKT conditions the phase stops on.
 //! The multipliers are updated by the step (λ⁺), with no refit per iteration. It stops
 //! when the relative stationarity residual ‖∇E + Jᵀλ⁺‖ / ‖∇E‖ is ≤ 1e-7, after 60
 //! iterations, or when no step decreases E. The reported `stationarity_residual` is then
@@ -131,6 +142,18 @@ const OPTIMALITY_PENALTY_FACTOR: f64 = 1e2;
 /// Iteration limit of one retraction onto the planar set.
 const PROJECTION_MAX_ITERATIONS: usize = 8;
 
+/// Solves of one chord-method retraction (`Planarizer::project_chord`) before it falls back
+/// to the refactoring projection.
+const CHORD_MAX_SOLVES: usize = 20;
+
+/// A chord-method solve must shrink the worst face's violation at least by this factor
+/// (it converges linearly; a slower rate means its matrix is too far from the current one).
+const CHORD_MIN_CONTRACTION: f64 = 0.8;
+
+/// After the exact Lagrangian curvature failed to factor, the optimality phase goes
+/// straight to the per-face projection for this many iterations before trying it again.
+const EXACT_RETRY_INTERVAL: usize = 4;
+
 /// Proximal refinements of the final multiplier estimate (solves with one factorization).
 const MULTIPLIER_REFINEMENTS: usize = 2;
 
@@ -156,9 +179,9 @@ pub struct PlanarizeOptions {
     /// Maximum number of Gauss–Newton iterations.
     pub max_iterations: usize,
     /// Run the optimality phase after reaching the tolerance, so that the result is a KKT
-    /// point of the least-movement problem (slower: two or more factorizations per
-    /// iteration, up to 60 iterations). Off, the result is planar but not the closest
-    /// planar mesh.
+    /// point of the least-movement problem (slower: one or two factorizations per
+    /// iteration, more where the chord retraction does not converge, up to 60 iterations).
+    /// Off, the result is planar but not the closest planar mesh.
     #[serde(default)]
     pub least_movement: bool,
 }
@@ -322,6 +345,8 @@ pub struct Planarizer {
     /// While retracting onto the planar set (`project`), the objective is closeness
     /// (weight `scale`) anchored at the current iterate plus fairness, without springs.
     projecting: bool,
+    /// Penalty of the system whose factorization `project_chord` reuses.
+    chord_penalty: f64,
     /// Per face: a correction of the objective's Hessian, dense over the face's vertices
     /// (set by a [`optimality::LocalStep`]; empty otherwise).
     face_hessian: Vec<Option<DMatrix<f64>>>,
