@@ -207,6 +207,23 @@ fn space_auto_solves_in_the_planar_space_and_says_why() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("--face-weight must be in [0, 1]"), "{err}");
     assert!(!bad_out.exists());
+    // A negative bending weight: the same.
+    let out = run(&[
+        p("deform"),
+        &hex,
+        p("--setup"),
+        &setup,
+        p("-o"),
+        &bad_out,
+        p("--bending=-1"),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--bending must be a non-negative number"),
+        "{err}"
+    );
+    assert!(!bad_out.exists());
 }
 
 #[test]

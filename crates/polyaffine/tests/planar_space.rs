@@ -136,6 +136,55 @@ fn rigidity_energy(mesh: &PolyMesh, held: &[bool], x: &[Vec3]) -> (f64, Vec<Vec3
     (e, g)
 }
 
+/// The bending term on the unit-diagonal copy, recomputed here from its definition
+/// (`PlanarSpaceOptions::bending`): u = (x − p) / diag, over the interior vertices v (not on
+/// a boundary edge) with their edge neighbours N(v), ½ w_f Σ_v |u_v − mean_{N(v)} u|², with
+/// w_f = B / (n h̄²), n the interior vertices, h̄ the mean rest edge length / diag; and its
+/// gradient with respect to x / diag.
+fn bending_energy(mesh: &PolyMesh, x: &[Vec3], bending: f64) -> (f64, Vec<Vec3>) {
+    let p = &mesh.positions;
+    let diag = bounding_box_diagonal(p);
+    let topo = Topology::new(mesh.faces(), mesh.num_vertices());
+    let mut neighbours = vec![Vec::new(); p.len()];
+    let mut boundary = vec![false; p.len()];
+    let mut h = 0.0;
+    for e in &topo.edges {
+        let [a, b] = e.vertices;
+        neighbours[a].push(b);
+        neighbours[b].push(a);
+        if e.is_boundary() {
+            boundary[a] = true;
+            boundary[b] = true;
+        }
+        h += (p[a] - p[b]).norm() / diag;
+    }
+    let h = h / topo.edges.len() as f64;
+    let interior: Vec<usize> = (0..p.len())
+        .filter(|&v| !boundary[v] && !neighbours[v].is_empty())
+        .collect();
+    let wf = bending / (interior.len() as f64 * h * h);
+    let u: Vec<Vec3> = x.iter().zip(p).map(|(x, p)| (x - p) / diag).collect();
+    let mut e = 0.0;
+    let mut g = vec![Vec3::zeros(); p.len()];
+    for &v in &interior {
+        let k = neighbours[v].len() as f64;
+        let lv = u[v] - neighbours[v].iter().map(|&n| u[n]).sum::<Vec3>() / k;
+        e += 0.5 * wf * lv.norm_squared();
+        g[v] += lv * wf;
+        for &n in &neighbours[v] {
+            g[n] -= lv * (wf / k);
+        }
+    }
+    (e, g)
+}
+
+/// The whole objective's gradient (rigidity + bending at the default weight).
+fn objective_gradient(mesh: &PolyMesh, held: &[bool], x: &[Vec3]) -> Vec<Vec3> {
+    let (_, g) = rigidity_energy(mesh, held, x);
+    let (_, gb) = bending_energy(mesh, x, PlanarSpaceOptions::default().bending);
+    g.iter().zip(&gb).map(|(a, b)| a + b).collect()
+}
+
 /// Relative KKT residual ‖g − Gμ‖ / ‖g‖ at a planar `x` with least-squares multipliers μ
 /// (as in tests/planarize.rs): the planes are eliminated, so each face's admissible
 /// multiplier vectors are orthogonal to 1 and to the in-plane coordinates, and the force on
@@ -295,7 +344,8 @@ fn near_planar_bend_becomes_exact_and_is_a_kkt_point() {
     let r = run(&mesh, &setup, Energy::Arap, Space::Auto);
     assert_planar_and_exact("quadmesh bend", &mesh, &r);
     assert!(r.report.converged, "{:?}", r.report);
-    let (_, g) = rigidity_energy(&mesh, &r.held, &r.positions);
+    // The objective is the rigidity energy plus the default bending term.
+    let g = objective_gradient(&mesh, &r.held, &r.positions);
     let kkt = kkt_residual(&mesh, &r.held, &r.positions, &g);
     let reported = r.report.stationarity_residual.unwrap();
     assert!(
@@ -303,7 +353,7 @@ fn near_planar_bend_becomes_exact_and_is_a_kkt_point() {
         "independent stationarity {kkt:e} (reported {reported:e})"
     );
     let baseline = affine_then_planarize(&mesh, &r);
-    let (_, g0) = rigidity_energy(&mesh, &r.held, &baseline);
+    let g0 = objective_gradient(&mesh, &r.held, &baseline);
     let kkt0 = kkt_residual(&mesh, &r.held, &baseline, &g0);
     assert!(kkt0 > 0.1, "affine then planarize: {kkt0:e}");
     // One face is made only of held vertices: it is kept and reported.
@@ -403,10 +453,11 @@ fn edge_ratio_range(mesh: &PolyMesh, x: &[Vec3]) -> (f64, f64) {
         })
 }
 
-fn run_with_face_weight(mesh: &PolyMesh, setup: &ResolvedSetup, face_weight: f64) -> Run {
+fn run_with(mesh: &PolyMesh, setup: &ResolvedSetup, face_weight: f64, bending: f64) -> Run {
     let space = PlanarSpaceOptions {
         space: Space::Planar,
         face_weight,
+        bending,
         ..Default::default()
     };
     let mut d = PlanarSpaceDeformer::new(mesh, setup, &DeformOptions::default(), &space).unwrap();
@@ -426,13 +477,13 @@ fn run_with_face_weight(mesh: &PolyMesh, setup: &ResolvedSetup, face_weight: f64
 }
 
 /// The edge-ratio bounds on the two edits in tests/data, met by the default energy
-/// (face weight 0.2: mostly edge lengths) and converged; the face-rotation term alone
-/// (face weight 1, the energy before) stretches a quadmesh edge beyond 1.25, so the bound
-/// tells the energies apart.
+/// (face weight 0.2: mostly edge lengths, default bending) and converged; the
+/// face-rotation term alone (face weight 1, no bending: the energy before) stretches a
+/// quadmesh edge beyond 1.25, so the bound tells the energies apart.
 #[test]
 fn default_energy_meets_the_edge_ratio_bounds() {
     let six = data_mesh("six_planarized.obj");
-    let r = run_with_face_weight(&six, &resolve(&six, LIFT_HOLE), 0.2);
+    let r = run_with(&six, &resolve(&six, LIFT_HOLE), 0.2, default_bending());
     assert_planar_and_exact("six lift", &six, &r);
     assert!(r.report.converged, "{:?}", r.report);
     let (hi, lo) = edge_ratio_range(&six, &r.positions);
@@ -443,14 +494,80 @@ fn default_energy_meets_the_edge_ratio_bounds() {
 
     let quad = data_mesh("quadmesh_planar.obj");
     let setup = resolve(&quad, &bend(45.0));
-    let r = run_with_face_weight(&quad, &setup, 0.2);
+    let r = run_with(&quad, &setup, 0.2, default_bending());
     assert_planar_and_exact("quadmesh bend", &quad, &r);
     assert!(r.report.converged, "{:?}", r.report);
     let (hi, _) = edge_ratio_range(&quad, &r.positions);
     assert!(hi <= 1.25, "quadmesh bend: max edge ratio {hi}");
-    let face_only = run_with_face_weight(&quad, &setup, 1.0);
+    let face_only = run_with(&quad, &setup, 1.0, 0.0);
     let (hi_face, _) = edge_ratio_range(&quad, &face_only.positions);
     assert!(hi_face > 1.25, "face term only: max edge ratio {hi_face}");
+}
+
+fn default_bending() -> f64 {
+    PlanarSpaceOptions::default().bending
+}
+
+/// Largest vertex move over the largest handle move, computed here.
+fn move_over_handle(mesh: &PolyMesh, r: &Run) -> f64 {
+    let p = &mesh.positions;
+    let handle = r
+        .targets
+        .iter()
+        .map(|&(v, t)| (t - p[v]).norm())
+        .fold(0.0, f64::max);
+    let moved = r
+        .positions
+        .iter()
+        .zip(p)
+        .map(|(x, p)| (x - p).norm())
+        .fold(0.0, f64::max);
+    moved / handle
+}
+
+/// The six lift's largest vertex move is within the 1.15 × the handle move with
+/// the default bending term; without it (bending 0) the quad strip between hole and rim
+/// tips like a lever and a vertex moves more than 1.15 × (1.32 measured), so the bound
+/// tells the two apart. Both exact and converged, with the edge ratio bounds.
+#[test]
+fn bending_term_keeps_the_six_lift_within_the_move_bound() {
+    let six = data_mesh("six_planarized.obj");
+    let setup = resolve(&six, LIFT_HOLE);
+    let with = run_with(&six, &setup, 0.2, default_bending());
+    assert!(default_bending() > 0.0);
+    assert_planar_and_exact("six lift, bending", &six, &with);
+    assert!(with.report.converged, "{:?}", with.report);
+    let m = move_over_handle(&six, &with);
+    assert!(
+        m <= 1.15,
+        "six lift with bending: max move {m} × the handle"
+    );
+    let (hi, lo) = edge_ratio_range(&six, &with.positions);
+    assert!(hi <= 1.15 && lo >= 1.0 / 1.15, "edge ratio {lo} .. {hi}");
+    let without = run_with(&six, &setup, 0.2, 0.0);
+    assert_planar_and_exact("six lift, no bending", &six, &without);
+    let m0 = move_over_handle(&six, &without);
+    assert!(
+        m0 > 1.15,
+        "six lift without bending: max move {m0} × the handle"
+    );
+}
+
+/// A negative or non-finite bending weight is an error naming it.
+#[test]
+fn bending_weight_must_be_non_negative() {
+    let mesh = data_mesh("quadmesh_planar.obj");
+    let setup = resolve(&mesh, &bend(45.0));
+    for b in [-0.1, f64::NAN, f64::INFINITY] {
+        let space = PlanarSpaceOptions {
+            bending: b,
+            ..Default::default()
+        };
+        let err = PlanarSpaceDeformer::new(&mesh, &setup, &DeformOptions::default(), &space)
+            .err()
+            .unwrap();
+        assert!(err.to_string().contains("bending weight"), "{err}");
+    }
 }
 
 /// A face weight outside [0, 1] is an error naming the option.

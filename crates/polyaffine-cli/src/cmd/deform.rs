@@ -79,6 +79,10 @@ pub struct Args {
     /// energy, in [0, 1]; the rest is the edge-length (mass-spring) term
     #[arg(long, default_value_t = PlanarSpaceOptions::default().face_weight)]
     pub face_weight: f64,
+    /// Planar space: weight (≥ 0) of the bending term, the squared Laplacian of the
+    /// displacement from the rest shape (0: off)
+    #[arg(long, default_value_t = PlanarSpaceOptions::default().bending)]
+    pub bending: f64,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -136,6 +140,12 @@ pub fn run(args: Args) -> Result<()> {
         return Err(crate::common::usage_error(format!(
             "--face-weight must be in [0, 1], got {}",
             args.face_weight
+        )));
+    }
+    if !(args.bending.is_finite() && args.bending >= 0.0) {
+        return Err(crate::common::usage_error(format!(
+            "--bending must be a non-negative number, got {}",
+            args.bending
         )));
     }
     let mesh = read_mesh(&args.mesh)?.mesh;
@@ -245,6 +255,7 @@ fn run_in_space(
         },
         max_iterations: args.planar_iters,
         face_weight: args.face_weight,
+        bending: args.bending,
         ..Default::default()
     };
     let mut deformer =

@@ -79,6 +79,34 @@ use std::time::Instant;
 /// Retractions (of up to 8 projections each) tried to make the warm start planar.
 const INITIAL_RETRACTIONS: usize = 6;
 
+/// The planarizer's fairness weight w_f = B / (n h̄²) for the bending weight B: n interior
+/// (non-boundary) vertices and h̄ the mean rest edge length (normalized units), so the term
+/// is B ½ mean_v (|(L u)_v| / h̄)², dimensionless like E and independent of the resolution.
+fn fairness_weight(bending: f64, topo: &crate::mesh::Topology, rest_n: &[Vec3]) -> f64 {
+    if bending == 0.0 || topo.edges.is_empty() {
+        return 0.0;
+    }
+    let mut on_boundary = vec![false; rest_n.len()];
+    let mut used = vec![false; rest_n.len()];
+    let mut h = 0.0;
+    for e in &topo.edges {
+        let [a, b] = e.vertices;
+        used[a] = true;
+        used[b] = true;
+        if e.is_boundary() {
+            on_boundary[a] = true;
+            on_boundary[b] = true;
+        }
+        h += (rest_n[a] - rest_n[b]).norm();
+    }
+    let h = h / topo.edges.len() as f64;
+    let interior = (0..rest_n.len())
+        .filter(|&v| used[v] && !on_boundary[v])
+        .count()
+        .max(1);
+    bending / (interior as f64 * h * h)
+}
+
 /// Which solution space a deformation is solved in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -117,6 +145,16 @@ pub struct PlanarSpaceOptions {
     /// rest is the edge-length (mass-spring) term (`deform::planar_energy`).
     #[serde(default = "default_face_weight")]
     pub face_weight: f64,
+    /// Weight B ≥ 0 of the bending term: the planarizer's fairness ½ w_f Σ_v |(L u)_v|² on
+    /// the displacement u = x − p from the rest shape (umbrella Laplacian over interior
+    /// vertices), with w_f = B / (n h̄²) (n interior vertices, h̄ the mean rest edge length),
+    /// so B weighs the mean squared |L u| / h̄ like E weighs the mean squared strain.
+    #[serde(default = "default_bending")]
+    pub bending: f64,
+}
+
+fn default_bending() -> f64 {
+    PlanarSpaceOptions::default().bending
 }
 
 fn default_face_weight() -> f64 {
@@ -131,6 +169,7 @@ impl Default for PlanarSpaceOptions {
             stationarity: 1e-3,
             max_iterations: 100,
             face_weight: 0.2,
+            bending: 0.5,
         }
     }
 }
@@ -196,6 +235,8 @@ pub struct PlanarSpaceDeformer {
     local: PlanarEnergy,
     planarizer: Option<Planarizer>,
     rest: Vec<Vec3>,
+    /// The rest positions on the normalized copy: the bending term's displacement origin.
+    rest_n: Vec<Vec3>,
     faces: crate::mesh::FaceList,
     edges: Vec<(usize, usize)>,
     centre: Vec3,
@@ -241,6 +282,12 @@ impl PlanarSpaceDeformer {
                 space.face_weight
             )));
         }
+        if !(space.bending.is_finite() && space.bending >= 0.0) {
+            return Err(Error::invalid_setup(format!(
+                "planar space: bending weight must be non-negative and finite, got {}",
+                space.bending
+            )));
+        }
         let affine = Deformer::new(mesh, setup, options)?;
         let nv = mesh.num_vertices();
         let mut held = vec![false; nv];
@@ -280,6 +327,7 @@ impl PlanarSpaceDeformer {
         let held_faces: Vec<usize> = (0..mesh.num_faces())
             .filter(|&f| mesh.faces().degree(f) >= 4 && mesh.face(f).iter().all(|&v| held[v]))
             .collect();
+        let topo = crate::mesh::Topology::new(mesh.faces(), nv);
         let planarizer = if space.space == Space::Affine || unsupported.is_some() {
             None
         } else {
@@ -287,7 +335,7 @@ impl PlanarSpaceDeformer {
             let popts = PlanarizeOptions {
                 tolerance: space.tolerance,
                 closeness: 0.0,
-                fairness: 0.0,
+                fairness: fairness_weight(space.bending, &topo, &rest_n),
                 fixed,
                 max_iterations: space.max_iterations,
                 least_movement: false,
@@ -299,7 +347,7 @@ impl PlanarSpaceDeformer {
                 local.springs.clone(),
             )?)
         };
-        let edges = crate::mesh::Topology::new(mesh.faces(), nv)
+        let edges = topo
             .edges
             .iter()
             .map(|e| (e.vertices[0], e.vertices[1]))
@@ -311,6 +359,7 @@ impl PlanarSpaceDeformer {
             local,
             planarizer,
             rest: mesh.positions.clone(),
+            rest_n,
             faces: mesh.faces().clone(),
             edges,
             centre,
@@ -523,10 +572,11 @@ impl PlanarSpaceDeformer {
                 break;
             }
         }
-        let anchor = x.clone();
+        // The planarizer's objective reads x − x0 only in its fairness term (closeness is
+        // 0): anchored at the rest shape it is the bending term on the displacement.
         let (constrained, stationarity) = planarizer.optimality_phase_with(
             &mut x,
-            &anchor,
+            &self.rest_n,
             tol,
             (stat_tol, max_it),
             Some(local as &dyn LocalStep),
