@@ -29,7 +29,7 @@ SQP iterations, factorizations, convergence and stationarity. Prints one JSON li
 (edit, solver).
 
     /tmp/venv/bin/python scripts/compare_shapeop.py [--data DIR] [--iterations 1000]
-        [--no-shapeop] [--only NAME] [--deform-args "--face-weight 0.5"]
+        [--no-shapeop] [--only NAME] [--deform-args "--face-weight 0.5 --bending 1"]
 """
 
 import argparse

@@ -15,7 +15,8 @@
 //! e = x_i − x_j, d = p_i − p_j:
 //!
 //! ```text
-//!   minimise   E(x) = Σ_f Σ_{(i,j) ∈ ∂f} w_ij [ α ½ |e − R_f d|² + (1 − α) ½ (|e| − |d|)² ]
+//!   minimise   E(x) + B ½ (1/n) Σ_v |(L (x − p))_v|² / h̄²   (bending, below), with
+//!              E(x) = Σ_f Σ_{(i,j) ∈ ∂f} w_ij [ α ½ |e − R_f d|² + (1 − α) ½ (|e| − |d|)² ]
 //!   subject to every face (degree ≥ 4) and free-plane curve with a free vertex is planar,
 //!              handle vertices at their targets, vertices outside the ROI at the input,
 //! ```
@@ -29,6 +30,18 @@
 //! bend 1.28×, YasIsland mean strain 0.018), the length term alone leaves the faces' shear
 //! free and did not converge in 100 iterations. The energy, its local step and Hessian are
 //! in `deform::planar_energy`.
+//!
+//! The objective adds a bending term on the displacement u = x − p from the rest shape,
+//! B ½ (1/n) Σ_v |(L u)_v|² / h̄² (L the umbrella Laplacian over the n interior vertices,
+//! h̄ the mean rest edge length; B = [`PlanarSpaceOptions::bending`], default 0.5). It is
+//! the planarizer's fairness term anchored at the rest positions (weight
+//! w_f = B / (n h̄²), see `fairness_weight`), so its constant Hessian LᵀL and 2-ring
+//! pattern are the planarizer's own. It is zero for translations and small for smooth
+//! displacements, and penalises a vertex moving against its neighbours: on the six lift
+//! (hole up by 1, rim held) without it the quad strip between hole and rim tips like a
+//! lever and a vertex moves down by 1.32; with B = 0.5 the largest move is 1.10 × the
+//! handle, the edge-strain bounds still met (docs/planar-space.md). The report's `energy`
+//! is E alone (without the bending term).
 //!
 //! # Method
 //! For fixed rotations E is a quadratic ½xᵀKx − bᵀx with a constant K (the edge Laplacian
@@ -198,7 +211,8 @@ pub struct SpaceReport {
     pub held_faces: usize,
     /// Their face indices.
     pub held_face_list: Vec<usize>,
-    /// The rigidity energy E (`deform::planar_energy`) of the result.
+    /// The rigidity energy E (`deform::planar_energy`) of the result, without the bending
+    /// term.
     pub energy: f64,
     /// The same energy at the affine result.
     pub affine_energy: f64,
