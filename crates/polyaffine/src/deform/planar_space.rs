@@ -15,7 +15,8 @@
 //! e = x_i − x_j, d = p_i − p_j:
 //!
 //! ```text
-//!   minimise   E(x) = Σ_f Σ_{(i,j) ∈ ∂f} w_ij [ α ½ |e − R_f d|² + (1 − α) ½ (|e| − |d|)² ]
+//!   minimise   E(x) + B ½ (1/n) Σ_v |(L (x − p))_v|² / h̄²   (bending, below), with
+//!              E(x) = Σ_f Σ_{(i,j) ∈ ∂f} w_ij [ α ½ |e − R_f d|² + (1 − α) ½ (|e| − |d|)² ]
 //!   subject to every face (degree ≥ 4) and free-plane curve with a free vertex is planar,
 //!              handle vertices at their targets, vertices outside the ROI at the input,
 //! ```
@@ -29,6 +30,18 @@
 //! bend 1.28×, YasIsland mean strain 0.018), the length term alone leaves the faces' shear
 //! free and did not converge in 100 iterations. The energy, its local step and Hessian are
 //! in `deform::planar_energy`.
+//!
+//! The objective adds a bending term on the displacement u = x − p from the rest shape,
+//! B ½ (1/n) Σ_v |(L u)_v|² / h̄² (L the umbrella Laplacian over the n interior vertices,
+//! h̄ the mean rest edge length; B = [`PlanarSpaceOptions::bending`], default 0.5). It is
+//! the planarizer's fairness term anchored at the rest positions (weight
+//! w_f = B / (n h̄²), see `fairness_weight`), so its constant Hessian LᵀL and 2-ring
+//! pattern are the planarizer's own. It is zero for translations and small for smooth
+//! displacements, and penalises a vertex moving against its neighbours: on the six lift
+//! (hole up by 1, rim held) without it the quad strip between hole and rim tips like a
+//! lever and a vertex moves down by 1.32; with B = 0.5 the largest move is 1.10 × the
+//! handle, the edge-strain bounds still met (docs/planar-space.md). The report's `energy`
+//! is E alone (without the bending term).
 //!
 //! # Method
 //! For fixed rotations E is a quadratic ½xᵀKx − bᵀx with a constant K (the edge Laplacian
@@ -79,6 +92,34 @@ use std::time::Instant;
 /// Retractions (of up to 8 projections each) tried to make the warm start planar.
 const INITIAL_RETRACTIONS: usize = 6;
 
+/// The planarizer's fairness weight w_f = B / (n h̄²) for the bending weight B: n interior
+/// (non-boundary) vertices and h̄ the mean rest edge length (normalized units), so the term
+/// is B ½ mean_v (|(L u)_v| / h̄)², dimensionless like E and independent of the resolution.
+fn fairness_weight(bending: f64, topo: &crate::mesh::Topology, rest_n: &[Vec3]) -> f64 {
+    if bending == 0.0 || topo.edges.is_empty() {
+        return 0.0;
+    }
+    let mut on_boundary = vec![false; rest_n.len()];
+    let mut used = vec![false; rest_n.len()];
+    let mut h = 0.0;
+    for e in &topo.edges {
+        let [a, b] = e.vertices;
+        used[a] = true;
+        used[b] = true;
+        if e.is_boundary() {
+            on_boundary[a] = true;
+            on_boundary[b] = true;
+        }
+        h += (rest_n[a] - rest_n[b]).norm();
+    }
+    let h = h / topo.edges.len() as f64;
+    let interior = (0..rest_n.len())
+        .filter(|&v| used[v] && !on_boundary[v])
+        .count()
+        .max(1);
+    bending / (interior as f64 * h * h)
+}
+
 /// Which solution space a deformation is solved in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -117,6 +158,16 @@ pub struct PlanarSpaceOptions {
     /// rest is the edge-length (mass-spring) term (`deform::planar_energy`).
     #[serde(default = "default_face_weight")]
     pub face_weight: f64,
+    /// Weight B ≥ 0 of the bending term: the planarizer's fairness ½ w_f Σ_v |(L u)_v|² on
+    /// the displacement u = x − p from the rest shape (umbrella Laplacian over interior
+    /// vertices), with w_f = B / (n h̄²) (n interior vertices, h̄ the mean rest edge length),
+    /// so B weighs the mean squared |L u| / h̄ like E weighs the mean squared strain.
+    #[serde(default = "default_bending")]
+    pub bending: f64,
+}
+
+fn default_bending() -> f64 {
+    PlanarSpaceOptions::default().bending
 }
 
 fn default_face_weight() -> f64 {
@@ -131,6 +182,7 @@ impl Default for PlanarSpaceOptions {
             stationarity: 1e-3,
             max_iterations: 100,
             face_weight: 0.2,
+            bending: 0.5,
         }
     }
 }
@@ -159,7 +211,8 @@ pub struct SpaceReport {
     pub held_faces: usize,
     /// Their face indices.
     pub held_face_list: Vec<usize>,
-    /// The rigidity energy E (`deform::planar_energy`) of the result.
+    /// The rigidity energy E (`deform::planar_energy`) of the result, without the bending
+    /// term.
     pub energy: f64,
     /// The same energy at the affine result.
     pub affine_energy: f64,
@@ -196,6 +249,8 @@ pub struct PlanarSpaceDeformer {
     local: PlanarEnergy,
     planarizer: Option<Planarizer>,
     rest: Vec<Vec3>,
+    /// The rest positions on the normalized copy: the bending term's displacement origin.
+    rest_n: Vec<Vec3>,
     faces: crate::mesh::FaceList,
     edges: Vec<(usize, usize)>,
     centre: Vec3,
@@ -241,6 +296,12 @@ impl PlanarSpaceDeformer {
                 space.face_weight
             )));
         }
+        if !(space.bending.is_finite() && space.bending >= 0.0) {
+            return Err(Error::invalid_setup(format!(
+                "planar space: bending weight must be non-negative and finite, got {}",
+                space.bending
+            )));
+        }
         let affine = Deformer::new(mesh, setup, options)?;
         let nv = mesh.num_vertices();
         let mut held = vec![false; nv];
@@ -280,6 +341,7 @@ impl PlanarSpaceDeformer {
         let held_faces: Vec<usize> = (0..mesh.num_faces())
             .filter(|&f| mesh.faces().degree(f) >= 4 && mesh.face(f).iter().all(|&v| held[v]))
             .collect();
+        let topo = crate::mesh::Topology::new(mesh.faces(), nv);
         let planarizer = if space.space == Space::Affine || unsupported.is_some() {
             None
         } else {
@@ -287,7 +349,7 @@ impl PlanarSpaceDeformer {
             let popts = PlanarizeOptions {
                 tolerance: space.tolerance,
                 closeness: 0.0,
-                fairness: 0.0,
+                fairness: fairness_weight(space.bending, &topo, &rest_n),
                 fixed,
                 max_iterations: space.max_iterations,
                 least_movement: false,
@@ -299,7 +361,7 @@ impl PlanarSpaceDeformer {
                 local.springs.clone(),
             )?)
         };
-        let edges = crate::mesh::Topology::new(mesh.faces(), nv)
+        let edges = topo
             .edges
             .iter()
             .map(|e| (e.vertices[0], e.vertices[1]))
@@ -311,6 +373,7 @@ impl PlanarSpaceDeformer {
             local,
             planarizer,
             rest: mesh.positions.clone(),
+            rest_n,
             faces: mesh.faces().clone(),
             edges,
             centre,
@@ -523,10 +586,11 @@ impl PlanarSpaceDeformer {
                 break;
             }
         }
-        let anchor = x.clone();
+        // The planarizer's objective reads x − x0 only in its fairness term (closeness is
+        // 0): anchored at the rest shape it is the bending term on the displacement.
         let (constrained, stationarity) = planarizer.optimality_phase_with(
             &mut x,
-            &anchor,
+            &self.rest_n,
             tol,
             (stat_tol, max_it),
             Some(local as &dyn LocalStep),
