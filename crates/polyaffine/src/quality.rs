@@ -100,10 +100,6 @@ pub struct PlanaritySummary {
     pub over_1_percent: usize,
 }
 
-/// The same summary under its older name, kept only while `planarize` and
-/// `deform::planar_space` still use it; everything else says [`PlanaritySummary`].
-pub type PlanarityStats = PlanaritySummary;
-
 impl PlanaritySummary {
     /// Planarity of `mesh` at its own positions.
     pub fn of_mesh(mesh: &PolyMesh) -> Self {

@@ -553,55 +553,33 @@ fn bending_term_keeps_the_six_lift_within_the_move_bound() {
     );
 }
 
-/// A negative or non-finite bending weight is an error naming it.
+/// Invalid planar-space options are errors naming the option: a negative or non-finite
+/// bending weight, a face weight outside [0, 1], and zero iterations (which would return
+/// the retracted warm start as if it were a solve).
 #[test]
-fn bending_weight_must_be_non_negative() {
+fn invalid_options_are_errors_naming_them() {
     let mesh = data_mesh("quadmesh_planar.obj");
     let setup = resolve(&mesh, &bend(45.0));
-    for b in [-0.1, f64::NAN, f64::INFINITY] {
-        let space = PlanarSpaceOptions {
-            bending: b,
-            ..Default::default()
-        };
-        let err = PlanarSpaceDeformer::new(&mesh, &setup, &DeformOptions::default(), &space)
-            .err()
-            .unwrap();
-        assert!(err.to_string().contains("bending weight"), "{err}");
-    }
-}
-
-/// A face weight outside [0, 1] is an error naming the option.
-#[test]
-fn face_weight_outside_the_unit_interval_is_an_error() {
-    let mesh = data_mesh("quadmesh_planar.obj");
-    let setup = resolve(&mesh, &bend(45.0));
-    for w in [-0.1, 1.5, f64::NAN] {
-        let space = PlanarSpaceOptions {
-            face_weight: w,
-            ..Default::default()
-        };
-        let err = PlanarSpaceDeformer::new(&mesh, &setup, &DeformOptions::default(), &space)
-            .err()
-            .unwrap();
-        assert!(err.to_string().contains("face weight"), "{err}");
-    }
-}
-
-#[test]
-fn zero_planar_iterations_is_an_error() {
-    // Zero iterations would return the retracted warm start as if it were a solve.
-    let mesh = data_mesh("quadmesh_planar.obj");
-    let setup = resolve(&mesh, &bend(45.0));
-    let space = PlanarSpaceOptions {
-        max_iterations: 0,
-        ..Default::default()
+    let with = |edit: &dyn Fn(&mut PlanarSpaceOptions)| {
+        let mut space = PlanarSpaceOptions::default();
+        edit(&mut space);
+        space
     };
-    let err = PlanarSpaceDeformer::new(&mesh, &setup, &DeformOptions::default(), &space)
-        .err()
-        .unwrap();
-    assert!(
-        err.to_string()
-            .contains("max_iterations must be at least 1"),
-        "{err}"
-    );
+    let mut cases = Vec::new();
+    for b in [-0.1, f64::NAN, f64::INFINITY] {
+        cases.push((with(&|s| s.bending = b), "bending weight"));
+    }
+    for w in [-0.1, 1.5, f64::NAN] {
+        cases.push((with(&|s| s.face_weight = w), "face weight"));
+    }
+    cases.push((
+        with(&|s| s.max_iterations = 0),
+        "max_iterations must be at least 1",
+    ));
+    for (space, want) in cases {
+        let err = PlanarSpaceDeformer::new(&mesh, &setup, &DeformOptions::default(), &space)
+            .err()
+            .unwrap_or_else(|| panic!("{space:?} accepted"));
+        assert!(err.to_string().contains(want), "{err}");
+    }
 }

@@ -6,7 +6,7 @@ use super::*;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Diagnosis {
     /// Planarity of the mesh as it is.
-    pub planarity: PlanarityStats,
+    pub planarity: PlanaritySummary,
     /// Faces of degree ≥ 4 above 1e-8 % (the default planarize tolerance).
     pub non_planar_faces: usize,
     /// Whether `planarize` (without fixed vertices) accepts this mesh.
@@ -17,7 +17,7 @@ pub struct Diagnosis {
 
 /// How far `mesh` is from planar and whether `planarize` would accept it.
 pub fn diagnose(mesh: &PolyMesh) -> Diagnosis {
-    let planarity = PlanarityStats::of_positions(mesh.faces(), &mesh.positions);
+    let planarity = PlanaritySummary::of_positions(mesh.faces(), &mesh.positions);
     let mut buf = Vec::new();
     let non_planar_faces = (0..mesh.num_faces())
         .filter(|&f| {

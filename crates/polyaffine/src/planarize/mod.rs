@@ -199,7 +199,7 @@ impl Default for PlanarizeOptions {
     }
 }
 
-pub use crate::quality::PlanarityStats;
+pub use crate::quality::PlanaritySummary;
 
 /// What one [`Planarizer::solve`] did. The JSON key names are a contract.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -211,9 +211,9 @@ pub struct PlanarizeReport {
     /// Tolerance used (percent).
     pub tolerance: f64,
     /// Planarity of the input.
-    pub input_planarity: PlanarityStats,
+    pub input_planarity: PlanaritySummary,
     /// Planarity of the result.
-    pub output_planarity: PlanarityStats,
+    pub output_planarity: PlanaritySummary,
     /// Largest vertex displacement divided by the bounding-box diagonal.
     pub max_displacement: f64,
     /// Mean displacement over used vertices, divided by the bounding-box diagonal.
@@ -415,9 +415,9 @@ impl Planarizer {
                 x0[v] = p;
             }
         }
-        let input_planarity = PlanarityStats::of_positions(&self.faces, positions);
+        let input_planarity = PlanaritySummary::of_positions(&self.faces, positions);
         let tol = self.options.tolerance;
-        let start_stats = PlanarityStats::of_positions(&self.faces, &x0);
+        let start_stats = PlanaritySummary::of_positions(&self.faces, &x0);
         if start_stats.max <= tol {
             // Nothing moves, so ∇E = 0: a KKT point with zero multipliers.
             let mut result = self.finish(positions, x0, 0, input_planarity, None, start);
@@ -531,7 +531,7 @@ impl Planarizer {
                 }
             })
             .collect();
-        let stats = PlanarityStats::of_positions(&self.faces, &out);
+        let stats = PlanaritySummary::of_positions(&self.faces, &out);
         let message = (stats.max > tol).then(|| self.explain_failure(&out, iterations));
         let mut result = self.finish(positions, out, iterations, input_planarity, message, start);
         result.report.stationarity_residual = stationarity.is_finite().then_some(stationarity);
@@ -658,13 +658,13 @@ impl Planarizer {
     }
 
     /// Planarity statistics over the faces that have at least one free vertex.
-    fn movable_planarity(&self, x: &[Vec3]) -> PlanarityStats {
+    fn movable_planarity(&self, x: &[Vec3]) -> PlanaritySummary {
         let movable = self
             .active_faces
             .iter()
             .map(|&f| self.faces.face(f))
             .filter(|face| face.iter().any(|&v| self.free_index[v] != NOT_FREE));
-        PlanarityStats::of_faces(movable, x)
+        PlanaritySummary::of_faces(movable, x)
     }
 
     fn finish(
@@ -672,11 +672,11 @@ impl Planarizer {
         input: &[Vec3],
         positions: Vec<Vec3>,
         iterations: usize,
-        input_planarity: PlanarityStats,
+        input_planarity: PlanaritySummary,
         message: Option<String>,
         start: Instant,
     ) -> PlanarizeResult {
-        let output_planarity = PlanarityStats::of_positions(&self.faces, &positions);
+        let output_planarity = PlanaritySummary::of_positions(&self.faces, &positions);
         let diag = {
             let (lo, hi) = bounding_box(input);
             let d = (hi - lo).norm();

@@ -390,7 +390,7 @@ impl Planarizer {
     }
 
     /// Planarity (percent) of the faces and polygons with at least one free vertex.
-    pub(crate) fn movable_planarity_of(&self, x: &[Vec3]) -> PlanarityStats {
+    pub(crate) fn movable_planarity_of(&self, x: &[Vec3]) -> PlanaritySummary {
         self.movable_planarity(x)
     }
 
