@@ -56,7 +56,17 @@ fn run(mesh: &PolyMesh, setup: &ResolvedSetup, energy: Energy, space: Space) -> 
         space,
         ..Default::default()
     };
-    let mut d = PlanarSpaceDeformer::new(mesh, setup, &options, &space).unwrap();
+    run_options(mesh, setup, &options, &space)
+}
+
+/// Solves `setup` with these options and keeps what the tests check.
+fn run_options(
+    mesh: &PolyMesh,
+    setup: &ResolvedSetup,
+    options: &DeformOptions,
+    space: &PlanarSpaceOptions,
+) -> Run {
+    let mut d = PlanarSpaceDeformer::new(mesh, setup, options, space).unwrap();
     let targets = d.affine().targets_from_setup(setup);
     let sol = d.solve(&targets).unwrap();
     let mut held = vec![false; mesh.num_vertices()];
@@ -460,20 +470,7 @@ fn run_with(mesh: &PolyMesh, setup: &ResolvedSetup, face_weight: f64, bending: f
         bending,
         ..Default::default()
     };
-    let mut d = PlanarSpaceDeformer::new(mesh, setup, &DeformOptions::default(), &space).unwrap();
-    let targets = d.affine().targets_from_setup(setup);
-    let sol = d.solve(&targets).unwrap();
-    let mut held = vec![false; mesh.num_vertices()];
-    for v in setup.constrained_vertices() {
-        held[v] = true;
-    }
-    Run {
-        positions: sol.positions,
-        affine: sol.affine.positions,
-        report: sol.report,
-        held,
-        targets: d.handle_vertices().iter().copied().zip(targets).collect(),
-    }
+    run_options(mesh, setup, &DeformOptions::default(), &space)
 }
 
 /// The edge-ratio bounds on the two edits in tests/data, met by the default energy

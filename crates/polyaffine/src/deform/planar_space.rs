@@ -99,17 +99,13 @@ fn fairness_weight(bending: f64, topo: &crate::mesh::Topology, rest_n: &[Vec3]) 
     if bending == 0.0 || topo.edges.is_empty() {
         return 0.0;
     }
-    let mut on_boundary = vec![false; rest_n.len()];
+    let on_boundary = topo.boundary_vertex_mask();
     let mut used = vec![false; rest_n.len()];
     let mut h = 0.0;
     for e in &topo.edges {
         let [a, b] = e.vertices;
         used[a] = true;
         used[b] = true;
-        if e.is_boundary() {
-            on_boundary[a] = true;
-            on_boundary[b] = true;
-        }
         h += (rest_n[a] - rest_n[b]).norm();
     }
     let h = h / topo.edges.len() as f64;

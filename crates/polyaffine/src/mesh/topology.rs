@@ -170,6 +170,16 @@ impl Topology {
     pub fn num_boundary_edges(&self) -> usize {
         self.edges.iter().filter(|e| e.is_boundary()).count()
     }
+    /// Per vertex: true iff it lies on a boundary edge (the vertices an umbrella
+    /// Laplacian over interior vertices leaves out).
+    pub fn boundary_vertex_mask(&self) -> Vec<bool> {
+        let mut on_boundary = vec![false; self.num_vertices()];
+        for e in self.edges.iter().filter(|e| e.is_boundary()) {
+            on_boundary[e.vertices[0]] = true;
+            on_boundary[e.vertices[1]] = true;
+        }
+        on_boundary
+    }
     /// Corners (halfedges starting) at vertex `v`.
     pub fn vertex_corners(&self, v: usize) -> &[usize] {
         &self.vertex_corners[self.vertex_offsets[v]..self.vertex_offsets[v + 1]]

@@ -286,6 +286,18 @@ struct FaceLocal {
     dq: Vector3<f64>,
 }
 
+impl FaceLocal {
+    /// The plane at chart coordinates q = (a, b, de) around the plane with normal `n` this
+    /// linearization was taken at: n ← normalize(n + a t₁ + b t₂), offset n·m + e + de.
+    fn plane_at(&self, n: Vec3, q: Vector3<f64>) -> Plane {
+        let n = (n + self.t1 * q[0] + self.t2 * q[1]).normalize();
+        Plane {
+            n,
+            d: n.dot(&self.m) + self.e + q[2],
+        }
+    }
+}
+
 /// Reusable planarization of one mesh connectivity and fixed set.
 pub struct Planarizer {
     faces: FaceList,

@@ -157,14 +157,10 @@ impl Planarizer {
         }
         let mut laplacian = Vec::new();
         if o.fairness > 0.0 {
-            let mut on_boundary = vec![false; nv];
+            let on_boundary = topo.boundary_vertex_mask();
             let mut neighbours: Vec<Vec<usize>> = vec![Vec::new(); nv];
             for e in &topo.edges {
                 let [a, b] = e.vertices;
-                if e.is_boundary() {
-                    on_boundary[a] = true;
-                    on_boundary[b] = true;
-                }
                 neighbours[a].push(b);
                 neighbours[b].push(a);
             }

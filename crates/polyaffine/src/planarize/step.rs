@@ -162,8 +162,7 @@ impl Planarizer {
                 let face = self.faces.face(f);
                 let loc = &self.face_local[f];
                 let n0 = self.planes[f].n;
-                let n = (n0 + loc.t1 * q[f][0] + loc.t2 * q[f][1]).normalize();
-                let d = n.dot(&loc.m) + loc.e + q[f][2];
+                let Plane { n, d } = loc.plane_at(n0, q[f]);
                 let mut g = Vector3::zeros();
                 for (i, &v) in face.iter().enumerate() {
                     g += self.corner_g[s + i] * (rho * (n.dot(&x[v]) - d));
@@ -215,12 +214,7 @@ impl Planarizer {
             return Ok(false);
         }
         for &f in &self.active_faces {
-            let loc = &self.face_local[f];
-            let n = (self.planes[f].n + loc.t1 * q[f][0] + loc.t2 * q[f][1]).normalize();
-            planes[f] = Plane {
-                n,
-                d: n.dot(&loc.m) + loc.e + q[f][2],
-            };
+            planes[f] = self.face_local[f].plane_at(self.planes[f].n, q[f]);
         }
         self.planes = planes;
         Ok(true)
