@@ -11,6 +11,7 @@
 use crate::error::{Error, Result};
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::ldlt::factor::{LdltParams, LdltRegularization};
+use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::linalg::cholesky::{
     CholeskySymbolicParams, LdltRef, SymbolicCholesky, SymmetricOrdering,
     factorize_symbolic_cholesky,
@@ -120,14 +121,34 @@ pub struct SparseLdlt {
 }
 
 impl SparseLdlt {
-    /// Symbolic analysis of `pattern` (done once per pattern).
+    /// Symbolic analysis of `pattern` (done once per pattern), with faer's choice between
+    /// the simplicial and the supernodal factorization.
     pub fn analyze(pattern: &SymmetricPattern, signs: Vec<i8>) -> Result<Self> {
+        Self::analyze_with(pattern, signs, SupernodalThreshold::AUTO)
+    }
+
+    /// [`Self::analyze`] preferring the supernodal (dense-block) factorization, for
+    /// patterns made of dense per-face blocks (the planarizer's): faer's default threshold
+    /// keeps them simplicial, which factors hex_mesh.obj's system about 1.6× slower
+    /// (docs/planarize.md, "Against mpfp").
+    pub fn analyze_blocked(pattern: &SymmetricPattern, signs: Vec<i8>) -> Result<Self> {
+        Self::analyze_with(pattern, signs, SupernodalThreshold(0.25))
+    }
+
+    fn analyze_with(
+        pattern: &SymmetricPattern,
+        signs: Vec<i8>,
+        supernodal: SupernodalThreshold,
+    ) -> Result<Self> {
         assert_eq!(signs.len(), pattern.n);
         let symbolic = factorize_symbolic_cholesky(
             pattern.symbolic.as_ref(),
             Side::Lower,
             SymmetricOrdering::Amd,
-            CholeskySymbolicParams::default(),
+            CholeskySymbolicParams {
+                supernodal_flop_ratio_threshold: supernodal,
+                ..Default::default()
+            },
         )
         .map_err(|e| Error::Numerical(format!("symbolic factorization failed: {e:?}")))?;
         count(|c| c.symbolic_analyses += 1);

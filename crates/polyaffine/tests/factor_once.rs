@@ -48,7 +48,8 @@ fn planarizer_analyses_once_and_each_solve_refactors_numerically() {
         let before = factorization_counts();
         let mut p = Planarizer::new(&mesh, &options).unwrap();
         let setup = since(before);
-        assert_eq!(setup.symbolic_analyses, 1, "{setup:?}");
+        // The system's pattern and the multiplier fit's (planarize/multipliers.rs).
+        assert_eq!(setup.symbolic_analyses, 2, "{setup:?}");
         let mut last = p.numeric_factorizations();
         assert_eq!(setup.numeric_factorizations, last);
         for (k, amount) in [0.2, -0.3, 0.45].into_iter().enumerate() {

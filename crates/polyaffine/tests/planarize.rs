@@ -588,19 +588,23 @@ fn assert_kkt_point(name: &str, mesh: &PolyMesh, options: &PlanarizeOptions) {
     let res = planarize(mesh, options);
     assert!(res.report.converged, "{name}: {:?}", res.report);
     let r = stationarity_residual(mesh, &mesh.positions, &res.positions, options);
-    eprintln!("{name}: stationarity residual {r:.3e}");
-    assert!(r <= 1e-6, "{name}: stationarity residual {r:.3e}");
-    // The reported residual (the solver's own multipliers, planes as unknowns) measures
-    // the same thing as the independent fit (planes eliminated): within a factor 2.
     let reported = res.report.stationarity_residual.unwrap();
+    eprintln!("{name}: stationarity residual {r:.3e} (reported {reported:.3e})");
+    assert!(r <= 1e-6, "{name}: stationarity residual {r:.3e}");
+    // The optimality phase stops on the residual it reports (1e-7, planarize/mod.rs); on
+    // quadmesh.obj the step's own residual (planes as unknowns) stopped it at 3.5e-7.
+    assert!(reported <= 1e-7, "{name}: reported {reported:.3e}");
+    // The reported residual (the solver's own fit, sparse normal equations with planes
+    // eliminated) is the same quantity as the independent dense fit: within 1 %.
     assert!(
-        reported <= 2.0 * r && r <= 2.0 * reported,
+        (reported - r).abs() <= 0.01 * r,
         "{name}: reported {reported:.3e} vs independent {r:.3e}"
     );
 }
 
 /// Issue 12 §1: planarize returns a KKT point of the least-movement problem, checked by an
-/// independent multiplier fit, on a hexagon-dominant mesh and a near-planar quad mesh.
+/// independent multiplier fit, on a hexagon-dominant mesh, a quad mesh and a near-planar
+/// quad mesh.
 #[test]
 fn result_is_a_kkt_point_of_least_movement() {
     let default = PlanarizeOptions {
@@ -608,6 +612,7 @@ fn result_is_a_kkt_point_of_least_movement() {
         ..Default::default()
     };
     assert_kkt_point("hex_mesh.obj", &data_mesh("hex_mesh.obj"), &default);
+    assert_kkt_point("quadmesh.obj", &data_mesh("quadmesh.obj"), &default);
     assert_kkt_point(
         "quadmesh_planar.obj",
         &data_mesh("quadmesh_planar.obj"),
@@ -785,8 +790,5 @@ fn default_result_on_hex_mesh_is_not_first_order_optimal() {
     let reported = res.report.stationarity_residual.unwrap();
     eprintln!("hex_mesh.obj default: independent {r:.3}, reported {reported:.3}");
     assert!((0.3..0.7).contains(&r), "{r}");
-    assert!(
-        reported <= 2.0 * r && r <= 2.0 * reported,
-        "{reported} vs {r}"
-    );
+    assert!((reported - r).abs() <= 0.01 * r, "{reported} vs {r}");
 }

@@ -74,12 +74,13 @@
 //! the tolerance does not count at first order), or, when the change is within the merit's
 //! rounding noise (`merit_noise`), if the stationarity residual decreased; it is halved
 //! otherwise. None of this changes the KKT conditions the phase stops on.
-//! The multipliers are updated by the step (λ⁺), with no refit per iteration. It stops
-//! when the relative stationarity residual ‖∇E + Jᵀλ⁺‖ / ‖∇E‖ is ≤ 1e-7, after 60
-//! iterations, or when no step decreases E. The reported `stationarity_residual` is then
-//! recomputed with multipliers re-estimated at the final mesh and its best-fit planes
-//! (one factorization and two refining solves, `refine_multipliers`). Tested by an
-//! independent least-squares multiplier fit with the planes eliminated (tests/planarize.rs,
+//! After every accepted step the multipliers are the least-squares ones at the new mesh
+//! and its best-fit planes (planes eliminated, sparse normal equations with corrections:
+//! `multipliers`, one factorization of a matrix with one unknown per quad), and the phase
+//! stops when their relative stationarity residual ‖∇E + Jᵀλ‖ / ‖∇E‖ is ≤ 1e-7, after 60
+//! iterations, or when no step decreases E; that residual is the reported
+//! `stationarity_residual`. Tested against an independent
+//! dense least-squares multiplier fit with the planes eliminated (tests/planarize.rs,
 //! `result_is_a_kkt_point_of_least_movement`: ≤ 1e-6 on hex_mesh.obj and
 //! quadmesh_planar.obj, `mixed_mesh_result_is_a_kkt_point` on a 4/6/8 mixed mesh), which
 //! also checks that the reported value agrees with the independent one within a factor 2.
@@ -87,16 +88,16 @@
 //! projected steps converge only linearly (60 iterations without reaching 1e-7), so the
 //! phase stays opt-in (docs/planarize.md has the measurements).
 //!
-//! Without the optimality phase, one multiplier estimate (one factorization) at the result
-//! still gives a finite `stationarity_residual`, which tells how far from first-order
-//! optimal the snap result is.
+//! Without the optimality phase, the same fit at the result still gives a finite
+//! `stationarity_residual`, which tells how far from first-order optimal the snap result
+//! is.
 //!
 //! `POLYAFFINE_PLANARIZE_TRACE=1` prints one line per iteration to stderr, for tuning.
 //!
 //! The sparsity pattern (vertices sharing a face, plus the Laplacian's 2-ring when fairness
 //! is on) depends only on connectivity and the fixed set, so [`Planarizer::new`] does the
-//! symbolic analysis once and every [`Planarizer::solve`] (one per drag in an editor) only
-//! refactors numerically.
+//! symbolic analysis once (for the system and for the multiplier fit) and every
+//! [`Planarizer::solve`] (one per drag in an editor) only refactors numerically.
 //!
 //! # Impossible constraints
 //!
@@ -116,6 +117,7 @@ use std::collections::HashMap;
 use std::time::Instant;
 
 mod diagnose;
+mod multipliers;
 mod optimality;
 mod pattern;
 mod step;
@@ -153,9 +155,6 @@ const CHORD_MIN_CONTRACTION: f64 = 0.8;
 /// After the exact Lagrangian curvature failed to factor, the optimality phase goes
 /// straight to the per-face projection for this many iterations before trying it again.
 const EXACT_RETRY_INTERVAL: usize = 4;
-
-/// Proximal refinements of the final multiplier estimate (solves with one factorization).
-const MULTIPLIER_REFINEMENTS: usize = 2;
 
 /// Iteration limit of the optimality phase.
 const OPTIMALITY_MAX_ITERATIONS: usize = 60;
@@ -362,6 +361,8 @@ pub struct Planarizer {
     /// Per face: a correction of the objective's Hessian, dense over the face's vertices
     /// (set by a [`optimality::LocalStep`]; empty otherwise).
     face_hessian: Vec<Option<DMatrix<f64>>>,
+    /// The reported stationarity's multiplier fit (planes eliminated, `multipliers`).
+    multiplier_fit: multipliers::MultiplierFit,
 }
 
 impl Planarizer {
@@ -528,11 +529,7 @@ impl Planarizer {
         } else {
             // Without the optimality phase, one multiplier estimate (a single
             // factorization) still tells how far the result is from first-order optimal.
-            self.penalty = self.base_penalty * OPTIMALITY_PENALTY_FACTOR;
-            let mut step = vec![Vec3::zeros(); nv];
-            self.least_squares_multipliers(&x, &xn0, &[0.0], &mut step)?;
-            self.refine_multipliers(&x, &xn0, MULTIPLIER_REFINEMENTS)?;
-            self.stationarity(&x, &xn0)
+            self.reported_stationarity(&x, &xn0)?
         };
         let out: Vec<Vec3> = (0..nv)
             .map(|v| {

@@ -41,50 +41,6 @@ impl Planarizer {
         Ok(())
     }
 
-    /// Refines the multipliers at the fixed planar `x` by `rounds` proximal iterations
-    /// λ ← λ + ρ (c + J Δz) of the Gauss–Newton system, whose matrix does not depend on λ:
-    /// the factorization of the last `least_squares_multipliers` call with shift 0 is
-    /// reused, so each round is an assembly and a solve. Each round divides the error of a
-    /// constraint direction with singular value σ by 1 + ρσ²/w_c, which removes the bias of
-    /// the single estimate in weakly constrained directions. Keeps the best λ seen.
-    pub(super) fn refine_multipliers(
-        &mut self,
-        x: &[Vec3],
-        x0: &[Vec3],
-        rounds: usize,
-    ) -> Result<()> {
-        let nf = self.free_vertices.len();
-        let mut rhs = vec![0.0; 3 * nf];
-        let mut step = vec![Vec3::zeros(); self.num_vertices];
-        let mut best = (self.stationarity(x, x0), self.lambda.clone());
-        let rho = self.penalty;
-        for _ in 0..rounds {
-            self.linearize(x, x0, false, &mut rhs)?;
-            self.ldlt
-                .solve_in_place(faer::MatMut::from_column_major_slice_mut(
-                    &mut rhs,
-                    3 * nf,
-                    1,
-                ));
-            if !rhs.iter().all(|v| v.is_finite()) {
-                break;
-            }
-            for (k, &v) in self.free_vertices.iter().enumerate() {
-                step[v] = Vec3::new(rhs[3 * k], rhs[3 * k + 1], rhs[3 * k + 2]);
-            }
-            self.back_substitute(&step);
-            for h in 0..self.lambda.len() {
-                self.lambda[h] += rho * self.lin_residual[h];
-            }
-            let r = self.stationarity(x, x0);
-            if r < best.0 {
-                best = (r, self.lambda.clone());
-            }
-        }
-        self.lambda = best.1;
-        Ok(())
-    }
-
     /// The optimality phase (see `solve`): SQP from the feasible `x` towards a KKT point
     /// of min E(x − x0) subject to planarity. It starts from least-squares multipliers and
     /// takes projected-Newton SQP steps (the Lagrangian curvature with each face's block
@@ -286,7 +242,18 @@ impl Planarizer {
                 *l += alpha * (nl - *l);
             }
             self.apply_local_step(local, x);
-            kkt = self.stationarity(x, x0);
+            // The plain planarizer stops on the measure it reports (the exact fit, planes
+            // eliminated). The residual with the step's multipliers and planes as unknowns
+            // weighs the planes' rows by the face size, so it can read 30× lower
+            // (eight-smoothed-quads.off: 9.8e-8 against 2.9e-6), and stopping on it left
+            // the reported residual above the 1e-6 of the KKT tests. The fit's λ also
+            // replaces λ⁺ (a least-squares multiplier estimate, as in SQP). With springs
+            // (the planar space, whose tolerance is 1e-3) the step's residual is kept.
+            kkt = if self.springs.is_empty() {
+                self.reported_stationarity(x, x0)?
+            } else {
+                self.stationarity(x, x0)
+            };
             if trace {
                 eprintln!(
                     "planarize optimality iter {iterations}: curvature {ok} shift {shift:.2e} alpha {alpha} \
@@ -307,9 +274,31 @@ impl Planarizer {
         // The reported residual uses multipliers re-estimated at the final mesh with its
         // best-fit planes (λ⁺ of the last step belongs to the step's planes), so it bounds
         // the least-squares residual from above.
-        self.least_squares_multipliers(x, x0, &[0.0], &mut step)?;
-        self.refine_multipliers(x, x0, MULTIPLIER_REFINEMENTS)?;
-        Ok((iterations, self.stationarity(x, x0)))
+        Ok((iterations, self.reported_stationarity(x, x0)?))
+    }
+
+    /// The stationarity residual that solves report: multipliers from the exact
+    /// least-squares fit with the planes eliminated (`multipliers`) at the planar `x` and
+    /// its best-fit planes, which become `self.lambda`.
+    pub(super) fn reported_stationarity(&mut self, x: &[Vec3], x0: &[Vec3]) -> Result<f64> {
+        self.fit_planes(x)?;
+        let mut g = vec![Vec3::zeros(); self.num_vertices];
+        self.objective_gradient(x, x0, &mut g);
+        self.factorizations += 1;
+        // A failed fit (its factorization broke down) must not fail the solve it reports
+        // on: λ = 0 then gives the trivial bound 1.
+        self.lambda = self
+            .multiplier_fit
+            .solve(
+                &self.faces,
+                &self.planes,
+                &self.free_index,
+                &self.free_vertices,
+                x,
+                &g,
+            )
+            .unwrap_or_else(|_| vec![0.0; self.faces.num_corners()]);
+        Ok(self.stationarity(x, x0))
     }
 
     /// Relative KKT stationarity residual at (x, planes, λ): ‖∇E + Jᵀλ‖ / ‖∇E‖ over the

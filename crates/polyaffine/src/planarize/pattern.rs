@@ -235,7 +235,7 @@ impl Planarizer {
             stiffness.iter().sum::<f64>() / stiffness.len() as f64
         };
         let pattern = SymmetricPattern::new(n, &entries)?;
-        let mut ldlt = SparseLdlt::analyze(&pattern, vec![1; n])?;
+        let mut ldlt = SparseLdlt::analyze_blocked(&pattern, vec![1; n])?;
         // The matrix is ⪰ w_c I (or the SPD spring Laplacian, every free vertex linked to a
         // fixed one), so a pivot below this can only come from round-off.
         ldlt.set_regularization(1e-9 * scale, scale);
@@ -247,6 +247,8 @@ impl Planarizer {
                 active_valence[v] += 1;
             }
         }
+        let multiplier_fit =
+            multipliers::MultiplierFit::new(&faces, &active_faces, &free_index, &free_vertices)?;
         let mut values = vec![0.0; entries.len()];
         values[closeness_offset..].copy_from_slice(&constant_values);
         let planarizer = Planarizer {
@@ -286,6 +288,7 @@ impl Planarizer {
             projecting: false,
             face_hessian: Vec::new(),
             chord_penalty: penalty,
+            multiplier_fit,
         };
         // Degenerate faces are rejected up front, in the mesh's own positions.
         let (centre, scale) = normalization(&mesh.positions);
