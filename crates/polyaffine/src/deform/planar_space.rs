@@ -575,12 +575,19 @@ impl PlanarSpaceDeformer {
         // A feasible start: the affine result retracted onto the planar set (it moves the
         // vertices by the order of the affine result's planarity error).
         planarizer.start_at(&x)?;
+        let f_warm = planarizer.numeric_factorizations();
         // Far from planar (hexagons, whose affine space is smallest), one retraction (8
         // Gauss–Newton projections) may not reach the tolerance; a few more finish it.
         for _ in 0..INITIAL_RETRACTIONS {
             if planarizer.retract(&mut x, tol)? {
                 break;
             }
+        }
+        if trace {
+            eprintln!(
+                "planar space warm-start retraction: {} factorizations",
+                planarizer.numeric_factorizations() - f_warm
+            );
         }
         // The planarizer's objective reads x − x0 only in its fairness term (closeness is
         // 0): anchored at the rest shape it is the bending term on the displacement.

@@ -142,7 +142,11 @@ impl Planarizer {
         let mut step = vec![Vec3::zeros(); nv];
         let w = self.scale;
         // Least-squares multipliers first, so the SQP steps start with the right curvature.
+        let f_start = self.factorizations;
         self.least_squares_multipliers(x, x0, &[0.0, 1e4 * w], &mut step)?;
+        // Numeric factorizations per cause, for the trace (in the order printed at the end).
+        let mut by_cause = [0usize; 7];
+        by_cause[0] = self.factorizations - f_start;
         let mut kkt = self.stationarity(x, x0);
         if trace {
             eprintln!("planarize optimality start: stationarity {kkt:.3e}");
@@ -167,9 +171,13 @@ impl Planarizer {
             skip_exact = skip_exact.saturating_sub(1);
             self.convexify = false;
             let mut ok = try_exact && self.shifted_step(x, x0, true, 0.0, &mut step)?;
+            if try_exact {
+                by_cause[if ok { 1 } else { 2 }] += 1;
+            }
             if try_exact && !ok {
                 skip_exact = EXACT_RETRY_INTERVAL - 1;
             }
+            let f_conv = self.factorizations;
             self.convexify = true;
             while !ok && trial_shift <= 1e4 * w {
                 if self.shifted_step(x, x0, true, trial_shift, &mut step)? {
@@ -186,6 +194,8 @@ impl Planarizer {
                 break;
             }
             shift = if ok { trial_shift } else { 1e4 * w };
+            by_cause[3] += self.factorizations - f_conv;
+            let mut trials = 0usize;
             // The step is tangent to the linearised constraints; a projection takes it back
             // onto the planar set, which also avoids the Maratos effect of a penalty merit.
             // The projection reuses a factorization for all its solves and trials (chord
@@ -219,6 +229,8 @@ impl Planarizer {
                 Chord::None
             };
             for _ in 0..20 {
+                trials += 1;
+                let f_ls = self.factorizations;
                 for &v in &self.free_vertices {
                     trial[v] = x[v] + step[v] * alpha;
                 }
@@ -239,11 +251,18 @@ impl Planarizer {
                         chord == Chord::Projection && self.project_chord(&mut trial, alpha, tol)?;
                 }
                 // Neither converged (a long step): the refactoring projection, which
-                // overwrites the chord's factorization.
+                // overwrites the chord's factorization. With springs, the projection factored
+                // once at the trial point (`project_one_factorization`): a trial it cannot
+                // retract is too long for one linearization and is halved.
                 if !feasible {
                     chord = Chord::None;
-                    feasible = self.project(&mut trial, tol)?;
+                    feasible = if self.springs.is_empty() {
+                        self.project(&mut trial, tol)?
+                    } else {
+                        self.project_one_factorization(&mut trial, tol)?
+                    };
                 }
+                by_cause[if trials == 1 { 4 } else { 5 }] += self.factorizations - f_ls;
                 // With a local step, E at the trial point with its own best targets.
                 let saved_targets = local.map(|l| {
                     let t = l.targets(&trial);
@@ -298,6 +317,7 @@ impl Planarizer {
             }
         }
         self.convexify = false;
+        let f_end = self.factorizations;
         if self.movable_planarity(x).max > tol {
             // Feasibility polish: the snap projection moves the vertices by the order of
             // the remaining violation.
@@ -309,6 +329,19 @@ impl Planarizer {
         // the least-squares residual from above.
         self.least_squares_multipliers(x, x0, &[0.0], &mut step)?;
         self.refine_multipliers(x, x0, MULTIPLIER_REFINEMENTS)?;
+        by_cause[6] = self.factorizations - f_end;
+        if trace {
+            eprintln!(
+                "planarize optimality factorizations: start multipliers {}, exact step ok {}, exact step failed {}, convexified/shifted step {}, retraction of the first trial {}, retraction of backtracked trials {}, final polish and multipliers {}",
+                by_cause[0],
+                by_cause[1],
+                by_cause[2],
+                by_cause[3],
+                by_cause[4],
+                by_cause[5],
+                by_cause[6]
+            );
+        }
         Ok((iterations, self.stationarity(x, x0)))
     }
 

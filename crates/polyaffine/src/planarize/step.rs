@@ -126,6 +126,54 @@ impl Planarizer {
         result
     }
 
+    /// A retraction onto the planar set with one factorization: the first minimum-
+    /// displacement Gauss–Newton projection of [`Self::project`] factors the matrix at `x`,
+    /// and the further corrections are chord solves with that factorization
+    /// ([`Self::project_chord`] on the projection's own linearization). They converge
+    /// linearly at a rate of the order of the Jacobian's change since the factorization,
+    /// i.e. of the first correction, O(|c(x)|) (the chord at the SQP iterate contracts at a
+    /// rate of the order of the whole trial step); `project` refactors at every correction
+    /// instead. Returns whether every movable face reached `tol`; false also when the chord
+    /// stalls (`x` is then the first projection's iterate), i.e. `x` is too far from the
+    /// planar set for one linearization, so the caller shortens its step. Multipliers and
+    /// penalty are restored.
+    pub(super) fn project_one_factorization(&mut self, x: &mut [Vec3], tol: f64) -> Result<bool> {
+        let saved_lambda = std::mem::take(&mut self.lambda);
+        let saved_penalty = self.penalty;
+        self.lambda = vec![0.0; saved_lambda.len()];
+        self.penalty = self.base_penalty * SNAP_PENALTY_FACTOR;
+        self.set_projecting(true);
+        let result = self.project_one_factorization_inner(x, tol);
+        self.set_projecting(false);
+        self.lambda = saved_lambda;
+        self.penalty = saved_penalty;
+        result
+    }
+
+    fn project_one_factorization_inner(&mut self, x: &mut [Vec3], tol: f64) -> Result<bool> {
+        self.fit_planes(x)?;
+        if self.movable_planarity(x).max <= tol {
+            return Ok(true);
+        }
+        let anchor = x.to_vec();
+        let mut step = vec![Vec3::zeros(); self.num_vertices];
+        if !self.shifted_step(x, &anchor, false, 0.0, &mut step)? {
+            return Ok(false);
+        }
+        for &v in &self.free_vertices {
+            x[v] += step[v];
+        }
+        // The planes are still those of the linearization and the plane steps are in
+        // `face_local`, so the chord starts from the projection's first iterate.
+        let first = x.to_vec();
+        self.chord_penalty = self.penalty;
+        if self.project_chord(x, 1.0, tol)? {
+            return Ok(true);
+        }
+        x.copy_from_slice(&first);
+        Ok(false)
+    }
+
     /// Retraction by the chord method (a second-order correction repeated): right after an
     /// SQP step (`self.ldlt` holds its factorization and the face data its linearization at
     /// (x, planes)), takes `x` = x + α Δx, planes = planes + α Δq back onto the planar set by
