@@ -501,6 +501,30 @@ fn default_energy_meets_the_edge_ratio_bounds() {
     assert!(hi_face > 1.25, "face term only: max edge ratio {hi_face}");
 }
 
+/// The planar solve's cost: an SQP iteration factors its step's matrix (twice when the
+/// exact curvature is indefinite) and retracts each line-search trial with one
+/// factorization at the trial point (`Planarizer::project_one_factorization`). Before, the
+/// retraction refactored at every Gauss–Newton projection and these edits took 5.9 and 8.0
+/// factorizations per iteration (165 in 28, 336 in 42; docs/planar-space.md, "Cost").
+#[test]
+fn sqp_iterations_cost_few_factorizations() {
+    let six = data_mesh("six_planarized.obj");
+    let quad = data_mesh("quadmesh_planar.obj");
+    for (name, mesh, setup) in [
+        ("six lift", &six, resolve(&six, LIFT_HOLE)),
+        ("quadmesh bend", &quad, resolve(&quad, &bend(45.0))),
+    ] {
+        let r = run_with(mesh, &setup, 0.2, default_bending());
+        assert!(r.report.converged, "{name}: {:?}", r.report);
+        let (it, fact) = (r.report.iterations, r.report.factorizations);
+        eprintln!("{name}: {it} iterations, {fact} factorizations");
+        assert!(
+            fact <= 4 * it + 8,
+            "{name}: {fact} factorizations in {it} iterations"
+        );
+    }
+}
+
 fn default_bending() -> f64 {
     PlanarSpaceOptions::default().bending
 }
