@@ -29,7 +29,7 @@ SQP iterations, factorizations, convergence and stationarity. Prints one JSON li
 (edit, solver).
 
     /tmp/venv/bin/python scripts/compare_shapeop.py [--data DIR] [--iterations 1000]
-        [--no-shapeop] [--only NAME] [--deform-args "--face-weight 0.5 --bending 1"]
+        [--no-shapeop] [--only NAME] [--deform-args "--face-weight 0.5 --bending 1"] [--trace]
 """
 
 import argparse
@@ -199,7 +199,7 @@ def metrics(name, solver, rest, faces, out, targets, handle_move, seconds):
     }
 
 
-def run_polyaffine(mesh_path, targets, tmp, extra=()):
+def run_polyaffine(mesh_path, targets, tmp, extra=(), trace=False):
     # (A vertex selection is resolved in increasing index order: positions follow it.)
     order = sorted(targets)
     setup = {
@@ -213,14 +213,21 @@ def run_polyaffine(mesh_path, targets, tmp, extra=()):
     out = os.path.join(tmp, "out" + ext)
     rep = os.path.join(tmp, "report.json")
     cmd = [POLYAFFINE, "deform", mesh_path, "--setup", sp, "--space", "planar", "-o", out, "--report", rep, *extra]
-    done = subprocess.run(cmd, capture_output=True, text=True)
+    env = dict(os.environ, POLYAFFINE_PLANARIZE_TRACE="1") if trace else None
+    done = subprocess.run(cmd, capture_output=True, text=True, env=env)
     if done.returncode != 0:
         sys.exit(f"{' '.join(cmd)} failed: {done.stderr}")
     with open(rep) as fh:
         report = json.load(fh)
     positions, _ = read_mesh(out)
     # The whole command (read, affine warm start, planar solve, write): timings_ms.total.
-    return positions, report["timings_ms"]["total"] / 1e3, report["space"]
+    space = report["space"]
+    if trace:
+        # The trace's factorization counts per cause (warm start, then the SQP's).
+        space["factorizations_by_cause"] = [
+            line for line in done.stderr.splitlines() if "warm-start retraction" in line or "factorizations:" in line
+        ]
+    return positions, report["timings_ms"]["total"] / 1e3, space
 
 
 def run_shapeop(rest, faces, targets, iterations):
@@ -249,6 +256,11 @@ def main():
     ap.add_argument("--no-shapeop", action="store_true", help="only run polyaffine")
     ap.add_argument("--only", help="only the edits whose name contains this")
     ap.add_argument("--deform-args", default="", help="extra `deform` arguments (space-separated)")
+    ap.add_argument(
+        "--trace",
+        action="store_true",
+        help="run `deform` with POLYAFFINE_PLANARIZE_TRACE=1 and report its factorizations per cause",
+    )
     args = ap.parse_args()
     if not os.path.exists(POLYAFFINE):
         sys.exit(f"{POLYAFFINE} not found: run `cargo build --release` first")
@@ -264,12 +276,14 @@ def main():
             path = os.path.join(args.data, file)
             rest, faces = read_mesh(path)
             targets, move = edit(rest, faces)
-            out, secs, space = run_polyaffine(path, targets, tmp, args.deform_args.split())
+            out, secs, space = run_polyaffine(path, targets, tmp, args.deform_args.split(), args.trace)
             m = metrics(name, "polyaffine planar", rest, faces, out, targets, move, secs)
             m["converged"] = space["converged"]
             m["stationarity_residual"] = space.get("stationarity_residual")
             m["iterations"] = space["iterations"]
             m["factorizations"] = space.get("factorizations")
+            if args.trace:
+                m["factorizations_by_cause"] = space["factorizations_by_cause"]
             print(json.dumps(m), flush=True)
             if args.no_shapeop:
                 continue

@@ -50,7 +50,11 @@
 //! unchanged (`Planarizer::with_springs`: its objective is a quadratic with constant
 //! Hessian and a settable linear term, the spring targets r_ij = R_f (p_i − p_j)), driven
 //! by its optimality phase (`optimality_phase_with`): SQP on the planar set, each step
-//! retracted onto it by the planarizer's projection and kept if the true energy decreased.
+//! retracted onto it and kept if the true energy decreased. The retraction of a trial
+//! factors once, at the trial point (`Planarizer::project_one_factorization`: a
+//! Gauss–Newton projection, then chord solves with its factorization); a trial it cannot
+//! retract is halved. It took two thirds to three quarters of the factorizations when it
+//! refactored at every projection (docs/planar-space.md, "Cost").
 //! At every accepted point the local step (`local::best_map` on the face's 3×3
 //! cross-covariance; e/|e| for the length springs) sets the targets, and the exact
 //! per-face Hessian of E (projected to ⪰ 0 where it is indefinite, see

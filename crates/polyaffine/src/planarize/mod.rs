@@ -67,8 +67,10 @@
 //! side −ρJᵀc stays in the range of Jᵀ and the penalty cancels), else with the snap
 //! projection's matrix factored once at the current mesh, and only if neither contracts the
 //! violation the refactoring snap projection at the trial point. (The planar space of
-//! `deform`, with springs, uses the snap projection and tries the exact matrix every
-//! iteration: there the chord and the skip cost iterations, docs/planarize.md.) A step is
+//! `deform`, with springs, retracts each trial with one factorization at the trial point,
+//! `project_one_factorization`, halving a trial it cannot retract, and tries the exact
+//! matrix every iteration: there the chord at the iterate and the skip cost iterations,
+//! docs/planarize.md and docs/planar-space.md, "Cost".) A step is
 //! kept only if the retraction reaches the tolerance and the Lagrangian E + λ⁺ᵀc decreased
 //! (up to a 1e-13 relative round-off allowance; λ⁺ of the step, so the violation left under
 //! the tolerance does not count at first order), or, when the change is within the merit's
