@@ -167,7 +167,8 @@ impl Planarizer {
         // `face_local`, so the chord starts from the projection's first iterate.
         let first = x.to_vec();
         self.chord_penalty = self.penalty;
-        if self.project_chord(x, 1.0, tol)? {
+        // A chord predicted to stall gives up early: the line search halves the trial.
+        if self.project_chord_with(x, 1.0, tol, true)? {
             return Ok(true);
         }
         x.copy_from_slice(&first);
@@ -190,6 +191,19 @@ impl Planarizer {
     /// untouched): the caller then uses [`Self::project`]. The step's factorization and
     /// linearization are kept either way, so further trial lengths can use it again.
     pub(super) fn project_chord(&mut self, x: &mut [Vec3], alpha: f64, tol: f64) -> Result<bool> {
+        self.project_chord_with(x, alpha, tol, false)
+    }
+
+    /// [`Self::project_chord`]; with `stop_early`, it also stops as soon as the contraction
+    /// rate of the last solve predicts that `tol` is out of reach within `CHORD_MAX_SOLVES`
+    /// (the chord converges linearly), instead of after them.
+    fn project_chord_with(
+        &mut self,
+        x: &mut [Vec3],
+        alpha: f64,
+        tol: f64,
+        stop_early: bool,
+    ) -> Result<bool> {
         let nf = self.free_vertices.len();
         let rho = self.chord_penalty;
         let mut q: Vec<Vector3<f64>> = self.face_local.iter().map(|l| l.dq * alpha).collect();
@@ -253,8 +267,14 @@ impl Planarizer {
             }
             let now = self.movable_planarity(x).max;
             let contracted = now <= CHORD_MIN_CONTRACTION * worst;
+            // At the last solve's rate, the solves still needed to reach `tol`.
+            let needed = if stop_early && now > tol && now < worst {
+                (tol / now).ln() / (now / worst).ln()
+            } else {
+                0.0
+            };
             worst = now;
-            if !contracted {
+            if !contracted || (solves as f64 + needed > CHORD_MAX_SOLVES as f64) {
                 break;
             }
         }
