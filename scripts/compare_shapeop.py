@@ -30,6 +30,7 @@ SQP iterations, factorizations, convergence and stationarity. Prints one JSON li
 
     /tmp/venv/bin/python scripts/compare_shapeop.py [--data DIR] [--iterations 1000]
         [--no-shapeop] [--only NAME] [--deform-args "--face-weight 0.5 --bending 1"] [--trace]
+        [--repeat N] [--affine-time]
 """
 
 import argparse
@@ -199,7 +200,7 @@ def metrics(name, solver, rest, faces, out, targets, handle_move, seconds):
     }
 
 
-def run_polyaffine(mesh_path, targets, tmp, extra=(), trace=False):
+def run_polyaffine(mesh_path, targets, tmp, extra=(), trace=False, space="planar"):
     # (A vertex selection is resolved in increasing index order: positions follow it.)
     order = sorted(targets)
     setup = {
@@ -212,7 +213,7 @@ def run_polyaffine(mesh_path, targets, tmp, extra=(), trace=False):
     ext = os.path.splitext(mesh_path)[1]
     out = os.path.join(tmp, "out" + ext)
     rep = os.path.join(tmp, "report.json")
-    cmd = [POLYAFFINE, "deform", mesh_path, "--setup", sp, "--space", "planar", "-o", out, "--report", rep, *extra]
+    cmd = [POLYAFFINE, "deform", mesh_path, "--setup", sp, "--space", space, "-o", out, "--report", rep, *extra]
     env = dict(os.environ, POLYAFFINE_PLANARIZE_TRACE="1") if trace else None
     done = subprocess.run(cmd, capture_output=True, text=True, env=env)
     if done.returncode != 0:
@@ -257,6 +258,17 @@ def main():
     ap.add_argument("--only", help="only the edits whose name contains this")
     ap.add_argument("--deform-args", default="", help="extra `deform` arguments (space-separated)")
     ap.add_argument(
+        "--repeat",
+        type=int,
+        default=1,
+        help="run polyaffine N times and report the shortest time (the machine is shared)",
+    )
+    ap.add_argument(
+        "--affine-time",
+        action="store_true",
+        help="also time `deform --space affine` on the same setup (key affine_time_s, same --repeat)",
+    )
+    ap.add_argument(
         "--trace",
         action="store_true",
         help="run `deform` with POLYAFFINE_PLANARIZE_TRACE=1 and report its factorizations per cause",
@@ -277,11 +289,22 @@ def main():
             rest, faces = read_mesh(path)
             targets, move = edit(rest, faces)
             out, secs, space = run_polyaffine(path, targets, tmp, args.deform_args.split(), args.trace)
+            for _ in range(args.repeat - 1):
+                secs = min(secs, run_polyaffine(path, targets, tmp, args.deform_args.split())[1])
+            affine_secs = None
+            if args.affine_time:
+                affine_secs = min(
+                    run_polyaffine(path, targets, tmp, args.deform_args.split(), space="affine")[1]
+                    for _ in range(args.repeat)
+                )
             m = metrics(name, "polyaffine planar", rest, faces, out, targets, move, secs)
             m["converged"] = space["converged"]
             m["stationarity_residual"] = space.get("stationarity_residual")
             m["iterations"] = space["iterations"]
             m["factorizations"] = space.get("factorizations")
+            if affine_secs is not None:
+                m["affine_time_s"] = affine_secs
+                m["time_over_affine"] = secs / affine_secs
             if args.trace:
                 m["factorizations_by_cause"] = space["factorizations_by_cause"]
             print(json.dumps(m), flush=True)
