@@ -50,7 +50,11 @@
 //! unchanged (`Planarizer::with_springs`: its objective is a quadratic with constant
 //! Hessian and a settable linear term, the spring targets r_ij = R_f (p_i − p_j)), driven
 //! by its optimality phase (`optimality_phase_with`): SQP on the planar set, each step
-//! retracted onto it by the planarizer's projection and kept if the true energy decreased.
+//! retracted onto it and kept if the true energy decreased. The retraction of a trial
+//! factors once, at the trial point (`Planarizer::project_one_factorization`: a
+//! Gauss–Newton projection, then chord solves with its factorization); a trial it cannot
+//! retract is halved. It took two thirds to three quarters of the factorizations when it
+//! refactored at every projection (docs/planar-space.md, "Cost").
 //! At every accepted point the local step (`local::best_map` on the face's 3×3
 //! cross-covariance; e/|e| for the length springs) sets the targets, and the exact
 //! per-face Hessian of E (projected to ⪰ 0 where it is indefinite, see
@@ -575,12 +579,19 @@ impl PlanarSpaceDeformer {
         // A feasible start: the affine result retracted onto the planar set (it moves the
         // vertices by the order of the affine result's planarity error).
         planarizer.start_at(&x)?;
+        let f_warm = planarizer.numeric_factorizations();
         // Far from planar (hexagons, whose affine space is smallest), one retraction (8
         // Gauss–Newton projections) may not reach the tolerance; a few more finish it.
         for _ in 0..INITIAL_RETRACTIONS {
             if planarizer.retract(&mut x, tol)? {
                 break;
             }
+        }
+        if trace {
+            eprintln!(
+                "planar space warm-start retraction: {} factorizations",
+                planarizer.numeric_factorizations() - f_warm
+            );
         }
         // The planarizer's objective reads x − x0 only in its fairness term (closeness is
         // 0): anchored at the rest shape it is the bending term on the displacement.
