@@ -22,6 +22,7 @@
 //! The matrix depends only on the mesh, the active faces and which vertices are held, so it
 //! is factored once; each iteration only rebuilds the right-hand side and back-substitutes.
 
+use super::krylov;
 use crate::affine::CompatibilitySystem;
 use crate::error::Result;
 use crate::linalg::{SparseLdlt, SymmetricPattern};
@@ -536,41 +537,68 @@ impl GlobalSystem {
     /// Refines `sol` until the relative KKT residual is below the target, stalls (the
     /// constraints are inconsistent) or the step limit is reached; returns the residual.
     fn refine(&mut self, accuracy: Accuracy) -> f64 {
-        let (target, steps) = match accuracy {
-            Accuracy::Iterate => (1e-10, 1),
-            // 1e-14 is the round-off floor of the residual (2.7e-15 to 8e-15 relative on
-            // the meshes of `bench deform`): a lower target was never met, so every solve
-            // ended with one more step that only detected the stall (refinement steps per
-            // iteration at 1e-15 → 1e-14: dragon_quad.off 4.86 → 3.71, YasIsland.off
-            // 3.67 → 2.67, six.off 5.17 → 4.50, identical iteration counts and rigidity
-            // errors to 9 digits; see docs/performance.md).
-            Accuracy::Exact => (1e-14, 30),
-        };
         let (n, k) = (self.nx + self.ny, self.coords.len());
         let rhs_norm = self.rhs.norm_l2().max(f64::MIN_POSITIVE);
         let mut resid = Mat::<f64>::zeros(n, k);
         self.residual(&mut resid);
-        let mut rel = resid.norm_l2() / rhs_norm;
-        for step in 0..steps {
-            if rel < target {
-                break;
+        let rel = resid.norm_l2() / rhs_norm;
+        match accuracy {
+            Accuracy::Iterate => {
+                // One plain refinement step, and no product to report its residual.
+                if rel >= 1e-10 {
+                    self.ldlt.solve_in_place(resid.as_mut());
+                    self.profile.refine_steps += 1;
+                    self.sol += &resid;
+                }
+                rel
             }
-            self.ldlt.solve_in_place(resid.as_mut());
-            self.profile.refine_steps += 1;
-            self.sol += &resid;
-            if step + 1 == steps && accuracy == Accuracy::Iterate {
-                // An iterate needs no report of its final residual: skip the product.
-                break;
-            }
+            Accuracy::Exact => self.refine_krylov(resid, rel, rhs_norm),
+        }
+    }
+
+    /// Refinement to the result's accuracy by restarted GMRES cycles preconditioned by the
+    /// regularized factor (`krylov`): fewer back-substitutions than plain refinement
+    /// (docs/performance.md, `bench deform`'s `refine_steps_per_iteration`).
+    fn refine_krylov(&mut self, mut resid: Mat<f64>, mut rel: f64, rhs_norm: f64) -> f64 {
+        // 1e-14 is the round-off floor of the residual (2.7e-15 to 8e-15 relative on the
+        // meshes of `bench deform`): a lower target was never met (docs/performance.md).
+        const TARGET: f64 = 1e-14;
+        const MAX_STEPS: usize = 30;
+        // Directions kept per cycle (memory: two n × k blocks per direction).
+        const CYCLE: usize = 10;
+        let mut left = MAX_STEPS;
+        while rel >= TARGET && left > 0 {
+            let (kkt, nx, delta) = (&self.kkt, self.nx, self.delta);
+            let ldlt = &mut self.ldlt;
+            let cycle = krylov::cycle(
+                &resid,
+                rhs_norm,
+                TARGET,
+                left.min(CYCLE),
+                &mut |z| ldlt.solve_in_place(z),
+                &mut |z, out| {
+                    out.fill(0.0);
+                    subtract_product(kkt, nx, delta, z, out);
+                    for j in 0..out.ncols() {
+                        for v in out.col_mut(j).iter_mut() {
+                            *v = -*v;
+                        }
+                    }
+                },
+            );
+            self.sol += &cycle.correction;
+            left -= cycle.steps;
+            self.profile.refine_steps += cycle.steps;
             self.residual(&mut resid);
             let new = resid.norm_l2() / rhs_norm;
-            // Each step contracts the error along a constraint direction of (scaled)
-            // singular value σ by δ / (δ + σ²): nearly dependent rows (near-planar faces)
-            // contract slowly but steadily, while inconsistent rows stall at their
-            // least-squares violation (ratio → 1), where we stop.
-            let stalled = new > 0.5 * rel;
+            // Stop when a cycle stalled (inconsistent constraints: the residual reached
+            // their least-squares violation), made no progress, or ended with a true
+            // residual far above its own estimate: the round-off floor of the residual
+            // product, which a restart would not get below.
+            let done =
+                cycle.stalled || cycle.steps == 0 || new > 0.5 * rel || new > 10.0 * cycle.estimate;
             rel = new;
-            if stalled {
+            if done {
                 break;
             }
         }
@@ -597,58 +625,71 @@ impl GlobalSystem {
     /// resid = rhs − K₀ sol (scaled system), with K₀ the unregularized KKT matrix.
     fn residual(&self, resid: &mut Mat<f64>) {
         resid.copy_from(&self.rhs);
-        match self.coords.len() {
-            1 => self.subtract_kkt_product::<1>(resid),
-            2 => self.subtract_kkt_product::<2>(resid),
-            3 => self.subtract_kkt_product::<3>(resid),
-            k => unreachable!("{k} coordinates"),
+        subtract_product(&self.kkt, self.nx, self.delta, &self.sol, resid);
+    }
+}
+
+/// resid −= K₀ x, with K₀ the unregularized KKT matrix: `kkt` less its −δ multiplier block
+/// (the rows from `nx` on).
+fn subtract_product(
+    kkt: &SparseColMat<usize, f64>,
+    nx: usize,
+    delta: f64,
+    x: &Mat<f64>,
+    resid: &mut Mat<f64>,
+) {
+    match x.ncols() {
+        1 => subtract_kkt_product::<1>(kkt, nx, delta, x, resid),
+        2 => subtract_kkt_product::<2>(kkt, nx, delta, x, resid),
+        3 => subtract_kkt_product::<3>(kkt, nx, delta, x, resid),
+        k => unreachable!("{k} coordinates"),
+    }
+}
+
+/// resid −= K₀ x for the K columns at once, so the stored lower triangle is read once
+/// per product rather than once per coordinate.
+fn subtract_kkt_product<const K: usize>(
+    kkt: &SparseColMat<usize, f64>,
+    nx: usize,
+    delta: f64,
+    x: &Mat<f64>,
+    resid: &mut Mat<f64>,
+) {
+    let a = kkt.as_ref();
+    let col_ptr = a.symbolic().col_ptr();
+    let row_idx = a.symbolic().row_idx();
+    let val = a.val();
+    let n = a.ncols();
+    let x: [&[f64]; K] =
+        std::array::from_fn(|c| x.col(c).try_as_col_major().expect("contiguous").as_slice());
+    let mut cols = resid.col_iter_mut();
+    let r: [&mut [f64]; K] = std::array::from_fn(|_| {
+        cols.next()
+            .expect("one column per coordinate")
+            .try_as_col_major_mut()
+            .expect("contiguous")
+            .as_slice_mut()
+    });
+    for j in 0..n {
+        let xj: [f64; K] = std::array::from_fn(|c| x[c][j]);
+        let mut acc = [0.0; K];
+        for p in col_ptr[j]..col_ptr[j + 1] {
+            let (i, v) = (row_idx[p], val[p]);
+            for c in 0..K {
+                r[c][i] -= v * xj[c];
+                acc[c] += v * x[c][i];
+            }
+        }
+        // The diagonal entry was counted twice above.
+        let d = diag_of(col_ptr, row_idx, val, j);
+        for c in 0..K {
+            r[c][j] -= acc[c] - d * xj[c];
         }
     }
-
-    /// resid −= K₀ sol for the K columns at once, so the stored lower triangle is read once
-    /// per product rather than once per coordinate.
-    fn subtract_kkt_product<const K: usize>(&self, resid: &mut Mat<f64>) {
-        let a = self.kkt.as_ref();
-        let col_ptr = a.symbolic().col_ptr();
-        let row_idx = a.symbolic().row_idx();
-        let val = a.val();
-        let n = a.ncols();
-        let x: [&[f64]; K] = std::array::from_fn(|c| {
-            self.sol
-                .col(c)
-                .try_as_col_major()
-                .expect("contiguous")
-                .as_slice()
-        });
-        let mut cols = resid.col_iter_mut();
-        let r: [&mut [f64]; K] = std::array::from_fn(|_| {
-            cols.next()
-                .expect("one column per coordinate")
-                .try_as_col_major_mut()
-                .expect("contiguous")
-                .as_slice_mut()
-        });
-        for j in 0..n {
-            let xj: [f64; K] = std::array::from_fn(|c| x[c][j]);
-            let mut acc = [0.0; K];
-            for p in col_ptr[j]..col_ptr[j + 1] {
-                let (i, v) = (row_idx[p], val[p]);
-                for c in 0..K {
-                    r[c][i] -= v * xj[c];
-                    acc[c] += v * x[c][i];
-                }
-            }
-            // The diagonal entry was counted twice above.
-            let d = diag_of(col_ptr, row_idx, val, j);
-            for c in 0..K {
-                r[c][j] -= acc[c] - d * xj[c];
-            }
-        }
-        // Undo the −δ regularization on the multiplier block.
-        for c in 0..K {
-            for i in self.nx..n {
-                r[c][i] -= self.delta * x[c][i];
-            }
+    // Undo the −δ regularization on the multiplier block.
+    for c in 0..K {
+        for i in nx..n {
+            r[c][i] -= delta * x[c][i];
         }
     }
 }

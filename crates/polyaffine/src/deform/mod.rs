@@ -24,6 +24,7 @@
 mod anderson;
 pub(crate) mod global;
 mod handles;
+mod krylov;
 pub mod local;
 mod planar_energy;
 pub mod planar_space;
