@@ -11,6 +11,9 @@ pub struct Anderson {
     /// Differences of successive G values and residuals F = G(x) − x.
     dg: VecDeque<Vec<f64>>,
     df: VecDeque<Vec<f64>>,
+    /// gram[i][j] = ⟨df_i, df_j⟩, kept from step to step: each step adds one row instead
+    /// of recomputing all of them (the dot products are the same, so are the results).
+    gram: VecDeque<Vec<f64>>,
     prev_g: Vec<f64>,
     prev_f: Vec<f64>,
     has_prev: bool,
@@ -22,6 +25,7 @@ impl Anderson {
             depth,
             dg: VecDeque::new(),
             df: VecDeque::new(),
+            gram: VecDeque::new(),
             prev_g: Vec::new(),
             prev_f: Vec::new(),
             has_prev: false,
@@ -38,7 +42,23 @@ impl Anderson {
             if self.dg.len() == self.depth {
                 self.dg.pop_front();
                 self.df.pop_front();
+                self.gram.pop_front();
+                for row in &mut self.gram {
+                    row.remove(0);
+                }
             }
+            // The new row and column of the Gram matrix, with the same dot products
+            // ⟨df_i, df_j⟩ as a full recomputation.
+            let new_row: Vec<f64> = self
+                .df
+                .iter()
+                .map(|d| dot(d, &df))
+                .chain(std::iter::once(dot(&df, &df)))
+                .collect();
+            for (row, &v) in self.gram.iter_mut().zip(&new_row) {
+                row.push(v);
+            }
+            self.gram.push_back(new_row);
             self.dg.push_back(dg);
             self.df.push_back(df);
         }
@@ -55,10 +75,8 @@ impl Anderson {
         let mut rhs = DVector::<f64>::zeros(m);
         for i in 0..m {
             rhs[i] = dot(&self.df[i], &f);
-            for j in 0..=i {
-                let d = dot(&self.df[i], &self.df[j]);
-                gram[(i, j)] = d;
-                gram[(j, i)] = d;
+            for j in 0..m {
+                gram[(i, j)] = self.gram[i][j];
             }
         }
         let scale = (0..m).map(|i| gram[(i, i)]).fold(0.0, f64::max);
@@ -108,5 +126,30 @@ mod tests {
             (x[0] - fixed[0]).abs() < 1e-8 && (x[1] - fixed[1]).abs() < 1e-8,
             "{x:?}"
         );
+    }
+
+    /// The kept Gram matrix is the one a full recomputation gives, bit for bit, also after
+    /// the history is full and old entries are dropped.
+    #[test]
+    fn kept_gram_matrix_equals_recomputed_dot_products() {
+        let g = |x: &[f64]| -> Vec<f64> {
+            (0..x.len())
+                .map(|i| 0.9 * x[(i + 1) % x.len()] + 0.05 * (i as f64).sin())
+                .collect()
+        };
+        let mut x: Vec<f64> = (0..7).map(|i| (i as f64 * 0.3).cos()).collect();
+        let mut aa = Anderson::new(3);
+        for step in 0..12 {
+            let gx = g(&x);
+            x = aa.step(&x, &gx);
+            assert_eq!(aa.gram.len(), aa.df.len());
+            assert_eq!(aa.df.len(), step.min(3));
+            for (i, row) in aa.gram.iter().enumerate() {
+                assert_eq!(row.len(), aa.df.len());
+                for (j, &v) in row.iter().enumerate() {
+                    assert_eq!(v.to_bits(), dot(&aa.df[i], &aa.df[j]).to_bits());
+                }
+            }
+        }
     }
 }
