@@ -14,10 +14,11 @@
 //!
 //! is made quasi-definite by a small δ on the multiplier block, so a sparse LDLᵀ with a
 //! fixed sign pattern (+ for unknowns, − for multipliers) exists for any fill-reducing
-//! ordering, even when C is rank deficient or the constraints are inconsistent. Iterative
-//! refinement against δ = 0 then recovers the exact constrained solution when it exists;
-//! when the constraints are inconsistent the regularized system gives a least-squares
-//! compromise with finite values, and the violation is reported by the caller.
+//! ordering, even when C is rank deficient or the constraints are inconsistent. Refinement
+//! against δ = 0 (GMRES preconditioned by the regularized factor, `krylov`) then recovers
+//! the exact constrained solution when it exists; when the constraints are inconsistent the
+//! regularized system gives a least-squares compromise with finite values, and the
+//! violation is reported by the caller.
 //!
 //! The matrix depends only on the mesh, the active faces and which vertices are held, so it
 //! is factored once; each iteration only rebuilds the right-hand side and back-substitutes.

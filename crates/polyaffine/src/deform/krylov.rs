@@ -70,10 +70,27 @@ pub(crate) fn cycle(
     let mut rel = estimate(&g);
     let mut stalled = false;
     let mut w = Mat::<f64>::zeros(n, k);
+    // The first direction K_δ⁻¹ r0, before its normalization: the plain refinement step.
+    let mut plain_step = None;
     while dirs.len() < max_steps && rel >= target {
         let j = dirs.len();
-        let mut z = basis[j].clone();
-        precond(z.as_mut());
+        let z = if j == 0 {
+            let mut raw = r0.clone();
+            precond(raw.as_mut());
+            let mut z = raw.clone();
+            for c in 0..k {
+                let beta = g[c][0];
+                for v in col_mut(&mut z, c) {
+                    *v = if beta > 0.0 { *v / beta } else { 0.0 };
+                }
+            }
+            plain_step = Some(raw);
+            z
+        } else {
+            let mut z = basis[j].clone();
+            precond(z.as_mut());
+            z
+        };
         product(&z, &mut w);
         dirs.push(z);
         let mut next = Mat::<f64>::zeros(n, k);
@@ -124,9 +141,22 @@ pub(crate) fn cycle(
             break;
         }
     }
-    // Back-substitution R y = g for each column; the correction is Σ_j y_j z_j.
     let m = dirs.len();
     let mut correction = Mat::<f64>::zeros(n, k);
+    if let (true, 1, Some(step)) = (stalled, m, plain_step) {
+        // Stalled at once: the constraints are inconsistent and the residual is already at
+        // their least-squares violation. Take the plain refinement step K_δ⁻¹ r0, exactly
+        // as plain refinement did: the regularized compromise that the global step promises
+        // there (the residual-minimizing multiple of it is another compromise, which
+        // changed the iterates of the inconsistent 100k-face PQ net of `bench deform`).
+        return Cycle {
+            correction: step,
+            steps: 1,
+            stalled,
+            estimate: rel,
+        };
+    }
+    // Back-substitution R y = g for each column; the correction is Σ_j y_j z_j.
     for c in 0..k {
         let pivot_floor = 1e-12 * (0..m).map(|i| r[c][i][i].abs()).fold(0.0, f64::max);
         let mut y = vec![0.0; m];
