@@ -121,7 +121,10 @@ pub(crate) fn cycle(
             }
             let (a, b) = (h[j], h[j + 1]);
             let d = a.hypot(b);
-            let (cs, sn) = if d > 0.0 { (a / d, b / d) } else { (1.0, 0.0) };
+            // d = 0: K₀ z_j = 0 (a null direction of a rank-deficient K₀). The step reduces
+            // nothing: the rotation (0, 1) keeps |g_j| as the residual, and R's zero pivot
+            // gives the direction no weight below.
+            let (cs, sn) = if d > 0.0 { (a / d, b / d) } else { (0.0, 1.0) };
             h[j] = d;
             rot[c].push((cs, sn));
             let gj = g[c][j];
@@ -308,5 +311,36 @@ mod tests {
             beat += usize::from(gm < 1e-3 * plain);
         }
         assert!(beat >= 1, "GMRES never far ahead of plain refinement");
+    }
+
+    /// A cycle whose first step removes nothing (as on inconsistent constraints) returns the
+    /// plain refinement step K_δ⁻¹ r0 itself, bit for bit.
+    #[test]
+    fn a_cycle_stalled_at_its_first_step_is_the_plain_refinement_step() {
+        let r0 = Mat::<f64>::from_fn(9, 3, |i, j| ((i * 3 + j) as f64 * 0.77).sin() + 0.2);
+        let precond_of = |x: f64, i: usize| x * (1.3 + 0.1 * i as f64) - 0.01 * x * x;
+        let cyc = cycle(
+            &r0,
+            r0.norm_l2(),
+            1e-14,
+            10,
+            &mut |mut z| {
+                for j in 0..z.ncols() {
+                    for i in 0..z.nrows() {
+                        z[(i, j)] = precond_of(z[(i, j)], i);
+                    }
+                }
+            },
+            // K₀ z = 0: no step can reduce the residual.
+            &mut |_, out| out.fill(0.0),
+        );
+        assert!(cyc.stalled);
+        assert_eq!(cyc.steps, 1);
+        for j in 0..3 {
+            for i in 0..9 {
+                let plain = precond_of(r0[(i, j)], i);
+                assert_eq!(cyc.correction[(i, j)].to_bits(), plain.to_bits());
+            }
+        }
     }
 }
