@@ -100,7 +100,8 @@ pub struct StepProfile {
     pub rhs_ms: f64,
     /// First back-substitution of the global step (with the warm-start residual).
     pub solve_ms: f64,
-    /// Iterative refinement (residual products and further back-substitutions).
+    /// Refinement to the result's accuracy (GMRES cycles: residual products and further
+    /// back-substitutions).
     pub refine_ms: f64,
     /// Anderson extrapolation (without the energy evaluation of its candidate).
     pub anderson_ms: f64,
@@ -665,7 +666,7 @@ impl Deformer {
         while iterations < self.options.max_iters {
             iterations += 1;
             // Plain local-global step: g = G(x) = argmin E(·, T(x)), the global step, solved
-            // to the accuracy of the result (iterative refinement to round-off or to the
+            // to the accuracy of the result (refinement to round-off or to the
             // least-squares violation of inconsistent constraints). So every iterate is as
             // feasible as the result, the energies in the history and the convergence test
             // are measured on feasible points, and no final step is needed (issue 12 §3:
