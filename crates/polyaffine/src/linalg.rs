@@ -117,6 +117,9 @@ pub struct SparseLdlt {
     delta: f64,
     stack: MemBuffer,
     stack_cols: usize,
+    /// Scratch of the numeric factorization (its size depends only on the symbolic
+    /// structure, so it is allocated once, with the analysis).
+    factor_stack: MemBuffer,
     numeric_factorizations: usize,
 }
 
@@ -153,6 +156,11 @@ impl SparseLdlt {
         .map_err(|e| Error::Numerical(format!("symbolic factorization failed: {e:?}")))?;
         count(|c| c.symbolic_analyses += 1);
         let values = vec![0.0; symbolic.len_val()];
+        let factor_stack =
+            MemBuffer::new(symbolic.factorize_numeric_ldlt_scratch::<f64>(
+                Par::Seq,
+                Spec::<LdltParams, f64>::default(),
+            ));
         Ok(SparseLdlt {
             symbolic,
             values,
@@ -161,6 +169,7 @@ impl SparseLdlt {
             delta: 0.0,
             stack: MemBuffer::new(faer::dyn_stack::StackReq::EMPTY),
             stack_cols: 0,
+            factor_stack,
             numeric_factorizations: 0,
         })
     }
@@ -174,10 +183,6 @@ impl SparseLdlt {
     /// Numeric factorization for a matrix with the analysed pattern.
     pub fn factorize(&mut self, matrix: &SparseColMat<usize, f64>) -> Result<()> {
         let par = Par::Seq;
-        let req = self
-            .symbolic
-            .factorize_numeric_ldlt_scratch::<f64>(par, Spec::<LdltParams, f64>::default());
-        let mut buf = MemBuffer::new(req);
         count(|c| c.numeric_factorizations += 1);
         self.numeric_factorizations += 1;
         let reg = LdltRegularization {
@@ -192,7 +197,7 @@ impl SparseLdlt {
                 Side::Lower,
                 reg,
                 par,
-                MemStack::new(&mut buf),
+                MemStack::new(&mut self.factor_stack),
                 Spec::<LdltParams, f64>::default(),
             )
             .map_err(|e| Error::Numerical(format!("LDLT factorization failed: {e:?}")))?;
