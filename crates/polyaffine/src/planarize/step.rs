@@ -114,12 +114,22 @@ impl Planarizer {
     /// order of the violation. Returns
     /// whether every movable face reached `tol`. Multipliers and penalty are restored.
     pub(super) fn project(&mut self, x: &mut [Vec3], tol: f64) -> Result<bool> {
+        self.as_projection(|p| p.project_inner(x, tol))
+    }
+
+    /// Runs `retraction` with the retraction's objective (closeness anchored at the
+    /// current iterate, no multipliers, the snap penalty), then restores the multipliers,
+    /// the penalty and the objective.
+    fn as_projection(
+        &mut self,
+        retraction: impl FnOnce(&mut Self) -> Result<bool>,
+    ) -> Result<bool> {
         let saved_lambda = std::mem::take(&mut self.lambda);
         let saved_penalty = self.penalty;
         self.lambda = vec![0.0; saved_lambda.len()];
         self.penalty = self.base_penalty * SNAP_PENALTY_FACTOR;
         self.set_projecting(true);
-        let result = self.project_inner(x, tol);
+        let result = retraction(self);
         self.set_projecting(false);
         self.lambda = saved_lambda;
         self.penalty = saved_penalty;
@@ -138,16 +148,7 @@ impl Planarizer {
     /// planar set for one linearization, so the caller shortens its step. Multipliers and
     /// penalty are restored.
     pub(super) fn project_one_factorization(&mut self, x: &mut [Vec3], tol: f64) -> Result<bool> {
-        let saved_lambda = std::mem::take(&mut self.lambda);
-        let saved_penalty = self.penalty;
-        self.lambda = vec![0.0; saved_lambda.len()];
-        self.penalty = self.base_penalty * SNAP_PENALTY_FACTOR;
-        self.set_projecting(true);
-        let result = self.project_one_factorization_inner(x, tol);
-        self.set_projecting(false);
-        self.lambda = saved_lambda;
-        self.penalty = saved_penalty;
-        result
+        self.as_projection(|p| p.project_one_factorization_inner(x, tol))
     }
 
     fn project_one_factorization_inner(&mut self, x: &mut [Vec3], tol: f64) -> Result<bool> {
