@@ -7,7 +7,8 @@ Not part of the test suite. Needs `pip install mpfp numpy` and a release build
   * mpfp `make_planar_faces(V, F, [], MakePlanarSettings())` with its defaults
     (verbose off), timed around the call,
   * `polyaffine planarize MESH -o OUT --least-movement --report R.json`, timed by the
-    report's `time_ms` (loading excluded for both),
+    report's solve time (`timings_ms.per_iteration` × `iterations`), the median of 3 runs
+    (loading excluded for both),
 
 and measures both outputs here, independently of polyaffine: planarity in percent (the
 paper's diagonal distance over the mean diagonal length, with polyaffine's continuous
@@ -100,10 +101,17 @@ def main():
         t_mpfp = (time.perf_counter() - t) * 1e3
         with tempfile.TemporaryDirectory() as tmp:
             out, rep = os.path.join(tmp, "out.obj"), os.path.join(tmp, "r.json")
-            subprocess.run([args.binary, "planarize", path, "-o", out, "--least-movement",
-                            "--report", rep], check=True, capture_output=True)
+            # polyaffine is timed as the median of 3 runs (the machine is shared; its runs
+            # take milliseconds, mpfp's seconds); the runs are deterministic, so the
+            # output is the same in each.
+            times = []
+            for _ in range(3):
+                subprocess.run([args.binary, "planarize", path, "-o", out, "--least-movement",
+                                "--report", rep], check=True, capture_output=True)
+                report = json.load(open(rep))
+                # The solve alone (timings_ms.total would add reading the mesh).
+                times.append((report["timings_ms"]["per_iteration"] or 0.0) * report["iterations"])
             Q = read_obj_vertices(out)
-            report = json.load(open(rep))
             # mpfp's output made exactly planar (see the module docs).
             mp, mp_out = os.path.join(tmp, "mpfp.obj"), os.path.join(tmp, "mpfp_exact.obj")
             write_obj(mp, W, faces)
@@ -114,8 +122,7 @@ def main():
         move = lambda X: float(np.sum(np.linalg.norm((X - V)[used], axis=1) ** 2) / diag ** 2)
         pm, po = planarity(W, faces), planarity(Q, faces)
         rows.append((name, len(faces), planarity(V, faces)[0], t_mpfp, pm[0], move(W),
-                     # The solve alone (timings_ms.total would add reading the mesh).
-                     (report["timings_ms"]["per_iteration"] or 0.0) * report["iterations"],
+                     sorted(times)[1],
                      po[0], move(Q), report.get("stationarity_residual"),
                      planarity(X, faces)[0], move(X)))
         print(f"done {name}", file=sys.stderr)
