@@ -21,7 +21,7 @@
 use super::local::{Energy, best_map};
 use crate::mesh::{FaceList, Vec3};
 use crate::planarize::LocalStep;
-use nalgebra::{DMatrix, Matrix3};
+use nalgebra::{DMatrix, DVector, Matrix3};
 
 /// One face's springs: `first..first + rotation` carry the face map, the next `length`
 /// the edge lengths; `local` holds each spring's (i, j) as positions in the face.
@@ -199,11 +199,7 @@ impl PlanarEnergy {
         if shifted.cholesky().is_some() {
             return Some(correction);
         }
-        let eig = h.symmetric_eigen();
-        let clamped = eig.eigenvalues.map(|l| l.max(0.0));
-        let hc =
-            &eig.eigenvectors * DMatrix::from_diagonal(&clamped) * eig.eigenvectors.transpose();
-        Some(hc - kf)
+        Some(positive_part_without_translations(&h, g.degree) - kf)
     }
 
     /// The springs' matrix K_f of face f and the exact Hessian's difference from it (both
@@ -260,6 +256,42 @@ impl PlanarEnergy {
         }
         Some((kf, correction))
     }
+}
+
+/// The positive part V max(Λ, 0) Vᵀ of a face's Hessian H (3k × 3k, vertex-major over its
+/// k vertices), whose null space holds the three translations exactly (every term depends
+/// on differences x_i − x_j only). Their eigenvalue is 0 and stays 0, so the eigen
+/// decomposition is taken in their orthogonal complement only: with the Householder
+/// reflection P_k = I − β v vᵀ that swaps 1/√k (1, …, 1) and e_k, P = P_k ⊗ I₃ maps the
+/// translations to the last three coordinates, where PHP vanishes, and the leading
+/// 3(k − 1) block M = Y Λ Yᵀ of PHP gives H₊ = H + Σ_{λ < 0} |λ| z zᵀ with z = P [y; 0]
+/// (only the negative pairs: a few rank-one updates, no dense product). PHP itself is a
+/// rank-3 update of H. The same matrix as the full decomposition's up to round-off (a
+/// unit test compares the two), at (3k − 3)³ instead of (3k)³ for the eigen decomposition.
+fn positive_part_without_translations(h: &DMatrix<f64>, k: usize) -> DMatrix<f64> {
+    let n = 3 * k;
+    let m = n - 3;
+    let mut v = vec![1.0 / (k as f64).sqrt(); k];
+    v[k - 1] -= 1.0;
+    let beta = 2.0 / v.iter().map(|a| a * a).sum::<f64>();
+    // V = v ⊗ I₃ (n × 3), P = I − β V Vᵀ; PHP = H − β V (HV)ᵀ − β (HV) Vᵀ + β² V (VᵀHV) Vᵀ.
+    let vm = DMatrix::from_fn(n, 3, |r, c| if r % 3 == c { v[r / 3] } else { 0.0 });
+    let hv = h * &vm;
+    let vhv = vm.transpose() * &hv;
+    let mut php = h - (&vm * hv.transpose() + &hv * vm.transpose()) * beta;
+    php += &vm * vhv * vm.transpose() * (beta * beta);
+    let eig = php.view((0, 0), (m, m)).into_owned().symmetric_eigen();
+    let mut positive = h.clone();
+    for (j, &l) in eig.eigenvalues.iter().enumerate() {
+        if l < 0.0 {
+            let mut z = DVector::<f64>::zeros(n);
+            z.rows_mut(0, m).copy_from(&eig.eigenvectors.column(j));
+            let vz = vm.transpose() * &z;
+            z -= &vm * vz * beta;
+            positive.ger(-l, &z, &z, 1.0);
+        }
+    }
+    positive
 }
 
 /// Penalty factor of the SQP's optimality phase for this energy (the planarizer's default
@@ -414,5 +446,41 @@ mod tests {
         let correction = energy.hessian_correction(&energy.groups[0], &x).unwrap();
         let min = (&kf + &correction).symmetric_eigen().eigenvalues.min();
         assert!(min >= -1e-12 * kf.norm(), "{min:e}");
+    }
+
+    /// The projection taken in the complement of the translations is the full eigen
+    /// decomposition's positive part (computed here on the whole 3k × 3k matrix), on a
+    /// compressed face (length term) and a sheared one (face term, α = 1).
+    #[test]
+    fn projection_without_translations_is_the_full_positive_part() {
+        let (rest, x) = pentagon();
+        let mut faces = FaceList::new();
+        faces.push(&[0, 1, 2, 3, 4]);
+        let compressed: Vec<Vec3> = x.iter().map(|p| p * 0.5).collect();
+        let sheared: Vec<Vec3> = x
+            .iter()
+            .map(|p| Vec3::new(p.x + 0.6 * p.y, p.y, p.z))
+            .collect();
+        let mut indefinite = 0;
+        for (alpha, x) in [(0.0, &compressed), (1.0, &sheared), (0.3, &compressed)] {
+            let energy = PlanarEnergy::new(Energy::Arap, &faces, &[false; 5], &rest, alpha);
+            let (kf, exact) = energy.exact_hessian(&energy.groups[0], x).unwrap();
+            let h = &kf + &exact;
+            let eig = h.clone().symmetric_eigen();
+            if eig.eigenvalues.min() < -1e-6 * h.norm() {
+                indefinite += 1;
+            }
+            let clamped = eig.eigenvalues.map(|l| l.max(0.0));
+            let full =
+                &eig.eigenvectors * DMatrix::from_diagonal(&clamped) * eig.eigenvectors.transpose();
+            let deflated = positive_part_without_translations(&h, 5);
+            let err = (&deflated - &full).norm();
+            assert!(
+                err <= 1e-12 * h.norm(),
+                "alpha {alpha}: {err:e} vs {:e}",
+                h.norm()
+            );
+        }
+        assert!(indefinite >= 2, "{indefinite}");
     }
 }
