@@ -513,8 +513,8 @@ impl GlobalSystem {
             self.sol.copy_from(&self.prev);
             let mut resid = Mat::<f64>::zeros(self.nx + self.ny, k);
             self.residual(&mut resid);
-            let rhs_norm = self.rhs.norm_l2().max(f64::MIN_POSITIVE);
-            let rel = resid.norm_l2() / rhs_norm;
+            let rhs_norm = krylov::norm(&self.rhs).max(f64::MIN_POSITIVE);
+            let rel = krylov::norm(&resid) / rhs_norm;
             let t_refine = std::time::Instant::now();
             let first_ms = self.refine_krylov(resid, rel, rhs_norm, true);
             let refine_ms = t_refine.elapsed().as_secs_f64() * 1e3;
@@ -567,10 +567,10 @@ impl GlobalSystem {
     /// constraints are inconsistent) or the step limit is reached; returns the residual.
     fn refine(&mut self, accuracy: Accuracy) -> f64 {
         let (n, k) = (self.nx + self.ny, self.coords.len());
-        let rhs_norm = self.rhs.norm_l2().max(f64::MIN_POSITIVE);
+        let rhs_norm = krylov::norm(&self.rhs).max(f64::MIN_POSITIVE);
         let mut resid = Mat::<f64>::zeros(n, k);
         self.residual(&mut resid);
-        let rel = resid.norm_l2() / rhs_norm;
+        let rel = krylov::norm(&resid) / rhs_norm;
         match accuracy {
             Accuracy::Iterate => {
                 // One plain refinement step, and no product to report its residual.
@@ -637,7 +637,7 @@ impl GlobalSystem {
             left -= cycle.steps;
             self.profile.refine_steps += cycle.steps;
             self.residual(&mut resid);
-            let new = resid.norm_l2() / rhs_norm;
+            let new = krylov::norm(&resid) / rhs_norm;
             if std::mem::take(&mut first_cycle) && warm_first {
                 self.profile.refine_steps = self.profile.refine_steps.saturating_sub(1);
                 if cycle.stalled && cycle.steps == 1 {

@@ -51,7 +51,7 @@ pub(crate) fn cycle(
     let mut g: Vec<Vec<f64>> = vec![Vec::new(); k];
     let mut v0 = Mat::<f64>::zeros(n, k);
     for c in 0..k {
-        let beta = r0.col(c).norm_l2();
+        let beta = col(r0, c).iter().map(|x| x * x).sum::<f64>().sqrt();
         g[c].push(beta);
         if beta > 0.0 {
             for (v, x) in col_mut(&mut v0, c).iter_mut().zip(col(r0, c)) {
@@ -186,6 +186,17 @@ pub(crate) fn cycle(
         stalled,
         estimate: rel,
     }
+}
+
+/// The Frobenius norm, as a plain sum of squares: the residuals and right-hand sides of the
+/// (equilibrated) global system are far from overflow, and faer's overflow-safe `norm_l2`
+/// took 7–8 % of the samples of `bench deform` on six.off and YasIsland.off (perf;
+/// docs/performance.md).
+pub(crate) fn norm(a: &Mat<f64>) -> f64 {
+    (0..a.ncols())
+        .map(|c| col(a, c).iter().map(|x| x * x).sum::<f64>())
+        .sum::<f64>()
+        .sqrt()
 }
 
 fn col(a: &Mat<f64>, c: usize) -> &[f64] {
