@@ -501,38 +501,10 @@ impl GlobalSystem {
             self.scatter(q, m);
             return 0.0;
         }
-        let warm = self.warm_start && self.has_warm;
-        if warm && accuracy == Accuracy::Exact {
-            // Start from the previous solution and let the GMRES refinement take the warm-start
-            // correction K_δ⁻¹ (rhs − K₀ prev) as its first direction: its Krylov space then
-            // starts from the warm-start residual, and per back-substitution it is at least as
-            // good as the unit step followed by a cycle (`krylov` test
-            // `a_cycle_from_the_warm_start_beats_a_unit_step_then_a_cycle`). Between
-            // local-global iterates the right-hand side changes less and less, so fewer steps
-            // are needed as the iteration converges.
-            self.sol.copy_from(&self.prev);
-            let mut resid = Mat::<f64>::zeros(self.nx + self.ny, k);
-            self.residual(&mut resid);
-            let rhs_norm = krylov::norm(&self.rhs).max(f64::MIN_POSITIVE);
-            let rel = krylov::norm(&resid) / rhs_norm;
-            let t_refine = std::time::Instant::now();
-            let first_ms = self.refine_krylov(resid, rel, rhs_norm, true);
-            let refine_ms = t_refine.elapsed().as_secs_f64() * 1e3;
-            // The first back-substitution of the first cycle is the warm-start solve.
-            self.profile.solve_ms += (t_refine - t_solve).as_secs_f64() * 1e3 + first_ms.1;
-            self.profile.refine_ms += refine_ms - first_ms.1;
-            self.profile.solves += 1;
-            self.prev.copy_from(&self.sol);
-            for j in 0..k {
-                for (i, d) in self.scale[..self.nx].iter().enumerate() {
-                    self.sol[(i, j)] *= d;
-                }
-            }
-            self.scatter(q, m);
-            return first_ms.0;
-        }
-        if warm {
-            // Start from the previous solution: sol = prev + K_δ⁻¹ (rhs − K₀ prev).
+        if self.warm_start && self.has_warm {
+            // Start from the previous solution: sol = prev + K_δ⁻¹ (rhs − K₀ prev). Between
+            // local-global iterates the right-hand side changes less and less, so the
+            // refinement below needs fewer steps as the iteration converges.
             self.sol.copy_from(&self.prev);
             let mut resid = Mat::<f64>::zeros(self.nx + self.ny, k);
             self.residual(&mut resid);
@@ -581,33 +553,21 @@ impl GlobalSystem {
                 }
                 rel
             }
-            Accuracy::Exact => self.refine_krylov(resid, rel, rhs_norm, false).0,
+            Accuracy::Exact => self.refine_krylov(resid, rel, rhs_norm),
         }
     }
 
     /// Refinement to the result's accuracy by restarted GMRES cycles preconditioned by the
     /// regularized factor (`krylov`): fewer back-substitutions than plain refinement
     /// (docs/performance.md, `bench deform`'s `refine_steps_per_iteration`).
-    ///
-    /// `warm_first`: `sol` is the previous solution, not yet corrected, and the first
-    /// back-substitution is the warm-start solve; it is not counted in `refine_steps`, and
-    /// its time is returned (with the residual) for the profile's `solve`.
-    fn refine_krylov(
-        &mut self,
-        mut resid: Mat<f64>,
-        mut rel: f64,
-        rhs_norm: f64,
-        warm_first: bool,
-    ) -> (f64, f64) {
+    fn refine_krylov(&mut self, mut resid: Mat<f64>, mut rel: f64, rhs_norm: f64) -> f64 {
         // 1e-14 is the round-off floor of the residual (2.7e-15 to 8e-15 relative on the
         // meshes of `bench deform`): a lower target was never met (docs/performance.md).
         const TARGET: f64 = 1e-14;
         const MAX_STEPS: usize = 30;
         // Directions kept per cycle (memory: two n × k blocks per direction).
         const CYCLE: usize = 10;
-        let mut left = MAX_STEPS + usize::from(warm_first);
-        let mut first_ms = if warm_first { None } else { Some(0.0) };
-        let mut first_cycle = true;
+        let mut left = MAX_STEPS;
         while rel >= TARGET && left > 0 {
             let (kkt, nx, delta) = (&self.kkt, self.nx, self.delta);
             let ldlt = &mut self.ldlt;
@@ -616,13 +576,7 @@ impl GlobalSystem {
                 rhs_norm,
                 TARGET,
                 left.min(CYCLE),
-                &mut |z| {
-                    let t = std::time::Instant::now();
-                    ldlt.solve_in_place(z);
-                    if first_ms.is_none() {
-                        first_ms = Some(t.elapsed().as_secs_f64() * 1e3);
-                    }
-                },
+                &mut |z| ldlt.solve_in_place(z),
                 &mut |z, out| {
                     out.fill(0.0);
                     subtract_product(kkt, nx, delta, z, out);
@@ -638,17 +592,6 @@ impl GlobalSystem {
             self.profile.refine_steps += cycle.steps;
             self.residual(&mut resid);
             let new = krylov::norm(&resid) / rhs_norm;
-            if std::mem::take(&mut first_cycle) && warm_first {
-                self.profile.refine_steps = self.profile.refine_steps.saturating_sub(1);
-                if cycle.stalled && cycle.steps == 1 {
-                    // The warm-start correction alone, as a unit step (inconsistent
-                    // constraints, see `krylov::cycle`): it is the former separate
-                    // warm-start solve bit for bit, and that was always followed by a
-                    // refinement cycle. Keep doing so, so that such iterates stay unchanged.
-                    rel = new;
-                    continue;
-                }
-            }
             // Stop when a cycle stalled (inconsistent constraints: the residual reached
             // their least-squares violation), made no progress, or ended with a true
             // residual far above its own estimate: the round-off floor of the residual
@@ -660,7 +603,7 @@ impl GlobalSystem {
                 break;
             }
         }
-        (rel, first_ms.unwrap_or(0.0))
+        rel
     }
 
     fn scatter(&self, q: &mut [Vec3], m: &mut [Vec3]) {

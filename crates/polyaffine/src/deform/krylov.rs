@@ -324,35 +324,6 @@ mod tests {
         assert!(beat >= 1, "GMRES never far ahead of plain refinement");
     }
 
-    /// The warm start folded into the first cycle (`global`): m + 1 steps from r0 reach a
-    /// residual at most that of the unit step x₁ = K_δ⁻¹ r0 followed by m steps from
-    /// r1 = b − K₀x₁, as the second search space lies in the first (r1 is in the span of r0
-    /// and K₀K_δ⁻¹r0) and the first also frees the unit step's coefficient. Below the
-    /// round-off floor ε‖K₀‖‖x‖ of the residual product the two cannot be told apart.
-    #[test]
-    fn a_cycle_from_the_warm_start_beats_a_unit_step_then_a_cycle() {
-        let (k0, kd, b) = system();
-        let lu = kd.clone().lu();
-        let x1 = lu.solve(&b).expect("regular");
-        let r1 = &b - &k0 * &x1;
-        let mut ahead_above_floor = 0;
-        for m in 1..=3 {
-            let two = &x1 + to_na(&run(&k0, &kd, &r1, m).correction);
-            let two = (&b - &k0 * two).norm();
-            let cyc = run(&k0, &kd, &b, m + 1);
-            assert_eq!(cyc.steps, m + 1, "no stall on a consistent system");
-            let x = to_na(&cyc.correction);
-            let one = (&b - &k0 * &x).norm();
-            let floor = f64::EPSILON * k0.norm() * x.norm();
-            assert!(
-                one <= two * (1.0 + 1e-9) || one <= floor,
-                "m = {m}: {one:e} > {two:e} (floor {floor:e})"
-            );
-            ahead_above_floor += usize::from(one < two && two > floor);
-        }
-        assert!(ahead_above_floor >= 1, "the folded cycle never ahead");
-    }
-
     /// A cycle whose first step removes nothing (as on inconsistent constraints) returns the
     /// plain refinement step K_δ⁻¹ r0 itself, bit for bit.
     #[test]
