@@ -190,8 +190,8 @@ pub(crate) fn cycle(
 
 /// The Frobenius norm, as a plain sum of squares: the residuals and right-hand sides of the
 /// (equilibrated) global system are far from overflow, and faer's overflow-safe `norm_l2`
-/// took 7–8 % of the samples of `bench deform` on six.off and YasIsland.off (perf;
-/// docs/performance.md).
+/// took 6.6–8.6 % of the perf samples of `bench deform` on six.off and YasIsland.off
+/// (docs/performance.md).
 pub(crate) fn norm(a: &Mat<f64>) -> f64 {
     (0..a.ncols())
         .map(|c| col(a, c).iter().map(|x| x * x).sum::<f64>())
