@@ -539,10 +539,10 @@ impl GlobalSystem {
     /// constraints are inconsistent) or the step limit is reached; returns the residual.
     fn refine(&mut self, accuracy: Accuracy) -> f64 {
         let (n, k) = (self.nx + self.ny, self.coords.len());
-        let rhs_norm = self.rhs.norm_l2().max(f64::MIN_POSITIVE);
+        let rhs_norm = krylov::norm(&self.rhs).max(f64::MIN_POSITIVE);
         let mut resid = Mat::<f64>::zeros(n, k);
         self.residual(&mut resid);
-        let rel = resid.norm_l2() / rhs_norm;
+        let rel = krylov::norm(&resid) / rhs_norm;
         match accuracy {
             Accuracy::Iterate => {
                 // One plain refinement step, and no product to report its residual.
@@ -591,7 +591,7 @@ impl GlobalSystem {
             left -= cycle.steps;
             self.profile.refine_steps += cycle.steps;
             self.residual(&mut resid);
-            let new = resid.norm_l2() / rhs_norm;
+            let new = krylov::norm(&resid) / rhs_norm;
             // Stop when a cycle stalled (inconsistent constraints: the residual reached
             // their least-squares violation), made no progress, or ended with a true
             // residual far above its own estimate: the round-off floor of the residual
