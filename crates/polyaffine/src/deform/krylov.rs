@@ -11,6 +11,11 @@
 //!
 //! The columns (x, y, z) are independent systems with the same matrix; they run in lockstep
 //! so that each step reads the factor and the matrix once for all of them.
+//!
+//! Why our own: faer 0.24's iterative solvers are conjugate gradients, BiCGSTAB and LSMR.
+//! K₀ is symmetric indefinite (a KKT matrix), so CG does not apply, and MINRES would need a
+//! positive definite preconditioner, which K_δ is not; BiCGSTAB does not minimize the
+//! residual, so it gives no "never worse than plain refinement" guarantee (tested below).
 
 use faer::{Mat, MatMut};
 
