@@ -191,39 +191,27 @@ fn space_auto_solves_in_the_planar_space_and_says_why() {
     // The written mesh is planar everywhere (this input is planar, held faces included).
     let mesh = polyaffine::io::read_mesh(&out_mesh).unwrap().mesh;
     assert!(polyaffine::quality::PlanaritySummary::of_mesh(&mesh).max <= 1e-8);
-    // A face weight outside [0, 1]: exit 2, the option named, nothing written.
+    // A face weight outside [0, 1] or a negative bending weight: exit 2, the option named,
+    // nothing written.
     let bad_out = dir.join("bad_weight.obj");
-    let out = run(&[
-        p("deform"),
-        &hex,
-        p("--setup"),
-        &setup,
-        p("-o"),
-        &bad_out,
-        p("--face-weight"),
-        p("1.5"),
-    ]);
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("--face-weight must be in [0, 1]"), "{err}");
-    assert!(!bad_out.exists());
-    // A negative bending weight: the same.
-    let out = run(&[
-        p("deform"),
-        &hex,
-        p("--setup"),
-        &setup,
-        p("-o"),
-        &bad_out,
-        p("--bending=-1"),
-    ]);
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        err.contains("--bending must be a non-negative number"),
-        "{err}"
-    );
-    assert!(!bad_out.exists());
+    for (option, needle) in [
+        (
+            &["--face-weight", "1.5"][..],
+            "--face-weight must be in [0, 1]",
+        ),
+        (
+            &["--bending=-1"][..],
+            "--bending must be a non-negative number",
+        ),
+    ] {
+        let mut args: Vec<&Path> = vec![p("deform"), &hex, p("--setup"), &setup, p("-o"), &bad_out];
+        args.extend(option.iter().map(|s| p(s)));
+        let out = run(&args);
+        assert_eq!(out.status.code(), Some(2), "{option:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(needle), "{option:?}: {err}");
+        assert!(!bad_out.exists(), "{option:?}");
+    }
 }
 
 #[test]
