@@ -104,6 +104,9 @@ impl Planarizer {
         let mut by_cause = [0usize; 8];
         by_cause[0] = self.factorizations - f_start;
         let mut kkt = self.stationarity(x, x0);
+        // The exact fit's residual at the current x, if it was computed there (the plain
+        // planarizer refits after every accepted step); the report then reuses it.
+        let mut fitted_kkt = None;
         if trace {
             eprintln!("planarize optimality start: stationarity {kkt:.3e}");
         }
@@ -272,6 +275,7 @@ impl Planarizer {
                 let before = self.factorizations;
                 let r = self.reported_stationarity(x, x0)?;
                 by_cause[7] += self.factorizations - before;
+                fitted_kkt = Some(r);
                 r
             } else {
                 self.stationarity(x, x0)
@@ -293,11 +297,16 @@ impl Planarizer {
             // the remaining violation.
             self.project(x, tol)?;
             self.apply_local_step(local, x);
+            fitted_kkt = None;
         }
         // The reported residual uses multipliers re-estimated at the final mesh with its
         // best-fit planes (λ⁺ of the last step belongs to the step's planes), so it bounds
-        // the least-squares residual from above.
-        let reported = self.reported_stationarity(x, x0)?;
+        // the least-squares residual from above. A rejected last step leaves x, its planes
+        // and the fit's λ as they were, so a fit at this x is not repeated.
+        let reported = match fitted_kkt {
+            Some(r) => r,
+            None => self.reported_stationarity(x, x0)?,
+        };
         by_cause[6] = self.factorizations - f_end;
         if trace {
             eprintln!(
