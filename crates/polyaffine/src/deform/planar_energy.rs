@@ -22,10 +22,13 @@ use super::local::{Energy, best_map};
 use crate::mesh::{FaceList, Vec3};
 use crate::planarize::LocalStep;
 use nalgebra::{DMatrix, DVector, Matrix3};
+use std::cell::RefCell;
 
 /// One face's springs: `first..first + rotation` carry the face map, the next `length`
 /// the edge lengths; `local` holds each spring's (i, j) as positions in the face.
 pub(super) struct FaceSprings {
+    /// Position in `PlanarEnergy::groups` (the face index).
+    index: usize,
     first: usize,
     rotation: usize,
     length: usize,
@@ -48,6 +51,19 @@ pub(super) struct PlanarEnergy {
     /// Per spring: normalized rest difference p_i − p_j.
     rest: Vec<Vec3>,
     groups: Vec<FaceSprings>,
+    /// Per face group: the cross-covariance S of the last [`Self::face_map`] and its
+    /// (T, R). The SQP asks for the map twice at every accepted point (its targets, then
+    /// the Hessian), and the polar decomposition (an SVD) is a large share of a face's
+    /// work; a bitwise-equal S gives the same map, so the cache changes no result.
+    last_map: RefCell<Vec<Option<FaceMap>>>,
+}
+
+/// A face's S and its map (T, R), see [`PlanarEnergy::face_map`].
+#[derive(Clone, Copy)]
+struct FaceMap {
+    s: Matrix3<f64>,
+    t: Matrix3<f64>,
+    r: Matrix3<f64>,
 }
 
 impl PlanarEnergy {
@@ -89,6 +105,7 @@ impl PlanarEnergy {
                 }
             }
             groups.push(FaceSprings {
+                index: groups.len(),
                 first,
                 rotation,
                 length,
@@ -108,6 +125,7 @@ impl PlanarEnergy {
             energy,
             springs,
             rest: spring_rest,
+            last_map: RefCell::new(vec![None; groups.len()]),
             groups,
         }
     }
@@ -126,11 +144,16 @@ impl PlanarEnergy {
             s += (x[i] - x[j]) * d.transpose() * w;
             wd2 += w * d.norm_squared();
         }
+        let mut cache = self.last_map.borrow_mut();
+        if let Some(m) = cache[g.index].filter(|m| m.s == s) {
+            return (m.t, m.s, m.r);
+        }
         let r = best_map(Energy::Arap, &s);
         let t = match self.energy {
             Energy::Arap => r,
             Energy::Asap => r * ((r.transpose() * s).trace().max(0.0) / wd2),
         };
+        cache[g.index] = Some(FaceMap { s, t, r });
         (t, s, r)
     }
 

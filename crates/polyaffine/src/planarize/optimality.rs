@@ -263,7 +263,11 @@ impl Planarizer {
             for (l, nl) in self.lambda.iter_mut().zip(&new_lambda) {
                 *l += alpha * (nl - *l);
             }
-            self.apply_local_step(local, x);
+            // The spring targets are already the trial's, i.e. the local step at x: only
+            // the Hessian corrections are new.
+            if let Some(l) = local {
+                self.face_hessian = l.hessian_corrections(x, &self.spring_targets);
+            }
             // The plain planarizer stops on the measure it reports (the exact fit, planes
             // eliminated). The residual with the step's multipliers and planes as unknowns
             // weighs the planes' rows by the face size, so it can read 30× lower
