@@ -45,7 +45,8 @@ import time
 import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-POLYAFFINE = os.path.join(ROOT, "target", "release", "polyaffine")
+# POLYAFFINE_BIN overrides the binary (e.g. a saved "before" build, to alternate the two).
+POLYAFFINE = os.environ.get("POLYAFFINE_BIN", os.path.join(ROOT, "target", "release", "polyaffine"))
 
 
 def read_mesh(path):

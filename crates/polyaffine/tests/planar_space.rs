@@ -506,6 +506,10 @@ fn default_energy_meets_the_edge_ratio_bounds() {
 /// factorization at the trial point (`Planarizer::project_one_factorization`). Before, the
 /// retraction refactored at every Gauss–Newton projection and these edits took 5.9 and 8.0
 /// factorizations per iteration (165 in 28, 336 in 42; docs/planar-space.md, "Cost").
+/// And the iterations: with the per-face projection as the fallback of an indefinite exact
+/// matrix they took 25 and 33 iterations (75 and 117 factorizations); with the
+/// Gauss–Newton fallback and the exact matrix skipped for two iterations after a failure,
+/// 12 and 20 (33 and 75). The bounds leave room for round-off changes of the warm start.
 #[test]
 fn sqp_iterations_cost_few_factorizations() {
     let six = data_mesh("six_planarized.obj");
@@ -521,6 +525,15 @@ fn sqp_iterations_cost_few_factorizations() {
         assert!(
             fact <= 4 * it + 8,
             "{name}: {fact} factorizations in {it} iterations"
+        );
+        let (max_it, max_fact) = if name == "six lift" {
+            (18, 50)
+        } else {
+            (26, 100)
+        };
+        assert!(
+            it <= max_it && fact <= max_fact,
+            "{name}: {it} iterations, {fact} factorizations"
         );
     }
 }

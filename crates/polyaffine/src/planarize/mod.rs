@@ -158,6 +158,12 @@ const CHORD_MIN_CONTRACTION: f64 = 0.8;
 /// straight to the per-face projection for this many iterations before trying it again.
 const EXACT_RETRY_INTERVAL: usize = 4;
 
+/// The same for the planar space's SQP (with springs), whose fallback after a failed exact
+/// matrix is the Gauss–Newton step: factorizations six lift / quadmesh bend / YasIsland
+/// bend 50 / 86 / 36 without skipping, 47 / 84 / 36 at 2, 33 / 75 / 36 at 3, 33 / 85 / 36
+/// at 4, 35 / 74 / 36 at 5 (docs/planar-space.md, "Cost").
+const SPRINGS_EXACT_RETRY_INTERVAL: usize = 3;
+
 /// Iteration limit of the optimality phase.
 const OPTIMALITY_MAX_ITERATIONS: usize = 60;
 

@@ -123,10 +123,11 @@ impl Planarizer {
             // Exact Lagrangian curvature first; where it is indefinite, the per-face
             // projection (and only then a proximal shift).
             // An indefinite matrix tends to stay indefinite for a while, so after a failure
-            // the doomed factorization is skipped for `EXACT_RETRY_INTERVAL` − 1 iterations.
-            // (Plain planarizer only: with springs the exact matrix fails only now and then,
-            // and skipping it cost iterations, six_planarized lift 45 instead of 35.)
-            let try_exact = trial_shift == 0.0 && (skip_exact == 0 || !self.springs.is_empty());
+            // the doomed factorization is skipped for `EXACT_RETRY_INTERVAL` − 1 iterations
+            // (with springs `SPRINGS_EXACT_RETRY_INTERVAL` − 1: measured with the
+            // Gauss–Newton fallback below; with the per-face projection as the fallback,
+            // skipping cost iterations, six_planarized lift 45 instead of 35).
+            let try_exact = trial_shift == 0.0 && skip_exact == 0;
             skip_exact = skip_exact.saturating_sub(1);
             self.convexify = false;
             let mut ok = try_exact && self.shifted_step(x, x0, true, 0.0, &mut step)?;
@@ -134,9 +135,24 @@ impl Planarizer {
                 by_cause[if ok { 1 } else { 2 }] += 1;
             }
             if try_exact && !ok {
-                skip_exact = EXACT_RETRY_INTERVAL - 1;
+                skip_exact = if self.springs.is_empty() {
+                    EXACT_RETRY_INTERVAL
+                } else {
+                    SPRINGS_EXACT_RETRY_INTERVAL
+                } - 1;
             }
             let f_conv = self.factorizations;
+            // With springs (the planar space) an indefinite (or skipped) exact matrix falls
+            // back to the Gauss–Newton constraint part first: the energy's own Hessian
+            // (per face ⪰ 0) and the constraints' ρJᵀJ, without the multipliers' curvature,
+            // which is what made the matrix indefinite. The per-face projection of the whole
+            // block (energy plus constraint curvature) clamps that curvature face by face and
+            // gave much shorter steps: six lift 25 → 15 iterations, quadmesh bend 33 → 19
+            // with this fallback (docs/planar-space.md, "Cost"). Only if it does not factor
+            // the projection (and then a proximal shift) follows.
+            if !ok && trial_shift == 0.0 && !self.springs.is_empty() {
+                ok = self.shifted_step(x, x0, false, 0.0, &mut step)?;
+            }
             self.convexify = true;
             while !ok && trial_shift <= 1e4 * w {
                 if self.shifted_step(x, x0, true, trial_shift, &mut step)? {
