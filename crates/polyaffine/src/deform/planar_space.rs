@@ -59,7 +59,12 @@
 //! cross-covariance; e/|e| for the length springs) sets the targets, and the exact
 //! per-face Hessian of E (projected to ⪰ 0 where it is indefinite, see
 //! `PlanarEnergy::hessian_correction`) replaces K_f, so the steps are (projected) Newton
-//! steps. The SQP's penalty factor is the energy's (`planar_energy::PENALTY_FACTOR`, 1e-2
+//! steps. With the multipliers' constraint curvature the matrix can be indefinite (far from
+//! the solution, where λ is poor); such an iteration takes the Gauss–Newton step instead
+//! (the same energy Hessian, the constraints' ρJᵀJ only) and the next two skip the exact
+//! matrix. That fallback gives much longer steps than projecting each face's whole block
+//! (energy plus constraint curvature) to ⪰ 0: six lift 25 → 12 iterations, quadmesh bend
+//! 33 → 20 (docs/planar-space.md, "Cost"). The SQP's penalty factor is the energy's (`planar_energy::PENALTY_FACTOR`, 1e-2
 //! instead of the planarizer's 1e2: the large penalty capped the steps along nearly
 //! dependent planarity constraints, and YasIsland's bend did not converge).
 //! (Measured and dropped: trying the unprojected Hessian first, used whenever the whole

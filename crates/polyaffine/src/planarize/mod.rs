@@ -68,9 +68,11 @@
 //! projection's matrix factored once at the current mesh, and only if neither contracts the
 //! violation the refactoring snap projection at the trial point. (The planar space of
 //! `deform`, with springs, retracts each trial with one factorization at the trial point,
-//! `project_one_factorization`, halving a trial it cannot retract, and tries the exact
-//! matrix every iteration: there the chord at the iterate and the skip cost iterations,
-//! docs/planarize.md and docs/planar-space.md, "Cost".) A step is
+//! `project_one_factorization`, halving a trial it cannot retract: there the chord at the
+//! iterate cost iterations. Where its exact matrix is indefinite it takes the Gauss–Newton
+//! step (no multiplier curvature) instead of the per-face projection, and skips the exact
+//! matrix for the next `SPRINGS_EXACT_RETRY_INTERVAL` − 1 iterations; docs/planarize.md and
+//! docs/planar-space.md, "Cost".) A step is
 //! kept only if the retraction reaches the tolerance and the Lagrangian E + λ⁺ᵀc decreased
 //! (up to a 1e-13 relative round-off allowance; λ⁺ of the step, so the violation left under
 //! the tolerance does not count at first order), or, when the change is within the merit's
