@@ -129,12 +129,13 @@ fn bad_input_exits_2_and_writes_nothing() {
 }
 
 /// `--least-movement` runs the optimality phase: the report carries its stationarity
-/// residual (≤ 1e-6), and the movement is no larger than without it (the default stops at
-/// a planar mesh that is not the closest one).
+/// residual (≤ 1e-6), lower than the default's, and the movement is smaller. On
+/// hex_mesh.obj the default stops at a planar mesh that is not the closest one (its
+/// residual is about 0.5).
 #[test]
 fn least_movement_reports_stationarity_and_moves_less() {
     let dir = temp_dir("least-movement");
-    let mesh = bumpy_grid(&dir);
+    let mesh = Path::new(env!("CARGO_MANIFEST_DIR")).join("../polyaffine/tests/data/hex_mesh.obj");
     let solve = |flag: Option<&str>, name: &str| {
         let (out, rep) = (
             dir.join(format!("{name}.obj")),
@@ -154,12 +155,12 @@ fn least_movement_reports_stationarity_and_moves_less() {
     let s_plain = plain["stationarity_residual"].as_f64().unwrap();
     let s = least["stationarity_residual"].as_f64().unwrap();
     assert!(s <= 1e-6, "stationarity {s:.3e}");
-    assert!(s < s_plain, "least {s:.3e} vs plain {s_plain:.3e}");
+    assert!(s_plain > 0.1, "default stationarity {s_plain:.3e}");
     assert!(least["converged"].as_bool().unwrap());
     assert!(least["output_planarity"]["max"].as_f64().unwrap() <= 1e-8);
     // Σ|d|², the objective, from the written meshes (vertex order is kept).
-    let vertices = |name: &str| -> Vec<[f64; 3]> {
-        std::fs::read_to_string(dir.join(name))
+    let vertices = |path: &Path| -> Vec<[f64; 3]> {
+        std::fs::read_to_string(path)
             .unwrap()
             .lines()
             .filter(|l| l.starts_with("v "))
@@ -173,25 +174,18 @@ fn least_movement_reports_stationarity_and_moves_less() {
             })
             .collect()
     };
-    let input: Vec<[f64; 3]> = (0..16)
-        .map(|k| {
-            let (i, j) = (k % 4, k / 4);
-            let lifted = (1..3).contains(&i) && (1..3).contains(&j);
-            [i as f64, j as f64, if lifted { 0.3 } else { 0.0 }]
-        })
-        .collect();
+    let input = vertices(&mesh);
     let movement = |name: &str| -> f64 {
-        vertices(name)
+        vertices(&dir.join(name))
             .iter()
             .zip(&input)
             .map(|(a, b)| (0..3).map(|c| (a[c] - b[c]).powi(2)).sum::<f64>())
             .sum()
     };
     let (m_plain, m_least) = (movement("plain.obj"), movement("least.obj"));
-    assert!(
-        m_least <= m_plain * (1.0 + 1e-9),
-        "{m_least:.6e} > {m_plain:.6e}"
-    );
+    // hex_mesh.obj: Σ|d|² 8.66e-3 against 1.41e-2 in units of the squared diagonal
+    // (docs/planarize.md), i.e. well below 0.9 of the default's.
+    assert!(m_least <= 0.9 * m_plain, "{m_least:.6e} vs {m_plain:.6e}");
 }
 
 /// docs/planarize.md: with `--fixed SETUP`, the handles and the vertices outside the ROI stay

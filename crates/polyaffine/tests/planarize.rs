@@ -595,9 +595,12 @@ fn assert_kkt_point(name: &str, mesh: &PolyMesh, options: &PlanarizeOptions) {
     // quadmesh.obj the step's own residual (planes as unknowns) stopped it at 3.5e-7.
     assert!(reported <= 1e-7, "{name}: reported {reported:.3e}");
     // The reported residual (the solver's own fit, sparse normal equations with planes
-    // eliminated) is the same quantity as the independent dense fit: within 1 %.
+    // eliminated) is the same quantity as the independent dense fit: within 1 %. Below
+    // 1e-10 both are round-off (quadmesh_planar.obj ends at 3.6e-14 against 1.0e-13,
+    // six_planarized.obj at 4.7e-12 against 1.3e-11, with exact Newton steps): there only
+    // both being that small is asserted.
     assert!(
-        (reported - r).abs() <= 0.01 * r,
+        (reported - r).abs() <= 0.01 * r || (r <= 1e-10 && reported <= 1e-10),
         "{name}: reported {reported:.3e} vs independent {r:.3e}"
     );
 }

@@ -56,12 +56,18 @@
 //! With [`PlanarizeOptions::least_movement`], an **optimality** phase follows: SQP on the
 //! constraint manifold for the original problem (closeness anchored at the input again).
 //! It starts from least-squares multiplier estimates at the planar mesh. Each iteration
-//! takes one SQP step with the Lagrangian curvature; where that matrix is indefinite (its
-//! factorization fails), each face's block of it (with the face's share of the closeness
-//! diagonal) is projected onto the positive semi-definite cone by a small eigen
-//! decomposition ("projected Newton", so no global shift slows every direction; a proximal
-//! shift μI is only the last resort; in `planarize`, after the exact matrix failed it is
-//! tried again only every `EXACT_RETRY_INTERVAL` iterations). The step is retracted onto
+//! takes one SQP step with the exact Lagrangian curvature (`linearize`: with the plane
+//! step's proximal term left out of this matrix, the step is the Newton step of the
+//! problem, checked against an independent dense Newton step in `newton_step_check`;
+//! with it, the steps were up to 0.58 shorter and converged only linearly). Where that
+//! matrix is indefinite (its factorization fails; the problem is not convex), the exact
+//! curvature plus a proximal shift μI on the positions (Levenberg–Marquardt, μ ≤
+//! `SHIFT_LIMIT` w_c, starting at a quarter of the last one), then the exact matrix with
+//! the plane step's proximal term, then each face's block (with the face's share of the
+//! closeness diagonal) projected onto the positive semi-definite cone by a small eigen
+//! decomposition ("projected Newton") with a growing shift; after the exact matrix (or
+//! the shifted one) failed it is tried again only every `EXACT_RETRY_INTERVAL`
+//! iterations. The step is retracted onto
 //! the planar set by the chord method (`project_chord`): solves of the step's own system with
 //! the step's Jacobian and the constraint values at the current point (so the right-hand
 //! side −ρJᵀc stays in the range of Jᵀ and the penalty cancels), else with the snap
@@ -87,10 +93,9 @@
 //! dense least-squares multiplier fit with the planes eliminated (tests/planarize.rs,
 //! `result_is_a_kkt_point_of_least_movement`: ≤ 1e-6 on hex_mesh.obj and
 //! quadmesh_planar.obj, `mixed_mesh_result_is_a_kkt_point` on a 4/6/8 mixed mesh), which
-//! also checks that the reported value agrees with the independent one within a factor 2.
-//! On dragon_quad.off the exact SQP matrix is indefinite at every iteration and the
-//! projected steps converge only linearly (60 iterations without reaching 1e-7), so the
-//! phase stays opt-in (docs/planarize.md has the measurements).
+//! also checks that the reported value agrees with the independent one within 1 %.
+//! On dragon_quad.off the phase is far slower than the default (docs/planarize.md has the
+//! measurements), so it stays opt-in.
 //!
 //! Without the optimality phase, the same fit at the result still gives a finite
 //! `stationarity_residual`, which tells how far from first-order optimal the snap result
@@ -122,6 +127,8 @@ use std::time::Instant;
 
 mod diagnose;
 mod multipliers;
+#[cfg(test)]
+mod newton_step_check;
 mod optimality;
 mod pattern;
 mod step;
@@ -156,9 +163,13 @@ const CHORD_MAX_SOLVES: usize = 20;
 /// (it converges linearly; a slower rate means its matrix is too far from the current one).
 const CHORD_MIN_CONTRACTION: f64 = 0.8;
 
-/// After the exact Lagrangian curvature failed to factor, the optimality phase goes
-/// straight to the per-face projection for this many iterations before trying it again.
+/// After the exact Lagrangian curvature (or its Levenberg–Marquardt shift) failed to
+/// factor, the optimality phase skips it for this many iterations minus one.
 const EXACT_RETRY_INTERVAL: usize = 4;
+
+/// Largest proximal shift (relative to the closeness weight) of the optimality phase's
+/// Levenberg–Marquardt fallback, `optimality_phase_with`.
+const SHIFT_LIMIT: f64 = 4.0;
 
 /// The same for the planar space's SQP (with springs), whose fallback after a failed exact
 /// matrix is the Gauss–Newton step: factorizations six lift / quadmesh bend / YasIsland
@@ -337,6 +348,9 @@ pub struct Planarizer {
     /// Project each face's block of the SQP matrix onto the positive semi-definite cone
     /// (optimality phase only; see `linearize`).
     convexify: bool,
+    /// Keep the plane step's proximal term in the Newton matrix too (an optimality-phase
+    /// fallback; see `linearize`).
+    plane_proximal: bool,
     /// Per vertex: number of active faces it belongs to (shares the closeness diagonal
     /// among them for the per-face projection).
     active_valence: Vec<u32>,

@@ -43,9 +43,9 @@ impl Planarizer {
 
     /// The optimality phase (see `solve`): SQP from the feasible `x` towards a KKT point
     /// of min E(x − x0) subject to planarity. It starts from least-squares multipliers and
-    /// takes projected-Newton SQP steps (the Lagrangian curvature with each face's block
-    /// clamped to positive semi-definite, see `linearize`; a proximal shift only if the
-    /// factorization still fails), with a backtracking line search on the
+    /// takes SQP steps with the exact Lagrangian curvature (where that matrix is
+    /// indefinite, shifted, then with each face's block clamped to positive
+    /// semi-definite, see the loop and `linearize`), with a backtracking line search on the
     /// augmented-Lagrangian merit and the proximal multiplier update, one factorization per
     /// iteration. It stops when the relative stationarity residual is ≤
     /// `STATIONARITY_TOLERANCE` and every movable face is within `tol`, then polishes
@@ -113,8 +113,10 @@ impl Planarizer {
         let mut trial = x.clone();
         let mut iterations = 0;
         let mut shift = 0.0f64;
-        // Iterations left before the exact curvature is tried again after it failed.
+        // Iterations left before the exact curvature (the shifted one) is tried again after
+        // it failed.
         let mut skip_exact = 0usize;
+        let mut skip_shift = 0usize;
         while iterations < max_iterations
             && !(kkt <= stationarity_tolerance && self.movable_planarity(x).max <= tol)
         {
@@ -153,7 +155,47 @@ impl Planarizer {
             if !ok && trial_shift == 0.0 && !self.springs.is_empty() {
                 ok = self.shifted_step(x, x0, false, 0.0, &mut step)?;
             }
+            // Plain planarizer: where the exact matrix is indefinite (the problem is not
+            // convex, and the path from the snap result to a minimum can cross such a
+            // region), the exact curvature plus a proximal shift μI on the positions
+            // (Levenberg–Marquardt): μ starts at a quarter of the last iteration's and grows
+            // 4× per failed factorization, so the step stays the Newton step in every
+            // direction of positive curvature above μ. Up to μ = `SHIFT_LIMIT` w only (a
+            // larger shift outweighs the closeness term and leaves short steps; after it
+            // failed, it waits as the exact matrix does). Then the exact matrix with the
+            // plane step's proximal term (see `linearize`), which is positive definite more
+            // often, and last the per-face projection with a growing shift. (The projection
+            // first, as before, is much stiffer where many faces are indefinite:
+            // eight-smoothed-quads.off took 36 projected steps near 1e-2 stationarity,
+            // against 4 shifted ones.)
+            if !ok && self.springs.is_empty() && skip_shift == 0 {
+                let mut mu = trial_shift.max(1e-2 * w);
+                while !ok && mu <= SHIFT_LIMIT * w {
+                    ok = self.shifted_step(x, x0, true, mu, &mut step)?;
+                    if !ok {
+                        mu *= 4.0;
+                    }
+                }
+                if ok {
+                    trial_shift = mu;
+                } else {
+                    skip_shift = EXACT_RETRY_INTERVAL - 1;
+                }
+            } else {
+                skip_shift = skip_shift.saturating_sub(1);
+            }
+            if !ok && self.springs.is_empty() {
+                self.plane_proximal = true;
+                ok = self.shifted_step(x, x0, true, 0.0, &mut step)?;
+                self.plane_proximal = false;
+                if ok {
+                    trial_shift = 0.0;
+                }
+            }
             self.convexify = true;
+            if !ok && self.springs.is_empty() {
+                trial_shift = 0.0;
+            }
             while !ok && trial_shift <= 1e4 * w {
                 if self.shifted_step(x, x0, true, trial_shift, &mut step)? {
                     ok = true;

@@ -278,6 +278,7 @@ impl Planarizer {
             penalty,
             factorizations: 0,
             convexify: false,
+            plane_proximal: false,
             active_valence,
             spring_targets: vec![Vec3::zeros(); springs.len()],
             springs,

@@ -427,15 +427,32 @@ impl Planarizer {
                 self.corner_g[s + i] = gi;
                 self.corner_y[s + i] = y;
             }
-            // A vanishing proximal term on the plane step keeps the 3×3 block invertible
-            // for any face shape; it changes the path, not the fixed point.
-            let reg = 1e-10 * rho;
-            hqq[(0, 0)] += reg * spread;
-            hqq[(1, 1)] += reg * spread;
-            hqq[(2, 2)] += reg * k as f64;
+            // A small proximal term δ on the plane step keeps the 3×3 plane block
+            // invertible for any face shape; it changes the path, not the fixed point. It
+            // is not small in its effect: tiny as δ = 1e-10 ρ is next to ρG (G = Σ g_i g_iᵀ),
+            // the Schur complement below passes it on to the vertices as
+            // ρ J_xᵀ J_q (G⁻¹ − (G + δ)⁻¹) J_qᵀ J_x, of the order of the closeness term itself
+            // (up to 0.49 against 1 on eight-smoothed-quads.off at the optimality phase's ρ).
+            // So the Newton step (`newton`, the Lagrangian curvature) goes without it unless
+            // the block needs it or `plane_proximal` asks for it: with it, the SQP steps of
+            // the optimality phase came out at 0.42 of the Newton step and converged only
+            // linearly, at about 0.58 per iteration. The Gauss–Newton steps (projections,
+            // the snap phase) keep it: it stiffens the plane rotations they take. So does
+            // the planar space (springs), which stops at a stationarity of 1e-3, where the
+            // linear rate costs little: without it YasIsland's bend took 13 SQP iterations
+            // instead of 11 (`scripts/compare_shapeop.py --no-shapeop`).
+            let proximal = 1e-10 * rho;
+            let mut reg = if newton && !self.plane_proximal && self.springs.is_empty() {
+                0.0
+            } else {
+                proximal
+            };
             let mut use_curv = newton;
             let hinv = loop {
                 let mut h = hqq;
+                h[(0, 0)] += reg * spread;
+                h[(1, 1)] += reg * spread;
+                h[(2, 2)] += reg * k as f64;
                 if use_curv {
                     // ∂²c_i/∂a² = ∂²c_i/∂b² = −n·(x_i − m) (the normal moves on a sphere).
                     h[(0, 0)] -= curv;
@@ -443,6 +460,7 @@ impl Planarizer {
                 }
                 match h.cholesky() {
                     Some(ch) => break ch.inverse(),
+                    None if reg == 0.0 => reg = proximal,
                     None if use_curv => use_curv = false,
                     None => {
                         return Err(Error::Numerical(format!(
