@@ -127,7 +127,17 @@ impl SparseLdlt {
     /// Symbolic analysis of `pattern` (done once per pattern), with faer's choice between
     /// the simplicial and the supernodal factorization.
     pub fn analyze(pattern: &SymmetricPattern, signs: Vec<i8>) -> Result<Self> {
-        Self::analyze_with(pattern, signs, SupernodalThreshold::AUTO)
+        Self::analyze_with(pattern, signs, SupernodalThreshold::AUTO, None)
+    }
+
+    /// [`Self::analyze`] with a given elimination order (`order[k]` is the unknown
+    /// eliminated k-th), e.g. [`amd_order`] adjusted by the caller.
+    pub fn analyze_ordered(
+        pattern: &SymmetricPattern,
+        signs: Vec<i8>,
+        order: &[usize],
+    ) -> Result<Self> {
+        Self::analyze_with(pattern, signs, SupernodalThreshold::AUTO, Some(order))
     }
 
     /// [`Self::analyze`] preferring the supernodal (dense-block) factorization, for
@@ -135,19 +145,33 @@ impl SparseLdlt {
     /// keeps them simplicial, which factors hex_mesh.obj's system about 1.6× slower
     /// (docs/planarize.md, "Against mpfp").
     pub fn analyze_blocked(pattern: &SymmetricPattern, signs: Vec<i8>) -> Result<Self> {
-        Self::analyze_with(pattern, signs, SupernodalThreshold(0.25))
+        Self::analyze_with(pattern, signs, SupernodalThreshold(0.25), None)
     }
 
     fn analyze_with(
         pattern: &SymmetricPattern,
         signs: Vec<i8>,
         supernodal: SupernodalThreshold,
+        order: Option<&[usize]>,
     ) -> Result<Self> {
         assert_eq!(signs.len(), pattern.n);
+        let inverse = order.map(|o| {
+            let mut inv = vec![0usize; o.len()];
+            for (k, &i) in o.iter().enumerate() {
+                inv[i] = k;
+            }
+            inv
+        });
+        let ordering = match (order, &inverse) {
+            (Some(o), Some(inv)) => {
+                SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(o, inv, pattern.n))
+            }
+            _ => SymmetricOrdering::Amd,
+        };
         let symbolic = factorize_symbolic_cholesky(
             pattern.symbolic.as_ref(),
             Side::Lower,
-            SymmetricOrdering::Amd,
+            ordering,
             CholeskySymbolicParams {
                 supernodal_flop_ratio_threshold: supernodal,
                 ..Default::default()
@@ -237,4 +261,24 @@ impl SparseLdlt {
     pub fn factor_nnz(&self) -> usize {
         self.values.len()
     }
+}
+
+/// faer's AMD elimination order of `pattern` (the one [`SparseLdlt::analyze`] uses):
+/// `order[k]` is the unknown eliminated k-th.
+pub fn amd_order(pattern: &SymmetricPattern) -> Result<Vec<usize>> {
+    use faer::sparse::linalg::amd;
+    let n = pattern.n;
+    let nnz = pattern.symbolic.row_idx().len();
+    let mut perm = vec![0usize; n];
+    let mut inv = vec![0usize; n];
+    let mut mem = MemBuffer::new(amd::order_maybe_unsorted_scratch::<usize>(n, nnz));
+    amd::order_maybe_unsorted(
+        &mut perm,
+        &mut inv,
+        pattern.symbolic.as_ref(),
+        amd::Control::default(),
+        MemStack::new(&mut mem),
+    )
+    .map_err(|e| Error::Numerical(format!("AMD ordering failed: {e:?}")))?;
+    Ok(perm)
 }

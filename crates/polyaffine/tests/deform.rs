@@ -1008,3 +1008,78 @@ fn the_global_step_has_one_m_per_face_and_n_minus_3_rows_per_face() {
         assert_eq!(s.report.constraints, rows);
     }
 }
+
+/// A (nx × ny)-quad grid on the saddle z = bend · x · y: every quad is non-planar (its
+/// twist is bend · hx · hy), so the global step eliminates every normal image.
+fn saddle(nx: usize, ny: usize, bend: f64) -> PolyMesh {
+    let mut pts = Vec::new();
+    for j in 0..=ny {
+        for i in 0..=nx {
+            let (x, y) = (i as f64 / nx as f64, j as f64 / ny as f64 * 0.8);
+            pts.push(Vec3::new(x, y, bend * x * y));
+        }
+    }
+    let id = |i: usize, j: usize| j * (nx + 1) + i;
+    let faces: Vec<Vec<usize>> = (0..ny)
+        .flat_map(|j| {
+            (0..nx).map(move |i| vec![id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)])
+        })
+        .collect();
+    PolyMesh::from_faces(pts, &faces).unwrap()
+}
+
+#[test]
+fn eliminated_normal_images_give_the_kkt_result_and_a_stationary_point() {
+    // deform/global.rs, "Eliminating m_f of non-planar quads": the SPD system over the
+    // vertices is an exact reformulation. Checked against the KKT form of the same
+    // deformer (elimination off) and, independently, by the first-order conditions of the
+    // stated energy in the paper's (q, A) parametrization.
+    let (nx, ny) = (8, 6);
+    let mesh = saddle(nx, ny, 1.5);
+    let nf = mesh.num_faces();
+    let json = serde_json::json!({"roi": "all", "handles": [
+        {"vertices": (0..=nx).collect::<Vec<_>>()},
+        {"vertices": (0..=nx).map(|i| ny * (nx + 1) + i).collect::<Vec<_>>(),
+         "translate": [0.2, 0.1, 0.3]}]});
+    let setup = resolve(&mesh, &json.to_string());
+    let opts = DeformOptions {
+        tol: 1e-10,
+        max_iters: 2000,
+        ..Default::default()
+    };
+    let mut d = Deformer::new(&mesh, &setup, &opts).unwrap();
+    let held = d.handle_vertices().to_vec();
+    let s = d.solve(&d.targets_from_setup(&setup)).unwrap();
+    assert_eq!(s.report.eliminated_faces, nf);
+    assert_eq!(s.report.constraints, 0);
+    assert_eq!(s.report.unknowns, mesh.num_vertices() - held.len());
+    assert!(s.report.converged);
+    assert_monotone(&s.report.energy_history);
+
+    let mut kkt =
+        Deformer::with_global_options(&mesh, &setup, &opts, Deformer::KKT_DELTA, f64::INFINITY)
+            .unwrap();
+    let s0 = kkt.solve(&kkt.targets_from_setup(&setup)).unwrap();
+    assert_eq!((s0.report.eliminated_faces, s0.report.constraints), (0, nf));
+    assert_eq!(s.report.iterations, s0.report.iterations);
+    let diag = bounding_box_diagonal(&mesh.positions);
+    let dq = max_dist(&s.positions, &s0.positions) / diag;
+    let de = (s.report.energy - s0.report.energy).abs() / s0.report.energy;
+    eprintln!(
+        "{} iterations; positions differ by {dq:.1e} of the diagonal, energies by {de:.1e}",
+        s.report.iterations
+    );
+    assert!(dq <= 1e-10 && de <= 1e-12, "{dq:e} {de:e}");
+
+    let (e, stationarity, viol) = first_order_check(&mesh, &s, Energy::Arap, opts.lambda, &held);
+    assert!(
+        (e - s.report.energy).abs() <= 1e-10 * e,
+        "{e} {}",
+        s.report.energy
+    );
+    assert!(viol <= 1e-12, "eq. 2 violated by {viol:e}");
+    assert!(
+        stationarity <= 1e-8,
+        "stationarity residual {stationarity:e}"
+    );
+}

@@ -22,6 +22,24 @@
 //!
 //! The matrix depends only on the mesh, the active faces and which vertices are held, so it
 //! is factored once; each iteration only rebuilds the right-hand side and back-substitutes.
+//!
+//! # Eliminating m_f of non-planar quads
+//! A quad has one compatibility row per coordinate, r·q_f + c_f m_f = 0 (`affine`), whose
+//! coefficient c_f on m_f measures the rest face's non-planarity (it is 0 for a planar
+//! face: four points in general position fix an affine map of space, four coplanar ones do
+//! not). Where |c_f| is at least [`GlobalSystem::ELIMINATION_THRESHOLD`] times the row's
+//! norm, the row is solved for m_f = −(1/c_f) r·q_f and substituted into every term that
+//! contains m_f (the face term of eq. 4 and the Dirichlet pairs of eq. 5, which then couple
+//! the neighbours' vertices instead of their normal images). This is an exact
+//! reformulation, not a penalty: the eliminated problem has exactly the feasible set and
+//! the energy of the original one, and its unknowns are fewer (no m_f, no row, no
+//! multiplier). The substitution is local to the face, so it adds no Schur-complement
+//! fill. When every row is eliminated (a mesh of non-planar quads and triangles), the
+//! global matrix is SPD: one back-substitution is the exact solution, and no δ and no
+//! refinement are involved (the refinement exists to undo δ). The stiffness of an
+//! eliminated face grows like 1/c_f², which bounds the threshold from below
+//! (docs/performance.md measures it). Near-planar faces keep their m_f and row, and the
+//! KKT path stays for them.
 
 use super::krylov;
 use crate::affine::CompatibilitySystem;
@@ -31,6 +49,7 @@ use crate::mesh::Vec3;
 use faer::Mat;
 use faer::sparse::SparseColMat;
 use nalgebra::Matrix3;
+use product::subtract_product;
 
 pub(crate) const NONE: usize = usize::MAX;
 
@@ -74,8 +93,13 @@ pub(crate) struct GlobalSystem {
     pub coords: Vec<usize>,
     /// Per vertex: unknown index, or NONE if held in these coordinates.
     pub free: Vec<usize>,
-    /// Per polygon: unknown index of m_p, or NONE (inactive).
+    /// Per polygon: unknown index of m_p, or NONE (inactive, or m_p eliminated).
     pub m_index: Vec<usize>,
+    /// Polygons whose m_p is eliminated (see [`Elimination`]): m_p = Σ_j g_j q_{v_j}, as
+    /// (polygon, range into `elim_terms`).
+    elim_polygons: Vec<(usize, std::ops::Range<usize>)>,
+    /// (vertex, g_j) terms of the eliminated polygons' m_p.
+    elim_terms: Vec<(usize, f64)>,
     nx: usize,
     ny: usize,
     delta: f64,
@@ -124,19 +148,35 @@ impl GlobalSystem {
     /// of [`GlobalSystem::new`].
     pub const DEFAULT_DELTA: f64 = 1e-8;
 
+    /// Smallest |c_f| / ‖row‖ at which a quad's m_f is eliminated (module docs,
+    /// "Eliminating m_f"); `f64::INFINITY` keeps every row.
+    pub const ELIMINATION_THRESHOLD: f64 = 3e-3;
+
     pub fn new(problem: &Problem, coords: Vec<usize>, held: &[bool]) -> Result<Self> {
         Self::with_delta(problem, coords, held, Self::DEFAULT_DELTA)
     }
 
-    /// Like `new`, with the multiplier regularization δ. Refinement contracts the error
-    /// along a constraint direction of (scaled) singular value σ by δ / (δ + σ²) per step,
-    /// so a smaller δ needs fewer refinement steps on nearly dependent rows (near-planar
-    /// faces), at the price of a less accurate first back-substitution.
+    /// `with_options` at the default elimination threshold.
     pub fn with_delta(
         problem: &Problem,
         coords: Vec<usize>,
         held: &[bool],
         delta: f64,
+    ) -> Result<Self> {
+        Self::with_options(problem, coords, held, delta, Self::ELIMINATION_THRESHOLD)
+    }
+
+    /// Like `new`, with the multiplier regularization δ and the elimination threshold
+    /// (module docs). Refinement contracts the error along a constraint direction of
+    /// (scaled) singular value σ by δ / (δ + σ²) per step, so a smaller δ needs fewer
+    /// refinement steps on nearly dependent rows (near-planar faces), at the price of a
+    /// less accurate first back-substitution.
+    pub fn with_options(
+        problem: &Problem,
+        coords: Vec<usize>,
+        held: &[bool],
+        delta: f64,
+        elimination_threshold: f64,
     ) -> Result<Self> {
         let nv = held.len();
         let np = problem.polygon_vertices.len();
@@ -157,13 +197,54 @@ impl GlobalSystem {
                 nx += 1;
             }
         }
+        // Eliminated polygons: a single row (quads) whose m-coefficient c is large enough.
+        // m_p = Σ_j g_j q_{v_j} with g_j = −r_j / c; the map operator becomes
+        // op_j + g_j op_m over the vertices alone.
+        let mut eliminated: Vec<Option<Vec<f64>>> = vec![None; np];
+        for p in 0..np {
+            if !problem.active[p] || problem.compat.num_rows(p) != 1 {
+                continue;
+            }
+            let row = problem.compat.row(p, 0);
+            let (c, r) = row.split_last().expect("a row has the m coefficient");
+            let norm = row.iter().map(|x| x * x).sum::<f64>().sqrt();
+            if c.abs() >= elimination_threshold * norm {
+                eliminated[p] = Some(r.iter().map(|rj| -rj / c).collect());
+            }
+        }
         let mut m_index = vec![NONE; np];
         for p in 0..np {
-            if problem.active[p] {
+            if problem.active[p] && eliminated[p].is_none() {
                 m_index[p] = nx;
                 nx += 1;
             }
         }
+        let mut elim_polygons = Vec::new();
+        let mut elim_terms = Vec::new();
+        for (p, g) in eliminated.iter().enumerate() {
+            if let Some(g) = g {
+                let start = elim_terms.len();
+                elim_terms.extend(
+                    problem.polygon_vertices[p]
+                        .iter()
+                        .copied()
+                        .zip(g.iter().copied()),
+                );
+                elim_polygons.push((p, start..elim_terms.len()));
+            }
+        }
+        // The map operator of polygon p over its slots (vertices, then m_p unless
+        // eliminated).
+        let operator = |p: usize| -> Vec<Vec3> {
+            let op = problem.compat.operator(p);
+            match &eliminated[p] {
+                None => op.to_vec(),
+                Some(g) => {
+                    let (om, ov) = op.split_last().expect("an operator has the m column");
+                    ov.iter().zip(g).map(|(o, &gj)| o + om * gj).collect()
+                }
+            }
+        };
         let slots = |p: usize| -> Vec<Slot> {
             let mut s: Vec<Slot> = problem.polygon_vertices[p]
                 .iter()
@@ -175,7 +256,9 @@ impl GlobalSystem {
                     }
                 })
                 .collect();
-            s.push(Slot::Free(m_index[p]));
+            if eliminated[p].is_none() {
+                s.push(Slot::Free(m_index[p]));
+            }
             s
         };
 
@@ -214,9 +297,9 @@ impl GlobalSystem {
                 continue;
             }
             let sl = slots(p);
-            let ops = problem.compat.operator(p);
+            let ops = operator(p);
             let w = problem.weights[p];
-            add_quadratic(&sl, ops, w, &mut entries, &mut values, &mut held_terms);
+            add_quadratic(&sl, &ops, w, &mut entries, &mut values, &mut held_terms);
             for (a, sa) in sl.iter().enumerate() {
                 if let Slot::Free(ia) = *sa {
                     t_terms.push((ia, p, ops[a] * w));
@@ -230,9 +313,9 @@ impl GlobalSystem {
             }
             // Merge the two polygons' slots (shared vertices appear once) with signs.
             let mut sl = slots(f);
-            let mut ops: Vec<Vec3> = problem.compat.operator(f).to_vec();
+            let mut ops: Vec<Vec3> = operator(f);
             if g != NONE && problem.active[g] {
-                for (s, o) in slots(g).into_iter().zip(problem.compat.operator(g)) {
+                for (s, o) in slots(g).into_iter().zip(operator(g)) {
                     let same = sl.iter().position(|t| match (t, &s) {
                         (Slot::Free(a), Slot::Free(b)) => a == b,
                         (Slot::Held(a), Slot::Held(b)) => a == b,
@@ -298,7 +381,8 @@ impl GlobalSystem {
         // still reported by the caller.
         let mut ny = 0;
         for p in 0..np {
-            if !problem.active[p] {
+            // An eliminated row holds by construction of m_p.
+            if !problem.active[p] || eliminated[p].is_some() {
                 continue;
             }
             let sl = slots(p);
@@ -374,7 +458,22 @@ impl GlobalSystem {
         let mut signs = vec![1i8; n];
         signs[nx..].fill(-1);
         let t0 = std::time::Instant::now();
-        let mut ldlt = SparseLdlt::analyze(&pattern, signs)?;
+        // With eliminated faces, multipliers whose row touches one of their (now stiff)
+        // vertices are pivoted after that row's unknowns: see `defer_stiff_multipliers`.
+        let mut stiff_unknowns = vec![false; nx];
+        for (p, _) in &elim_polygons {
+            for &v in &problem.polygon_vertices[*p] {
+                if free[v] != NONE {
+                    stiff_unknowns[free[v]] = true;
+                }
+            }
+        }
+        let mut ldlt = if ny > 0 && !elim_polygons.is_empty() {
+            let order = defer_stiff_multipliers(&pattern, &entries, nx, &stiff_unknowns)?;
+            SparseLdlt::analyze_ordered(&pattern, signs, &order)?
+        } else {
+            SparseLdlt::analyze(&pattern, signs)?
+        };
         ldlt.set_regularization(1e-13, 1e-8);
         ldlt.factorize(&kkt)?;
         let factorize_ms = t0.elapsed().as_secs_f64() * 1e3;
@@ -383,6 +482,8 @@ impl GlobalSystem {
             coords,
             free,
             m_index,
+            elim_polygons,
+            elim_terms,
             nx,
             ny,
             delta,
@@ -426,6 +527,11 @@ impl GlobalSystem {
         self.ldlt.numeric_factorizations()
     }
 
+    /// Polygons whose m_p was eliminated (module docs).
+    pub fn num_eliminated(&self) -> usize {
+        self.elim_polygons.len()
+    }
+
     pub fn num_unknowns(&self) -> usize {
         self.nx
     }
@@ -459,7 +565,8 @@ impl GlobalSystem {
 
     /// Solves the global step for targets `t` (one per polygon; unused for inactive ones).
     /// `base` is `held_rhs(...)`. Writes the free vertex coordinates into `q` and the normal
-    /// images into `m`. Returns the relative KKT residual after refinement (0 without
+    /// images into `m`; `q` must hold the held positions in this system's coordinates (the
+    /// eliminated normal images are computed from all of a face's vertices). Returns the relative KKT residual after refinement (0 without
     /// constraint rows: that solve is direct and its residual is not computed).
     pub fn solve(
         &mut self,
@@ -485,10 +592,11 @@ impl GlobalSystem {
         }
         let t_solve = std::time::Instant::now();
         self.profile.rhs_ms += (t_solve - t_rhs).as_secs_f64() * 1e3;
-        if self.ny == 0 {
-            // No constraint rows (a triangle mesh): the matrix is SPD and δ plays no part,
-            // so one back-substitution of its LDLᵀ (a Cholesky factor up to the diagonal
-            // scaling) is the exact solution: no warm start, no refinement.
+        if self.ny == 0 && self.elim_polygons.is_empty() {
+            // No constraint rows (triangles, and quads whose m_f is eliminated): the matrix
+            // is SPD and δ plays no part, so one back-substitution of its LDLᵀ (a Cholesky
+            // factor up to the diagonal scaling) is the exact solution: no warm start, no
+            // refinement.
             self.sol.copy_from(&self.rhs);
             self.ldlt.solve_in_place(self.sol.as_mut());
             self.profile.solve_ms += t_solve.elapsed().as_secs_f64() * 1e3;
@@ -621,6 +729,14 @@ impl GlobalSystem {
                 }
             }
         }
+        // Eliminated normal images from the face's vertices (free ones just written, held
+        // ones as the caller passed them).
+        for (p, range) in &self.elim_polygons {
+            for &coord in &self.coords {
+                let terms = &self.elim_terms[range.clone()];
+                m[*p][coord] = terms.iter().map(|&(v, g)| g * q[v][coord]).sum();
+            }
+        }
     }
 
     /// resid = rhs − K₀ sol (scaled system), with K₀ the unregularized KKT matrix.
@@ -630,79 +746,49 @@ impl GlobalSystem {
     }
 }
 
-/// resid −= K₀ x, with K₀ the unregularized KKT matrix: `kkt` less its −δ multiplier block
-/// (the rows from `nx` on).
-fn subtract_product(
-    kkt: &SparseColMat<usize, f64>,
+/// AMD's elimination order of the KKT pattern, with every multiplier whose row has a stiff
+/// unknown (a vertex of an eliminated face) moved to just after the last of its row's
+/// unknowns; everything else keeps AMD's relative order.
+///
+/// Why: with AMD's order a multiplier is often pivoted before its unknowns, with pivot −δ;
+/// its update adds CᵀC/δ to them, so the factor behaves like a penalty method with
+/// penalty 1/δ. An eliminated face adds stiffness of order 1/c_f² to its vertices as well,
+/// and the two together made the factor useless on dragon_quad.off (at threshold 0.01 and
+/// δ = 1e-9: non-finite values in the factorization; at 0.02: GMRES stalls and the
+/// deformation diverges). Pivoting such a multiplier after its unknowns gives it a Schur
+/// complement pivot −δ − C H⁻¹ Cᵀ instead, and no 1/δ update. Only these rows are moved:
+/// moving all of them costs much fill (dragon 5.87 M → 15.8 M entries without elimination,
+/// docs/performance.md), moving the few rows kept next to eliminated faces little.
+fn defer_stiff_multipliers(
+    pattern: &SymmetricPattern,
+    entries: &[(usize, usize)],
     nx: usize,
-    delta: f64,
-    x: &Mat<f64>,
-    resid: &mut Mat<f64>,
-) {
-    match x.ncols() {
-        1 => subtract_kkt_product::<1>(kkt, nx, delta, x, resid),
-        2 => subtract_kkt_product::<2>(kkt, nx, delta, x, resid),
-        3 => subtract_kkt_product::<3>(kkt, nx, delta, x, resid),
-        k => unreachable!("{k} coordinates"),
+    stiff: &[bool],
+) -> Result<Vec<usize>> {
+    let n = pattern.dim();
+    let order = crate::linalg::amd_order(pattern)?;
+    let mut pos = vec![0usize; n];
+    for (k, &i) in order.iter().enumerate() {
+        pos[i] = k;
     }
+    let mut deferred = vec![false; n];
+    for &(i, j) in entries {
+        if i >= nx && j < nx && stiff[j] {
+            deferred[i] = true;
+        }
+    }
+    // Sort key: (position, multipliers after the unknown they wait for, index).
+    let mut key: Vec<(usize, bool, usize)> = (0..n).map(|i| (pos[i], false, i)).collect();
+    for &(i, j) in entries {
+        if i >= nx && j < nx && deferred[i] && pos[j] > key[i].0 {
+            key[i].0 = pos[j];
+            key[i].1 = true;
+        }
+    }
+    key.sort_unstable();
+    Ok(key.into_iter().map(|(_, _, i)| i).collect())
 }
 
-/// resid −= K₀ x for the K columns at once, so the stored lower triangle is read once
-/// per product rather than once per coordinate.
-fn subtract_kkt_product<const K: usize>(
-    kkt: &SparseColMat<usize, f64>,
-    nx: usize,
-    delta: f64,
-    x: &Mat<f64>,
-    resid: &mut Mat<f64>,
-) {
-    let a = kkt.as_ref();
-    let col_ptr = a.symbolic().col_ptr();
-    let row_idx = a.symbolic().row_idx();
-    let val = a.val();
-    let n = a.ncols();
-    let x: [&[f64]; K] =
-        std::array::from_fn(|c| x.col(c).try_as_col_major().expect("contiguous").as_slice());
-    let mut cols = resid.col_iter_mut();
-    let r: [&mut [f64]; K] = std::array::from_fn(|_| {
-        cols.next()
-            .expect("one column per coordinate")
-            .try_as_col_major_mut()
-            .expect("contiguous")
-            .as_slice_mut()
-    });
-    for j in 0..n {
-        let xj: [f64; K] = std::array::from_fn(|c| x[c][j]);
-        let mut acc = [0.0; K];
-        for p in col_ptr[j]..col_ptr[j + 1] {
-            let (i, v) = (row_idx[p], val[p]);
-            for c in 0..K {
-                r[c][i] -= v * xj[c];
-                acc[c] += v * x[c][i];
-            }
-        }
-        // The diagonal entry was counted twice above.
-        let d = diag_of(col_ptr, row_idx, val, j);
-        for c in 0..K {
-            r[c][j] -= acc[c] - d * xj[c];
-        }
-    }
-    // Undo the −δ regularization on the multiplier block.
-    for c in 0..K {
-        for i in nx..n {
-            r[c][i] -= delta * x[c][i];
-        }
-    }
-}
-
-/// The stored diagonal entry of column j of a lower-triangular CSC matrix (rows sorted, so
-/// it is the first entry when present).
-#[inline]
-fn diag_of(col_ptr: &[usize], row_idx: &[usize], val: &[f64], j: usize) -> f64 {
-    let p = col_ptr[j];
-    if p < col_ptr[j + 1] && row_idx[p] == j {
-        val[p]
-    } else {
-        0.0
-    }
-}
+mod product;
+#[cfg(test)]
+mod tests;

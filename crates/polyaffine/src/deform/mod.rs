@@ -141,8 +141,13 @@ pub struct DeformReport {
     /// Unknowns of the global step (free vertex positions and face normal images), summed
     /// over its systems.
     pub unknowns: usize,
-    /// Compatibility rows of the global step, summed over its systems.
+    /// Compatibility rows of the global step, summed over its systems (without the
+    /// eliminated ones).
     pub constraints: usize,
+    /// Faces (non-planar quads) whose normal image m_f and compatibility row were
+    /// eliminated from the global step, summed over its systems (`deform/global.rs`).
+    #[serde(default)]
+    pub eliminated_faces: usize,
     /// Per-iteration cost breakdown (`bench deform` prints its medians).
     pub profile: StepProfile,
     /// The largest `residual` of `planar_curves` (0 with no curves).
@@ -280,6 +285,13 @@ impl Deformer {
         Self::with_kkt_delta(mesh, setup, options, Self::KKT_DELTA)
     }
 
+    /// The smallest |c_f| / ‖row‖ (the m_f coefficient of a quad's compatibility row,
+    /// proportional to its rest non-planarity) at which [`Deformer::new`] eliminates the
+    /// quad's normal image and row from the global step: an exact reformulation that, on
+    /// a mesh of non-planar quads, makes the global matrix SPD (no multipliers, no
+    /// refinement). docs/performance.md measures it (`bench deform --elimination`).
+    pub const ELIMINATION_THRESHOLD: f64 = GlobalSystem::ELIMINATION_THRESHOLD;
+
     /// [`Deformer::new`] with another multiplier-block regularization δ > 0 (for
     /// `bench deform --kkt-delta`, which measures its effect on the refinement).
     pub fn with_kkt_delta(
@@ -288,11 +300,30 @@ impl Deformer {
         options: &DeformOptions,
         delta: f64,
     ) -> Result<Self> {
+        Self::with_global_options(mesh, setup, options, delta, Self::ELIMINATION_THRESHOLD)
+    }
+
+    /// [`Deformer::with_kkt_delta`] with another elimination threshold (≥ 0;
+    /// `f64::INFINITY` keeps every row and m_f: the plain KKT system). For `bench deform
+    /// --elimination` and for tests that compare both forms of the global step.
+    pub fn with_global_options(
+        mesh: &PolyMesh,
+        setup: &ResolvedSetup,
+        options: &DeformOptions,
+        delta: f64,
+        elimination_threshold: f64,
+    ) -> Result<Self> {
         let t0 = Instant::now();
         check_options(options)?;
         if !(delta.is_finite() && delta > 0.0) {
             return Err(Error::invalid_setup(format!(
                 "kkt-delta must be a positive number, got {delta}"
+            )));
+        }
+        if !(elimination_threshold >= 0.0) {
+            return Err(Error::invalid_setup(format!(
+                "the elimination threshold must be a non-negative number (inf: none), got \
+                 {elimination_threshold}"
             )));
         }
         let nv = mesh.num_vertices();
@@ -457,24 +488,32 @@ impl Deformer {
         // δ: see `Deformer::KKT_DELTA`.
         let mut systems = Vec::new();
         if plane_held.is_empty() {
-            systems.push(GlobalSystem::with_delta(
+            systems.push(GlobalSystem::with_options(
                 &problem,
                 vec![0, 1, 2],
                 &held,
                 delta,
+                elimination_threshold,
             )?);
         } else {
-            systems.push(GlobalSystem::with_delta(
+            systems.push(GlobalSystem::with_options(
                 &problem,
                 vec![0, 1],
                 &held,
                 delta,
+                elimination_threshold,
             )?);
             let mut held_z = held.clone();
             for &(v, _) in &plane_held {
                 held_z[v] = true;
             }
-            systems.push(GlobalSystem::with_delta(&problem, vec![2], &held_z, delta)?);
+            systems.push(GlobalSystem::with_options(
+                &problem,
+                vec![2],
+                &held_z,
+                delta,
+                elimination_threshold,
+            )?);
         }
         for s in &mut systems {
             s.set_warm_start(true);
@@ -816,6 +855,7 @@ impl Deformer {
             max_handle_error,
             unknowns: self.systems.iter().map(|s| s.num_unknowns()).sum(),
             constraints: self.systems.iter().map(|s| s.num_constraints()).sum(),
+            eliminated_faces: self.systems.iter().map(|s| s.num_eliminated()).sum(),
             ..Default::default()
         };
         report.set_planar_curves(curve_residuals(

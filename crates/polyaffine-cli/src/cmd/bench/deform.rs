@@ -48,6 +48,11 @@ pub struct Args {
     /// Regularization δ of the global step's multiplier block (docs/performance.md)
     #[arg(long, default_value_t = Deformer::KKT_DELTA)]
     pub kkt_delta: f64,
+    /// Smallest |c_f| / ‖row‖ at which a non-planar quad's normal image and row are
+    /// eliminated from the global step ("inf": none, the plain KKT system;
+    /// docs/performance.md)
+    #[arg(long, default_value_t = Deformer::ELIMINATION_THRESHOLD)]
+    pub elimination: f64,
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -76,8 +81,14 @@ pub fn run(args: Args) -> Result<()> {
                 args.weights,
                 args.anderson,
             );
-            let mut d = Deformer::with_kkt_delta(mesh, &setup, &opts, args.kkt_delta)
-                .map_err(crate::cmd::deform::as_option_error)?;
+            let mut d = Deformer::with_global_options(
+                mesh,
+                &setup,
+                &opts,
+                args.kkt_delta,
+                args.elimination,
+            )
+            .map_err(crate::cmd::deform::as_option_error)?;
             let targets = d.targets_from_setup(&setup);
             let mut per_iter = Vec::with_capacity(args.runs);
             let mut totals = Vec::with_capacity(args.runs);
@@ -113,6 +124,11 @@ pub fn run(args: Args) -> Result<()> {
                 "kkt_delta": args.kkt_delta,
                 "unknowns": r.unknowns,
                 "constraints": r.constraints,
+                "elimination": args.elimination,
+                "eliminated_faces": r.eliminated_faces,
+                // "spd": every row eliminated (or none to begin with), one Cholesky
+                // back-substitution per iteration; "kkt": multipliers and refinement.
+                "global_path": if r.constraints == 0 { "spd" } else { "kkt" },
                 "timings_ms": {
                     "setup": r.timings_ms.setup,
                     "factorize": r.timings_ms.factorize,
