@@ -35,11 +35,19 @@
 //! the energy of the original one, and its unknowns are fewer (no m_f, no row, no
 //! multiplier). The substitution is local to the face, so it adds no Schur-complement
 //! fill. When every row is eliminated (a mesh of non-planar quads and triangles), the
-//! global matrix is SPD: one back-substitution is the exact solution, and no δ and no
-//! refinement are involved (the refinement exists to undo δ). The stiffness of an
-//! eliminated face grows like 1/c_f², which bounds the threshold from below
-//! (docs/performance.md measures it). Near-planar faces keep their m_f and row, and the
-//! KKT path stays for them.
+//! global matrix is SPD and has no δ to refine away: one back-substitution, and the
+//! residual check that follows it refines (GMRES, as below) only when the residual of the
+//! SPD system is above round-off (at most one step on the test grids).
+//!
+//! What it costs: the stiffness of an eliminated face grows like 1/c_f², and so does the
+//! rounding error of assembling and factoring it (ε/c_f² relative: the test in
+//! `global/tests.rs` checks the un-eliminated KKT residual at the eliminated solution
+//! against that bound). Near-planar faces, below the threshold, keep their m_f and row, and
+//! the KKT path stays for them; multipliers of rows next to eliminated faces are then
+//! pivoted after their unknowns (`defer_stiff_multipliers`). On dragon_quad.off one global
+//! solve at the threshold 3e-3 differs from the KKT one by 1.9e-7 of the largest vertex
+//! move (3.2e-8 at 1e-2, 3.2e-10 at 0.1; two KKT solves at δ = 1e-8 and 1e-10 differ by
+//! 4e-11): docs/performance.md, "Eliminating m_f".
 
 use super::krylov;
 use crate::affine::CompatibilitySystem;
@@ -152,22 +160,16 @@ impl GlobalSystem {
     /// "Eliminating m_f"); `f64::INFINITY` keeps every row.
     pub const ELIMINATION_THRESHOLD: f64 = 3e-3;
 
+    /// The plain KKT system (no elimination) at the default δ. The interpolator's: its
+    /// frames take one refinement step (`Accuracy::Iterate`), and with elimination their
+    /// constraint error on dragon_quad.off rose from 5.7e-12 to 1.5e-9 (`bench interpolate`,
+    /// docs/performance.md), so it keeps every row.
     pub fn new(problem: &Problem, coords: Vec<usize>, held: &[bool]) -> Result<Self> {
-        Self::with_delta(problem, coords, held, Self::DEFAULT_DELTA)
+        Self::with_options(problem, coords, held, Self::DEFAULT_DELTA, f64::INFINITY)
     }
 
-    /// `with_options` at the default elimination threshold.
-    pub fn with_delta(
-        problem: &Problem,
-        coords: Vec<usize>,
-        held: &[bool],
-        delta: f64,
-    ) -> Result<Self> {
-        Self::with_options(problem, coords, held, delta, Self::ELIMINATION_THRESHOLD)
-    }
-
-    /// Like `new`, with the multiplier regularization δ and the elimination threshold
-    /// (module docs). Refinement contracts the error along a constraint direction of
+    /// The system with the multiplier regularization δ and the elimination threshold
+    /// (module docs; the Deformer's default is [`Self::ELIMINATION_THRESHOLD`]). Refinement contracts the error along a constraint direction of
     /// (scaled) singular value σ by δ / (δ + σ²) per step, so a smaller δ needs fewer
     /// refinement steps on nearly dependent rows (near-planar faces), at the price of a
     /// less accurate first back-substitution.
@@ -522,7 +524,7 @@ impl GlobalSystem {
         self.ldlt.factor_nnz()
     }
 
-    /// Numeric factorizations of this system so far (1: it is factored in `with_delta`).
+    /// Numeric factorizations of this system so far (1: it is factored in `with_options`).
     pub fn numeric_factorizations(&self) -> usize {
         self.ldlt.numeric_factorizations()
     }
