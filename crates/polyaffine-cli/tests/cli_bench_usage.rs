@@ -26,3 +26,45 @@ fn bench_without_a_mesh_prints_usage_and_exits_2() {
         assert!(out.stdout.is_empty(), "bench {which} printed results");
     }
 }
+
+/// `bench deform --elimination T` (docs/performance.md, "Eliminating m_f"): a negative or
+/// NaN threshold is an option error (exit 2, the option named), not a panic or a silent
+/// default; `inf` (no elimination) and 0 (every bent quad) are accepted.
+#[test]
+fn bench_deform_rejects_a_bad_elimination_threshold() {
+    let mesh = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../polyaffine/tests/data/quadmesh_planar.obj"
+    );
+    let run = |t: &str| {
+        Command::new(env!("CARGO_BIN_EXE_polyaffine"))
+            .args(["bench", "deform", mesh, "--runs", "1"])
+            .arg(format!("--elimination={t}"))
+            .output()
+            .unwrap()
+    };
+    for bad in ["-1", "NaN"] {
+        let out = run(bad);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{bad}: {err}");
+        assert!(
+            err.contains("--elimination must be a non-negative number"),
+            "{bad}: {err}"
+        );
+        assert!(out.stdout.is_empty(), "{bad}: printed results");
+    }
+    // inf: the KKT system, nothing eliminated; 0: every (slightly bent) quad eliminated, so
+    // no row is left and the global matrix is SPD.
+    for (t, path, eliminated) in [("inf", "kkt", 0), ("0", "spd", 81)] {
+        let out = run(t);
+        assert!(
+            out.status.success(),
+            "{t}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let line: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(line["global_path"], path, "{t}: {line}");
+        assert_eq!(line["eliminated_faces"], eliminated, "{t}: {line}");
+        assert_eq!(line["faces"], 81, "{t}: {line}");
+    }
+}

@@ -322,7 +322,7 @@ impl Deformer {
         }
         if !(elimination_threshold >= 0.0) {
             return Err(Error::invalid_setup(format!(
-                "the elimination threshold must be a non-negative number (inf: none), got \
+                "elimination must be a non-negative number (inf: none), got \
                  {elimination_threshold}"
             )));
         }
