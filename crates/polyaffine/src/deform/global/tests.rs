@@ -218,6 +218,14 @@ fn eliminating_every_non_planar_quad_gives_an_spd_system_with_the_kkt_solution()
     let (full, q0, m0) = case.solve(f64::INFINITY);
     assert_eq!(full.num_eliminated(), 0);
     assert_eq!(full.num_constraints(), nf);
+    // The substitution is local to each face: the vertex-only factor is smaller than the
+    // KKT one (no Schur-complement fill).
+    assert!(
+        elim.factor_nnz() < full.factor_nnz(),
+        "{} {}",
+        elim.factor_nnz(),
+        full.factor_nnz()
+    );
     let res = full_kkt_residual(&full, &q, &m);
     let res0 = full_kkt_residual(&full, &q0, &m0);
     let (dq, dm) = differences(&q, &q0, &m, &m0);
