@@ -1,7 +1,8 @@
 //! Sparse symmetric factorization, shared by every setup object (Deformer, Planarizer,
 //! Interpolator, ShapeSpace).
 //!
-//! The pattern is analysed once (AMD ordering + supernodal/simplicial symbolic structure);
+//! The pattern is analysed once (AMD ordering, or a caller's adjustment of it from
+//! [`amd_order`], + supernodal/simplicial symbolic structure);
 //! `factorize` can then be called again for new values with the same pattern, and `solve`
 //! is a pair of triangular solves plus a diagonal scale for any number of right-hand sides
 //! at once (x, y and z as three columns). Factorization and solves are sequential

@@ -103,8 +103,8 @@ pub(crate) struct GlobalSystem {
     pub free: Vec<usize>,
     /// Per polygon: unknown index of m_p, or NONE (inactive, or m_p eliminated).
     pub m_index: Vec<usize>,
-    /// Polygons whose m_p is eliminated (see [`Elimination`]): m_p = Σ_j g_j q_{v_j}, as
-    /// (polygon, range into `elim_terms`).
+    /// Polygons whose m_p is eliminated (module docs, "Eliminating m_f"):
+    /// m_p = Σ_j g_j q_{v_j}, as (polygon, range into `elim_terms`).
     elim_polygons: Vec<(usize, std::ops::Range<usize>)>,
     /// (vertex, g_j) terms of the eliminated polygons' m_p.
     elim_terms: Vec<(usize, f64)>,
@@ -169,10 +169,11 @@ impl GlobalSystem {
     }
 
     /// The system with the multiplier regularization δ and the elimination threshold
-    /// (module docs; the Deformer's default is [`Self::ELIMINATION_THRESHOLD`]). Refinement contracts the error along a constraint direction of
-    /// (scaled) singular value σ by δ / (δ + σ²) per step, so a smaller δ needs fewer
-    /// refinement steps on nearly dependent rows (near-planar faces), at the price of a
-    /// less accurate first back-substitution.
+    /// (module docs; the Deformer's default is [`Self::ELIMINATION_THRESHOLD`]).
+    /// Refinement contracts the error along a constraint direction of (scaled) singular
+    /// value σ by δ / (δ + σ²) per step, so a smaller δ needs fewer refinement steps on
+    /// nearly dependent rows (near-planar faces), at the price of a less accurate first
+    /// back-substitution.
     pub fn with_options(
         problem: &Problem,
         coords: Vec<usize>,
@@ -568,8 +569,9 @@ impl GlobalSystem {
     /// Solves the global step for targets `t` (one per polygon; unused for inactive ones).
     /// `base` is `held_rhs(...)`. Writes the free vertex coordinates into `q` and the normal
     /// images into `m`; `q` must hold the held positions in this system's coordinates (the
-    /// eliminated normal images are computed from all of a face's vertices). Returns the relative KKT residual after refinement (0 without
-    /// constraint rows: that solve is direct and its residual is not computed).
+    /// eliminated normal images are computed from all of a face's vertices). Returns the
+    /// relative KKT residual after refinement (0 without constraint rows and eliminated
+    /// faces: that solve is direct and its residual is not computed).
     pub fn solve(
         &mut self,
         t: &[Matrix3<f64>],
@@ -595,10 +597,12 @@ impl GlobalSystem {
         let t_solve = std::time::Instant::now();
         self.profile.rhs_ms += (t_solve - t_rhs).as_secs_f64() * 1e3;
         if self.ny == 0 && self.elim_polygons.is_empty() {
-            // No constraint rows (triangles, and quads whose m_f is eliminated): the matrix
-            // is SPD and δ plays no part, so one back-substitution of its LDLᵀ (a Cholesky
-            // factor up to the diagonal scaling) is the exact solution: no warm start, no
-            // refinement.
+            // No constraint rows and no eliminated face (a triangle mesh): the matrix is SPD
+            // and δ plays no part, so one back-substitution of its LDLᵀ (a Cholesky factor
+            // up to the diagonal scaling) is the exact solution: no warm start, no
+            // refinement. With eliminated faces the SPD system takes the general path
+            // below (warm start, residual check): their 1/c_f² stiffness makes its factor
+            // less accurate, and the check refines when the residual is above round-off.
             self.sol.copy_from(&self.rhs);
             self.ldlt.solve_in_place(self.sol.as_mut());
             self.profile.solve_ms += t_solve.elapsed().as_secs_f64() * 1e3;
