@@ -288,8 +288,10 @@ impl Deformer {
     /// The smallest |c_f| / ‖row‖ (the m_f coefficient of a quad's compatibility row,
     /// proportional to its rest non-planarity) at which [`Deformer::new`] eliminates the
     /// quad's normal image and row from the global step: an exact reformulation that, on
-    /// a mesh of non-planar quads, makes the global matrix SPD (no multipliers, no
-    /// refinement). docs/performance.md measures it (`bench deform --elimination`).
+    /// a mesh of non-planar quads, makes the global matrix SPD (no multipliers, no δ;
+    /// refinement only when the residual check asks). Its rounding error grows like
+    /// ε/c_f², which is why near-planar quads below the threshold keep their rows.
+    /// docs/performance.md measures it (`bench deform --elimination`).
     pub const ELIMINATION_THRESHOLD: f64 = GlobalSystem::ELIMINATION_THRESHOLD;
 
     /// [`Deformer::new`] with another multiplier-block regularization δ > 0 (for
