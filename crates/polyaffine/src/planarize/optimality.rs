@@ -121,7 +121,19 @@ impl Planarizer {
             && !(kkt <= stationarity_tolerance && self.movable_planarity(x).max <= tol)
         {
             iterations += 1;
-            let mut trial_shift = if shift < 1e-2 * w { 0.0 } else { shift / 4.0 };
+            // The plain planarizer starts at a quarter of the last shift, and returns to
+            // the exact matrix as soon as that falls below the smallest shift tried,
+            // 1e-2 w, so the last steps are Newton steps. (Starting at the last shift
+            // itself after a smaller one had failed saved a factorization per iteration
+            // on hex_mesh.obj, but left the 4/6/8 mixed mesh of the tests at 1.9e-4.)
+            let next = shift / 4.0;
+            let mut trial_shift = if self.springs.is_empty() {
+                if next < 1e-2 * w { 0.0 } else { next }
+            } else if shift < 1e-2 * w {
+                0.0
+            } else {
+                shift / 4.0
+            };
             // Exact Lagrangian curvature first; where it is indefinite, the per-face
             // projection (and only then a proximal shift).
             // An indefinite matrix tends to stay indefinite for a while, so after a failure
