@@ -328,6 +328,13 @@ impl Planarizer {
                 break;
             };
             std::mem::swap(x, &mut trial);
+            // As in Levenberg–Marquardt, a step that had to be cut below half raises the
+            // shift of the next one (4× this one's, after the quarter taken at the top),
+            // instead of lowering it: the model was too optimistic, and each halving costs
+            // a retraction (hex_mesh.obj: 69 → 42 retraction factorizations, 192 → 156 ms).
+            if self.springs.is_empty() && alpha < 0.5 {
+                shift = shift.max(1e-2 * w) * 16.0;
+            }
             // λ⁺ of the full step; for a shorter one, interpolate (λ⁺ is the Newton
             // estimate at the new point, so only full steps converge quadratically).
             for (l, nl) in self.lambda.iter_mut().zip(&new_lambda) {
