@@ -55,7 +55,10 @@ fn bench_deform_rejects_a_bad_elimination_threshold() {
     }
     // inf: the KKT system, nothing eliminated; 0: every (slightly bent) quad eliminated, so
     // no row is left and the global matrix is SPD.
-    for (t, path, eliminated) in [("inf", "kkt", 0), ("0", "spd", 81)] {
+    for (t, path, eliminated, echoed) in [
+        ("inf", "kkt", 0, serde_json::json!("inf")),
+        ("0", "spd", 81, serde_json::json!(0.0)),
+    ] {
         let out = run(t);
         assert!(
             out.status.success(),
@@ -66,5 +69,7 @@ fn bench_deform_rejects_a_bad_elimination_threshold() {
         assert_eq!(line["global_path"], path, "{t}: {line}");
         assert_eq!(line["eliminated_faces"], eliminated, "{t}: {line}");
         assert_eq!(line["faces"], 81, "{t}: {line}");
+        // The threshold is echoed (infinity as "inf", never null).
+        assert_eq!(line["elimination"], echoed, "{t}: {line}");
     }
 }

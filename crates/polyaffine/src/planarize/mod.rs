@@ -59,7 +59,7 @@
 //! takes one SQP step with the exact Lagrangian curvature (`linearize`: with the plane
 //! step's proximal term left out of this matrix, the step is the Newton step of the
 //! problem, checked against an independent dense Newton step in `newton_step_check`;
-//! with it, the steps were up to 0.58 shorter and converged only linearly). Where that
+//! with it, the steps were as short as 0.42 of it and converged linearly). Where that
 //! matrix is indefinite (its factorization fails; the problem is not convex), the exact
 //! curvature plus a proximal shift μI on the positions (Levenberg–Marquardt, μ ≤
 //! `SHIFT_LIMIT` w_c, starting at a quarter of the last one), then the exact matrix with

@@ -124,7 +124,12 @@ pub fn run(args: Args) -> Result<()> {
                 "kkt_delta": args.kkt_delta,
                 "unknowns": r.unknowns,
                 "constraints": r.constraints,
-                "elimination": args.elimination,
+                // JSON has no infinity (serde would write null): "inf" keeps every row.
+                "elimination": if args.elimination.is_finite() {
+                    serde_json::json!(args.elimination)
+                } else {
+                    serde_json::json!("inf")
+                },
                 "eliminated_faces": r.eliminated_faces,
                 // "spd": every row eliminated (or none to begin with), one Cholesky
                 // back-substitution per iteration; "kkt": multipliers and refinement.
