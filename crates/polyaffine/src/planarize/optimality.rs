@@ -134,8 +134,7 @@ impl Planarizer {
             } else {
                 shift / 4.0
             };
-            // Exact Lagrangian curvature first; where it is indefinite, the per-face
-            // projection (and only then a proximal shift).
+            // Exact Lagrangian curvature first; where it is indefinite, the fallbacks below.
             // An indefinite matrix tends to stay indefinite for a while, so after a failure
             // the doomed factorization is skipped for `EXACT_RETRY_INTERVAL` − 1 iterations
             // (with springs `SPRINGS_EXACT_RETRY_INTERVAL` − 1: measured with the
