@@ -436,8 +436,9 @@ impl Planarizer {
             // So the Newton step (`newton`, the Lagrangian curvature) goes without it unless
             // the block needs it or `plane_proximal` asks for it: with it, the SQP steps of
             // the optimality phase came out at 0.42 of the Newton step and converged only
-            // linearly, at about 0.58 per iteration. The Gauss–Newton steps (projections,
-            // the snap phase) keep it: it stiffens the plane rotations they take. So does
+            // linearly, at about 0.58 per iteration. The Gauss–Newton matrices (`newton`
+            // false: the retraction's projections, the last level of `al_iteration`) keep
+            // it: it stiffens the plane rotations they take. So does
             // the planar space (springs), which stops at a stationarity of 1e-3, where the
             // linear rate costs little: without it YasIsland's bend took 13 SQP iterations
             // instead of 11 (`scripts/compare_shapeop.py --no-shapeop`).
