@@ -121,15 +121,14 @@ impl Planarizer {
             && !(kkt <= stationarity_tolerance && self.movable_planarity(x).max <= tol)
         {
             iterations += 1;
-            // The plain planarizer starts at a quarter of the last shift, and returns to
-            // the exact matrix as soon as that falls below the smallest shift tried,
-            // 1e-2 w, so the last steps are Newton steps. (Starting at the last shift
-            // itself after a smaller one had failed saved a factorization per iteration
-            // on hex_mesh.obj, but left the 4/6/8 mixed mesh of the tests at 1.9e-4.)
-            let next = shift / 4.0;
-            let mut trial_shift = if self.springs.is_empty() {
-                if next < 1e-2 * w { 0.0 } else { next }
-            } else if shift < 1e-2 * w {
+            // A quarter of the last shift, or the exact matrix below a threshold. The plain
+            // planarizer returns to the exact matrix as soon as the quarter would fall below
+            // the smallest shift tried, 1e-2 w (so below 4e-2 w before the quarter), so its
+            // last steps are Newton steps. (Starting at the last shift itself after a
+            // smaller one had failed saved a factorization per iteration on hex_mesh.obj,
+            // but left the 4/6/8 mixed mesh of the tests at 1.9e-4.)
+            let exact_below = if self.springs.is_empty() { 4e-2 } else { 1e-2 };
+            let mut trial_shift = if shift < exact_below * w {
                 0.0
             } else {
                 shift / 4.0
@@ -179,34 +178,32 @@ impl Planarizer {
             // first, as before, is much stiffer where many faces are indefinite:
             // eight-smoothed-quads.off took 36 projected steps near 1e-2 stationarity,
             // against 4 shifted ones.)
-            if !ok && self.springs.is_empty() && skip_shift == 0 {
-                let mut mu = trial_shift.max(1e-2 * w);
-                while !ok && mu <= SHIFT_LIMIT * w {
-                    ok = self.shifted_step(x, x0, true, mu, &mut step)?;
-                    if !ok {
-                        mu *= 4.0;
+            let try_shift = skip_shift == 0;
+            skip_shift = skip_shift.saturating_sub(1);
+            if !ok && self.springs.is_empty() {
+                if try_shift {
+                    let mut mu = trial_shift.max(1e-2 * w);
+                    while !ok && mu <= SHIFT_LIMIT * w {
+                        ok = self.shifted_step(x, x0, true, mu, &mut step)?;
+                        if !ok {
+                            mu *= 4.0;
+                        }
+                    }
+                    if ok {
+                        trial_shift = mu;
+                    } else {
+                        skip_shift = EXACT_RETRY_INTERVAL - 1;
                     }
                 }
-                if ok {
-                    trial_shift = mu;
-                } else {
-                    skip_shift = EXACT_RETRY_INTERVAL - 1;
-                }
-            } else {
-                skip_shift = skip_shift.saturating_sub(1);
-            }
-            if !ok && self.springs.is_empty() {
-                self.plane_proximal = true;
-                ok = self.shifted_step(x, x0, true, 0.0, &mut step)?;
-                self.plane_proximal = false;
-                if ok {
+                if !ok {
+                    // The remaining fallbacks start unshifted.
                     trial_shift = 0.0;
+                    self.plane_proximal = true;
+                    ok = self.shifted_step(x, x0, true, 0.0, &mut step)?;
+                    self.plane_proximal = false;
                 }
             }
             self.convexify = true;
-            if !ok && self.springs.is_empty() {
-                trial_shift = 0.0;
-            }
             while !ok && trial_shift <= 1e4 * w {
                 if self.shifted_step(x, x0, true, trial_shift, &mut step)? {
                     ok = true;
