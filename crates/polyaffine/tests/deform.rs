@@ -15,6 +15,16 @@ fn resolve(mesh: &PolyMesh, json: &str) -> ResolvedSetup {
         .unwrap()
 }
 
+/// On an (nx + 1) × (ny + 1) grid of vertices numbered row by row: row 0 held, row ny
+/// translated by `t`, ROI all.
+fn first_row_held_last_row_moved(mesh: &PolyMesh, nx: usize, ny: usize, t: Vec3) -> ResolvedSetup {
+    let json = serde_json::json!({"roi": "all", "handles": [
+        {"vertices": (0..=nx).collect::<Vec<_>>()},
+        {"vertices": (0..=nx).map(|i| ny * (nx + 1) + i).collect::<Vec<_>>(),
+         "translate": [t.x, t.y, t.z]}]});
+    resolve(mesh, &json.to_string())
+}
+
 fn solve(mesh: &PolyMesh, setup: &ResolvedSetup, opts: &DeformOptions) -> Solution {
     let mut d = Deformer::new(mesh, setup, opts).unwrap();
     let t = d.targets_from_setup(setup);
@@ -709,11 +719,7 @@ fn asap_and_arap_descend_monotonically_to_a_local_minimum_of_the_stated_energy()
     .unwrap();
     let diag = bounding_box_diagonal(&mesh.positions);
     let t = Vec3::new(0.25, 0.1, 0.2) * diag;
-    let json = serde_json::json!({"roi": "all", "handles": [
-        {"vertices": (0..=nx).collect::<Vec<_>>()},
-        {"vertices": (0..=nx).map(|i| ny * (nx + 1) + i).collect::<Vec<_>>(),
-         "translate": [t.x, t.y, t.z]}]});
-    let setup = resolve(&mesh, &json.to_string());
+    let setup = first_row_held_last_row_moved(&mesh, nx, ny, t);
     for energy in [Energy::Asap, Energy::Arap] {
         let opts = DeformOptions {
             energy,
@@ -1037,11 +1043,7 @@ fn eliminated_normal_images_give_the_kkt_result_and_a_stationary_point() {
     let (nx, ny) = (8, 6);
     let mesh = saddle(nx, ny, 1.5);
     let nf = mesh.num_faces();
-    let json = serde_json::json!({"roi": "all", "handles": [
-        {"vertices": (0..=nx).collect::<Vec<_>>()},
-        {"vertices": (0..=nx).map(|i| ny * (nx + 1) + i).collect::<Vec<_>>(),
-         "translate": [0.2, 0.1, 0.3]}]});
-    let setup = resolve(&mesh, &json.to_string());
+    let setup = first_row_held_last_row_moved(&mesh, nx, ny, Vec3::new(0.2, 0.1, 0.3));
     let opts = DeformOptions {
         tol: 1e-10,
         max_iters: 2000,
