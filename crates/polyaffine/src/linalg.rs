@@ -3,7 +3,10 @@
 //!
 //! The pattern is analysed once (AMD ordering, or a caller's adjustment of it from
 //! [`amd_order`], + supernodal/simplicial symbolic structure);
-//! `factorize` can then be called again for new values with the same pattern, and `solve`
+//! the factor is of the matrix permuted into that order once, at the analysis, so
+//! `factorize` only scatters new values into place (faer would otherwise permute the whole
+//! matrix at every factorization). `factorize` can be called again for new values with the
+//! same pattern, and `solve`
 //! is a pair of triangular solves plus a diagonal scale for any number of right-hand sides
 //! at once (x, y and z as three columns). Factorization and solves are sequential
 //! (`Par::Seq`): on the project's 2-core machine two threads did not pay for these
@@ -14,10 +17,10 @@ use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::ldlt::factor::{LdltParams, LdltRegularization};
 use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::linalg::cholesky::{
-    CholeskySymbolicParams, LdltRef, SymbolicCholesky, SymmetricOrdering,
+    CholeskySymbolicParams, LdltRef, SymbolicCholesky, SymbolicCholeskyRaw, SymmetricOrdering,
     factorize_symbolic_cholesky,
 };
-use faer::sparse::{Argsort, Pair, SparseColMat, SymbolicSparseColMat};
+use faer::sparse::{Argsort, Pair, SparseColMat, SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, MatMut, Par, Side, Spec};
 use std::cell::Cell;
 
@@ -111,8 +114,28 @@ impl SymmetricPattern {
 /// +1 this factors positive semi-definite matrices robustly; with −1 on multiplier rows it
 /// factors quasi-definite KKT systems.
 pub struct SparseLdlt {
+    /// Symbolic factor of the matrix already permuted into elimination order (identity
+    /// ordering): faer then factors the permuted values as they are, instead of permuting
+    /// the matrix again at every numeric factorization (7 % of `planarize
+    /// --least-movement` on hex_mesh.obj, which factors ~100 times).
     symbolic: SymbolicCholesky<usize>,
+    /// The permuted matrix's structure: lower triangle for the supernodal factor, upper
+    /// for the simplicial one (the side each one reads, so neither transposes).
+    permuted: SymbolicSparseColMat<usize>,
+    side: Side,
+    /// `scatter[k]`: where the k-th stored value of the analysed pattern goes in
+    /// `permuted`'s values.
+    scatter: Vec<usize>,
+    /// Column pointers of the analysed pattern, to check that a matrix has its structure.
+    pattern_col_ptr: Vec<usize>,
+    permuted_values: Vec<f64>,
+    /// The elimination order: `order[k]` is the unknown eliminated k-th (position k of
+    /// the permuted system).
+    order: Vec<usize>,
+    /// Permuted right-hand sides of a solve (n × columns).
+    permuted_rhs: Vec<f64>,
     values: Vec<f64>,
+    /// Regularization signs in elimination order.
     signs: Vec<i8>,
     epsilon: f64,
     delta: f64,
@@ -169,14 +192,51 @@ impl SparseLdlt {
             }
             _ => SymmetricOrdering::Amd,
         };
-        let symbolic = factorize_symbolic_cholesky(
+        let params = |threshold| CholeskySymbolicParams {
+            supernodal_flop_ratio_threshold: threshold,
+            ..Default::default()
+        };
+        // The ordering and faer's choice of factor kind, from the pattern as given...
+        let chosen = factorize_symbolic_cholesky(
             pattern.symbolic.as_ref(),
             Side::Lower,
             ordering,
-            CholeskySymbolicParams {
-                supernodal_flop_ratio_threshold: supernodal,
-                ..Default::default()
-            },
+            params(supernodal),
+        )
+        .map_err(|e| Error::Numerical(format!("symbolic factorization failed: {e:?}")))?;
+        let n = pattern.n;
+        let (order, inverse): (Vec<usize>, Vec<usize>) = match chosen.perm() {
+            Some(p) => {
+                let (fwd, inv) = p.arrays();
+                (fwd.to_vec(), inv.to_vec())
+            }
+            None => ((0..n).collect(), (0..n).collect()),
+        };
+        let supernodal_kind = matches!(chosen.raw(), SymbolicCholeskyRaw::Supernodal(_));
+        drop(chosen);
+        // ...then the same factor for the permuted pattern, analysed in identity order.
+        let side = if supernodal_kind {
+            Side::Lower
+        } else {
+            Side::Upper
+        };
+        let (permuted, scatter) = permute_pattern(&pattern.symbolic, &inverse, side);
+        // faer 0.24 reads the pattern of an identity-ordered analysis as the upper
+        // triangle, whatever `side` says.
+        let upper = if side == Side::Upper {
+            None
+        } else {
+            Some(permute_pattern(&pattern.symbolic, &inverse, Side::Upper).0)
+        };
+        let symbolic = factorize_symbolic_cholesky(
+            upper.as_ref().unwrap_or(&permuted).as_ref(),
+            Side::Upper,
+            SymmetricOrdering::Identity,
+            params(if supernodal_kind {
+                SupernodalThreshold::FORCE_SUPERNODAL
+            } else {
+                SupernodalThreshold::FORCE_SIMPLICIAL
+            }),
         )
         .map_err(|e| Error::Numerical(format!("symbolic factorization failed: {e:?}")))?;
         count(|c| c.symbolic_analyses += 1);
@@ -186,8 +246,16 @@ impl SparseLdlt {
                 Par::Seq,
                 Spec::<LdltParams, f64>::default(),
             ));
+        let signs = order.iter().map(|&i| signs[i]).collect();
         Ok(SparseLdlt {
             symbolic,
+            permuted_values: vec![0.0; scatter.len()],
+            permuted,
+            side,
+            scatter,
+            pattern_col_ptr: pattern.symbolic.col_ptr().to_vec(),
+            order,
+            permuted_rhs: Vec::new(),
             values,
             signs,
             epsilon: 0.0,
@@ -208,8 +276,18 @@ impl SparseLdlt {
     /// Numeric factorization for a matrix with the analysed pattern.
     pub fn factorize(&mut self, matrix: &SparseColMat<usize, f64>) -> Result<()> {
         let par = Par::Seq;
+        if matrix.symbolic().col_ptr() != self.pattern_col_ptr.as_slice()
+            || matrix.val().len() != self.scatter.len()
+        {
+            return Err(Error::Numerical(
+                "matrix does not have the analysed sparsity pattern".into(),
+            ));
+        }
         count(|c| c.numeric_factorizations += 1);
         self.numeric_factorizations += 1;
+        for (&v, &k) in matrix.val().iter().zip(&self.scatter) {
+            self.permuted_values[k] = v;
+        }
         let reg = LdltRegularization {
             dynamic_regularization_signs: Some(&self.signs),
             dynamic_regularization_delta: self.delta,
@@ -218,8 +296,8 @@ impl SparseLdlt {
         self.symbolic
             .factorize_numeric_ldlt::<f64>(
                 &mut self.values,
-                matrix.as_ref(),
-                Side::Lower,
+                SparseColMatRef::new(self.permuted.as_ref(), &self.permuted_values),
+                self.side,
                 reg,
                 par,
                 MemStack::new(&mut self.factor_stack),
@@ -235,22 +313,37 @@ impl SparseLdlt {
     }
 
     /// Solves A X = B in place for all columns of `rhs` at once.
-    pub fn solve_in_place(&mut self, rhs: MatMut<'_, f64>) {
+    pub fn solve_in_place(&mut self, mut rhs: MatMut<'_, f64>) {
         let k = rhs.ncols();
+        let n = rhs.nrows();
         // Nothing to solve; faer's solve asks for scratch even then (and panics without).
-        if k == 0 || rhs.nrows() == 0 {
+        if k == 0 || n == 0 {
             return;
         }
         if k > self.stack_cols {
             self.stack = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(k, Par::Seq));
             self.stack_cols = k;
         }
+        // The factor is of P A Pᵀ: solve it for P B, then X = Pᵀ (its solution).
+        self.permuted_rhs.resize(n * k, 0.0);
+        for j in 0..k {
+            let col = &mut self.permuted_rhs[j * n..(j + 1) * n];
+            for (p, &i) in col.iter_mut().zip(&self.order) {
+                *p = rhs[(i, j)];
+            }
+        }
         LdltRef::new(&self.symbolic, &self.values).solve_in_place_with_conj(
             Conj::No,
-            rhs,
+            MatMut::from_column_major_slice_mut(&mut self.permuted_rhs, n, k),
             Par::Seq,
             MemStack::new(&mut self.stack),
         );
+        for j in 0..k {
+            let col = &self.permuted_rhs[j * n..(j + 1) * n];
+            for (&p, &i) in col.iter().zip(&self.order) {
+                rhs[(i, j)] = p;
+            }
+        }
     }
 
     /// Numeric factorizations of this factor so far (one symbolic analysis, in `analyze`).
@@ -282,4 +375,181 @@ pub fn amd_order(pattern: &SymmetricPattern) -> Result<Vec<usize>> {
     )
     .map_err(|e| Error::Numerical(format!("AMD ordering failed: {e:?}")))?;
     Ok(perm)
+}
+
+/// The structure of P A Pᵀ (`inverse[i]`: the position of unknown i in elimination order)
+/// for a lower-triangle pattern of A, stored on `side` of the diagonal, and where each of
+/// A's stored values goes in it. A permutation maps distinct entries to distinct entries,
+/// so no two values meet.
+fn permute_pattern(
+    pattern: &SymbolicSparseColMat<usize>,
+    inverse: &[usize],
+    side: Side,
+) -> (SymbolicSparseColMat<usize>, Vec<usize>) {
+    let n = inverse.len();
+    let col_ptr = pattern.col_ptr();
+    let row_idx = pattern.row_idx();
+    let nnz = row_idx.len();
+    // (row, column) of every stored value after the permutation, on `side`.
+    let mut target = Vec::with_capacity(nnz);
+    for c in 0..n {
+        for &r in &row_idx[col_ptr[c]..col_ptr[c + 1]] {
+            let (a, b) = (inverse[r], inverse[c]);
+            target.push(match side {
+                Side::Lower => (a.max(b), a.min(b)),
+                Side::Upper => (a.min(b), a.max(b)),
+            });
+        }
+    }
+    // Column-major order, rows ascending within a column, by two counting passes (rows,
+    // then columns in a stable pass): linear in nnz, the analysis of a 100k-face mesh
+    // permutes millions of entries.
+    let bucket_starts = |key: &dyn Fn(&(usize, usize)) -> usize| {
+        let mut ptr = vec![0usize; n + 1];
+        for t in &target {
+            ptr[key(t) + 1] += 1;
+        }
+        for i in 0..n {
+            ptr[i + 1] += ptr[i];
+        }
+        ptr
+    };
+    let mut next = bucket_starts(&|t| t.0);
+    let mut by_row = vec![0usize; nnz];
+    for (k, t) in target.iter().enumerate() {
+        by_row[next[t.0]] = k;
+        next[t.0] += 1;
+    }
+    let new_col_ptr = bucket_starts(&|t| t.1);
+    let mut next = new_col_ptr.clone();
+    let mut scatter = vec![0usize; nnz];
+    let mut new_row_idx = vec![0usize; nnz];
+    for &k in &by_row {
+        let (r, c) = target[k];
+        scatter[k] = next[c];
+        new_row_idx[next[c]] = r;
+        next[c] += 1;
+    }
+    let symbolic = SymbolicSparseColMat::new_checked(n, n, new_col_ptr, None, new_row_idx);
+    (symbolic, scatter)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A symmetric positive definite matrix with the sparsity of a 2D grid Laplacian plus
+    /// random couplings, as (row, col, value) of its lower triangle with duplicates.
+    fn grid_matrix(side: usize) -> (usize, Vec<(usize, usize)>, Vec<f64>) {
+        let n = side * side;
+        let mut entries = Vec::new();
+        let mut values = Vec::new();
+        let mut seed = 7u64;
+        let mut rand = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for i in 0..side {
+            for j in 0..side {
+                let v = i * side + j;
+                for u in [
+                    (i + 1 < side).then(|| v + side),
+                    (j + 1 < side).then(|| v + 1),
+                ]
+                .into_iter()
+                .flatten()
+                {
+                    let w = 0.5 + rand();
+                    // Lower triangle given either way round, and the diagonal in two parts.
+                    entries.extend([(u, v), (v, v), (u, u)]);
+                    values.extend([-w, w, w]);
+                }
+                entries.push((v, v));
+                values.push(0.1 + rand());
+            }
+        }
+        (n, entries, values)
+    }
+
+    /// The residual of a solve on `n × 3` random right-hand sides, relative to them.
+    fn relative_residual(
+        ldlt: &mut SparseLdlt,
+        matrix: &SparseColMat<usize, f64>,
+        n: usize,
+    ) -> f64 {
+        let b: Vec<f64> = (0..3 * n)
+            .map(|i| ((i * 37 % 101) as f64 - 50.0) / 7.0)
+            .collect();
+        let mut x = b.clone();
+        ldlt.solve_in_place(MatMut::from_column_major_slice_mut(&mut x, n, 3));
+        // A is stored as its lower triangle: A x = L x + Lᵀ x − diag x.
+        let mut ax = vec![0.0; 3 * n];
+        let (cp, ri, val) = (
+            matrix.symbolic().col_ptr(),
+            matrix.symbolic().row_idx(),
+            matrix.val(),
+        );
+        for k in 0..3 {
+            for c in 0..n {
+                for p in cp[c]..cp[c + 1] {
+                    let r = ri[p];
+                    ax[k * n + r] += val[p] * x[k * n + c];
+                    if r != c {
+                        ax[k * n + c] += val[p] * x[k * n + r];
+                    }
+                }
+            }
+        }
+        let res: f64 = ax.iter().zip(&b).map(|(a, b)| (a - b).powi(2)).sum::<f64>();
+        let nb: f64 = b.iter().map(|v| v * v).sum::<f64>();
+        (res / nb).sqrt()
+    }
+
+    #[test]
+    fn permuted_factor_solves_the_original_system() {
+        let (n, entries, values) = grid_matrix(80);
+        let pattern = SymmetricPattern::new(n, &entries).unwrap();
+        let matrix = pattern.matrix(&values).unwrap();
+        // The supernodal and the simplicial factor, AMD and a given (reversed) order.
+        let reversed: Vec<usize> = (0..n).rev().collect();
+        let factors = [
+            SparseLdlt::analyze(&pattern, vec![1; n]).unwrap(),
+            SparseLdlt::analyze_blocked(&pattern, vec![1; n]).unwrap(),
+            SparseLdlt::analyze_ordered(&pattern, vec![1; n], &reversed).unwrap(),
+        ];
+        let mut kinds = Vec::new();
+        for mut ldlt in factors {
+            kinds.push(matches!(
+                ldlt.symbolic.raw(),
+                SymbolicCholeskyRaw::Supernodal(_)
+            ));
+            ldlt.factorize(&matrix).unwrap();
+            let r = relative_residual(&mut ldlt, &matrix, n);
+            assert!(r < 1e-12, "relative residual {r:e}");
+            // A second factorization with other values on the same factor.
+            let scaled: Vec<f64> = values.iter().map(|v| 2.0 * v).collect();
+            let matrix2 = pattern.matrix(&scaled).unwrap();
+            ldlt.factorize(&matrix2).unwrap();
+            let r = relative_residual(&mut ldlt, &matrix2, n);
+            assert!(r < 1e-12, "relative residual after refactoring {r:e}");
+        }
+        assert!(
+            kinds.contains(&true) && kinds.contains(&false),
+            "kinds {kinds:?}"
+        );
+    }
+
+    #[test]
+    fn a_matrix_of_another_pattern_is_an_error() {
+        let (n, entries, values) = grid_matrix(6);
+        let pattern = SymmetricPattern::new(n, &entries).unwrap();
+        let mut ldlt = SparseLdlt::analyze(&pattern, vec![1; n]).unwrap();
+        let diagonal: Vec<(usize, usize)> = (0..n).map(|i| (i, i)).collect();
+        let other = SymmetricPattern::new(n, &diagonal).unwrap();
+        let matrix = other.matrix(&vec![1.0; n]).unwrap();
+        assert!(ldlt.factorize(&matrix).is_err());
+        ldlt.factorize(&pattern.matrix(&values).unwrap()).unwrap();
+    }
 }
