@@ -32,14 +32,16 @@ pub fn quad_planarity(a: Vec3, b: Vec3, c: Vec3, d: Vec3) -> f64 {
     }
     let diagonals = d1.cross(&d2);
     let volume = (b - a).dot(&diagonals).abs();
+    // The largest corner parallelogram (one square root: the root is monotone).
     let corners = [
-        (b - a).cross(&(d - a)).norm(),
-        (c - b).cross(&(a - b)).norm(),
-        (d - c).cross(&(b - c)).norm(),
-        (a - d).cross(&(c - d)).norm(),
+        (b - a).cross(&(d - a)).norm_squared(),
+        (c - b).cross(&(a - b)).norm_squared(),
+        (d - c).cross(&(b - c)).norm_squared(),
+        (a - d).cross(&(c - d)).norm_squared(),
     ]
     .into_iter()
-    .fold(0.0f64, f64::max);
+    .fold(0.0f64, f64::max)
+    .sqrt();
     let denominator = diagonals.norm().max(PARALLEL_DIAGONALS_RATIO * corners);
     if denominator == 0.0 {
         // All four points collinear: they lie in (infinitely many) planes.
