@@ -219,6 +219,29 @@ impl Planarizer {
                 break;
             }
             shift = if ok { trial_shift } else { 1e4 * w };
+            // Plain planarizer: a trust region on the step. Every point at least as good
+            // as x (E ≤ E(x), E = ½ w_c Σ|d|² + fairness) lies within ‖d‖ ≤ √(2E(x)/w_c)
+            // of x0, as x itself does, so within twice that of x: a longer step overshoots
+            // every better point. It comes from a shifted matrix that only just factors
+            // (nearly singular; hex_mesh.obj: ‖step‖ 0.32 against a bound of 0.20, where
+            // the accepted steps are ≤ 0.03), and its retraction and each halving cost
+            // several factorizations (29 in that iteration). A larger shift shortens the
+            // step in the weak directions only, at one factorization per try. If such a
+            // shift does not factor, the step's factorization is gone, and the
+            // retraction's chord starts from the projection's.
+            let mut step_factored = true;
+            if ok && self.springs.is_empty() {
+                let radius = 2.0 * (2.0 * self.objective(x, x0) / self.closeness_weight).sqrt();
+                while step_norm(&self.free_vertices, &step) > radius && shift < 1e4 * w {
+                    let mu = 4.0 * shift.max(1e-2 * w);
+                    self.convexify = false;
+                    if !self.shifted_step(x, x0, true, mu, &mut step)? {
+                        step_factored = false;
+                        break;
+                    }
+                    shift = mu;
+                }
+            }
             by_cause[3] += self.factorizations - f_conv;
             let mut trials = 0usize;
             // The step is tangent to the linearised constraints; a projection takes it back
@@ -248,8 +271,12 @@ impl Planarizer {
             // steps are long and the chord's landing points, which differ from the snap
             // projection's at third order in the step, cost iterations (quadmesh_planar bend:
             // 34 instead of 23, with the projection's matrix as well as the step's).
-            let mut chord = if self.springs.is_empty() {
+            let mut chord = if !self.springs.is_empty() {
+                Chord::None
+            } else if step_factored {
                 Chord::Step
+            } else if self.factor_projection_at(x)? {
+                Chord::Projection
             } else {
                 Chord::None
             };
@@ -512,4 +539,12 @@ impl Planarizer {
     pub(crate) fn retract(&mut self, x: &mut [Vec3], tol: f64) -> Result<bool> {
         self.project(x, tol)
     }
+}
+
+/// Euclidean norm of a step over the free vertices.
+fn step_norm(free: &[usize], step: &[Vec3]) -> f64 {
+    free.iter()
+        .map(|&v| step[v].norm_squared())
+        .sum::<f64>()
+        .sqrt()
 }
