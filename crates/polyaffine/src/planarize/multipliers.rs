@@ -103,7 +103,9 @@ impl MultiplierFit {
         let mut entries = Vec::new();
         layout.for_each_entry(faces, None, free_index, |r, c, _| entries.push((r, c)));
         let pattern = SymmetricPattern::new(unknowns, &entries)?;
-        let mut ldlt = SparseLdlt::analyze(&pattern, vec![1; unknowns])?;
+        // Dense per-face blocks, as the step's matrix: supernodal (faer's default keeps
+        // them simplicial; hex_mesh.obj --least-movement fits 19 times).
+        let mut ldlt = SparseLdlt::analyze_blocked(&pattern, vec![1; unknowns])?;
         // M ⪰ 0 with O(1) entries (orthonormal bases, unit normals); a pivot this small
         // belongs to a dependent direction, whose multiplier is then left at ≈ 0.
         ldlt.set_regularization(1e-13, 1.0);
