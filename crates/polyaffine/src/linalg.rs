@@ -179,66 +179,36 @@ impl SparseLdlt {
         order: Option<&[usize]>,
     ) -> Result<Self> {
         assert_eq!(signs.len(), pattern.n);
-        let inverse = order.map(|o| {
-            let mut inv = vec![0usize; o.len()];
-            for (k, &i) in o.iter().enumerate() {
-                inv[i] = k;
-            }
-            inv
-        });
-        let ordering = match (order, &inverse) {
-            (Some(o), Some(inv)) => {
-                SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(o, inv, pattern.n))
-            }
-            _ => SymmetricOrdering::Amd,
-        };
-        let params = |threshold| CholeskySymbolicParams {
-            supernodal_flop_ratio_threshold: threshold,
-            ..Default::default()
-        };
-        // The ordering and faer's choice of factor kind, from the pattern as given...
-        let chosen = factorize_symbolic_cholesky(
-            pattern.symbolic.as_ref(),
-            Side::Lower,
-            ordering,
-            params(supernodal),
-        )
-        .map_err(|e| Error::Numerical(format!("symbolic factorization failed: {e:?}")))?;
         let n = pattern.n;
-        let (order, inverse): (Vec<usize>, Vec<usize>) = match chosen.perm() {
-            Some(p) => {
-                let (fwd, inv) = p.arrays();
-                (fwd.to_vec(), inv.to_vec())
-            }
-            None => ((0..n).collect(), (0..n).collect()),
+        let order = match order {
+            Some(o) => o.to_vec(),
+            None => amd_order(pattern)?,
         };
-        let supernodal_kind = matches!(chosen.raw(), SymbolicCholeskyRaw::Supernodal(_));
-        drop(chosen);
-        // ...then the same factor for the permuted pattern, analysed in identity order.
-        let side = if supernodal_kind {
-            Side::Lower
-        } else {
-            Side::Upper
-        };
-        let (permuted, scatter) = permute_pattern(&pattern.symbolic, &inverse, side);
+        let mut inverse = vec![0usize; n];
+        for (k, &i) in order.iter().enumerate() {
+            inverse[i] = k;
+        }
         // faer 0.24 reads the pattern of an identity-ordered analysis as the upper
-        // triangle, whatever `side` says.
-        let upper = if side == Side::Upper {
-            None
-        } else {
-            Some(permute_pattern(&pattern.symbolic, &inverse, Side::Upper).0)
-        };
+        // triangle (whatever `side` says); the supernodal numeric factorization reads the
+        // lower one, the simplicial one the upper.
+        let upper = permute_pattern(&pattern.symbolic, &inverse, Side::Upper);
         let symbolic = factorize_symbolic_cholesky(
-            upper.as_ref().unwrap_or(&permuted).as_ref(),
+            upper.0.as_ref(),
             Side::Upper,
             SymmetricOrdering::Identity,
-            params(if supernodal_kind {
-                SupernodalThreshold::FORCE_SUPERNODAL
-            } else {
-                SupernodalThreshold::FORCE_SIMPLICIAL
-            }),
+            CholeskySymbolicParams {
+                supernodal_flop_ratio_threshold: supernodal,
+                ..Default::default()
+            },
         )
         .map_err(|e| Error::Numerical(format!("symbolic factorization failed: {e:?}")))?;
+        let (side, (permuted, scatter)) = match symbolic.raw() {
+            SymbolicCholeskyRaw::Supernodal(_) => (
+                Side::Lower,
+                permute_pattern(&pattern.symbolic, &inverse, Side::Lower),
+            ),
+            SymbolicCholeskyRaw::Simplicial(_) => (Side::Upper, upper),
+        };
         count(|c| c.symbolic_analyses += 1);
         let values = vec![0.0; symbolic.len_val()];
         let factor_stack =
@@ -378,9 +348,11 @@ pub fn amd_order(pattern: &SymmetricPattern) -> Result<Vec<usize>> {
 }
 
 /// The structure of P A Pᵀ (`inverse[i]`: the position of unknown i in elimination order)
-/// for a lower-triangle pattern of A, stored on `side` of the diagonal, and where each of
-/// A's stored values goes in it. A permutation maps distinct entries to distinct entries,
-/// so no two values meet.
+/// for a lower-triangle pattern of A, stored on `side` of the diagonal (row indices
+/// unsorted within a column, which faer's analysis and factorization accept), and where
+/// each of A's stored values goes in it. A permutation maps distinct entries to distinct
+/// entries, so no two values meet. Two linear passes (count per column, then place), as
+/// the analysis of a 100k-face mesh permutes millions of entries.
 fn permute_pattern(
     pattern: &SymbolicSparseColMat<usize>,
     inverse: &[usize],
@@ -390,47 +362,35 @@ fn permute_pattern(
     let col_ptr = pattern.col_ptr();
     let row_idx = pattern.row_idx();
     let nnz = row_idx.len();
-    // (row, column) of every stored value after the permutation, on `side`.
-    let mut target = Vec::with_capacity(nnz);
+    // (row, column) of the entry (r, c) after the permutation, on `side`.
+    let target = |r: usize, c: usize| {
+        let (a, b) = (inverse[r], inverse[c]);
+        match side {
+            Side::Lower => (a.max(b), a.min(b)),
+            Side::Upper => (a.min(b), a.max(b)),
+        }
+    };
+    let mut new_col_ptr = vec![0usize; n + 1];
     for c in 0..n {
         for &r in &row_idx[col_ptr[c]..col_ptr[c + 1]] {
-            let (a, b) = (inverse[r], inverse[c]);
-            target.push(match side {
-                Side::Lower => (a.max(b), a.min(b)),
-                Side::Upper => (a.min(b), a.max(b)),
-            });
+            new_col_ptr[target(r, c).1 + 1] += 1;
         }
     }
-    // Column-major order, rows ascending within a column, by two counting passes (rows,
-    // then columns in a stable pass): linear in nnz, the analysis of a 100k-face mesh
-    // permutes millions of entries.
-    let bucket_starts = |key: &dyn Fn(&(usize, usize)) -> usize| {
-        let mut ptr = vec![0usize; n + 1];
-        for t in &target {
-            ptr[key(t) + 1] += 1;
-        }
-        for i in 0..n {
-            ptr[i + 1] += ptr[i];
-        }
-        ptr
-    };
-    let mut next = bucket_starts(&|t| t.0);
-    let mut by_row = vec![0usize; nnz];
-    for (k, t) in target.iter().enumerate() {
-        by_row[next[t.0]] = k;
-        next[t.0] += 1;
+    for c in 0..n {
+        new_col_ptr[c + 1] += new_col_ptr[c];
     }
-    let new_col_ptr = bucket_starts(&|t| t.1);
-    let mut next = new_col_ptr.clone();
+    let mut next = new_col_ptr[..n].to_vec();
     let mut scatter = vec![0usize; nnz];
     let mut new_row_idx = vec![0usize; nnz];
-    for &k in &by_row {
-        let (r, c) = target[k];
-        scatter[k] = next[c];
-        new_row_idx[next[c]] = r;
-        next[c] += 1;
+    for c in 0..n {
+        for k in col_ptr[c]..col_ptr[c + 1] {
+            let (r2, c2) = target(row_idx[k], c);
+            scatter[k] = next[c2];
+            new_row_idx[next[c2]] = r2;
+            next[c2] += 1;
+        }
     }
-    let symbolic = SymbolicSparseColMat::new_checked(n, n, new_col_ptr, None, new_row_idx);
+    let symbolic = SymbolicSparseColMat::new_unsorted_checked(n, n, new_col_ptr, None, new_row_idx);
     (symbolic, scatter)
 }
 
