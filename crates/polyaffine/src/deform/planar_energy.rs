@@ -322,10 +322,12 @@ fn positive_part_without_translations(h: &DMatrix<f64>, k: usize) -> DMatrix<f64
 /// on nearly dependent planarity constraints (singular value σ small), where ρσ² caps the
 /// step: along a tangent direction in which E is nearly flat the steps stayed a fraction of
 /// the way to the minimum, and YasIsland's bend crept for 100 iterations without
-/// converging. At 1e-2 the three edits of docs/planar-space.md converge in 15–60
-/// iterations; 1e-1 gave a worse local minimum on quadmesh, 1e-3 more iterations (the
-/// table there).
-const PENALTY_FACTOR: f64 = 1e-2;
+/// converging. 1e-2 made the three edits of docs/planar-space.md converge (1e-1 gave a
+/// worse local minimum on quadmesh); with the present SQP (Gauss–Newton fallback,
+/// one-factorization retraction, bending term) 3e-3 takes fewer factorizations on all
+/// three: six lift 33 → 33, quadmesh bend 75 → 50, YasIsland bend 36 → 30, the same
+/// minima (the scan over 1e-3…3e-2 is in docs/planar-space.md, "Penalty").
+const PENALTY_FACTOR: f64 = 3e-3;
 
 impl LocalStep for PlanarEnergy {
     fn penalty_factor(&self) -> Option<f64> {

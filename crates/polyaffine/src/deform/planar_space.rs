@@ -64,7 +64,7 @@
 //! (the same energy Hessian, the constraints' ρJᵀJ only) and the next two skip the exact
 //! matrix. That fallback gives much longer steps than projecting each face's whole block
 //! (energy plus constraint curvature) to ⪰ 0: six lift 25 → 12 iterations, quadmesh bend
-//! 33 → 20 (docs/planar-space.md, "Cost"). The SQP's penalty factor is the energy's (`planar_energy::PENALTY_FACTOR`, 1e-2
+//! 33 → 20 (docs/planar-space.md, "Cost"). The SQP's penalty factor is the energy's (`planar_energy::PENALTY_FACTOR`, 3e-3
 //! instead of the planarizer's 1e2: the large penalty capped the steps along nearly
 //! dependent planarity constraints, and YasIsland's bend did not converge).
 //! (Measured and dropped: trying the unprojected Hessian first, used whenever the whole
