@@ -222,7 +222,12 @@ impl PlanarEnergy {
         if shifted.cholesky().is_some() {
             return Some(correction);
         }
-        Some(positive_part_without_translations(&h, g.degree) - kf)
+        let positive = if g.degree == 4 {
+            positive_part_quad(&h)
+        } else {
+            positive_part_without_translations(&h, g.degree)
+        };
+        Some(positive - kf)
     }
 
     /// The springs' matrix K_f of face f and the exact Hessian's difference from it (both
@@ -315,6 +320,39 @@ fn positive_part_without_translations(h: &DMatrix<f64>, k: usize) -> DMatrix<f64
         }
     }
     positive
+}
+
+/// [`positive_part_without_translations`] for a quad (k = 4) on stack matrices: the same
+/// operations in the same order on fixed-size 12 × 12 / 9 × 9 matrices (no heap
+/// allocation; the quads of the planar space's edits spent most of the face Hessians' time
+/// here). The unit test `quad_positive_part_matches_the_general_one` compares the two.
+fn positive_part_quad(h: &DMatrix<f64>) -> DMatrix<f64> {
+    use nalgebra::{SMatrix, SVector};
+    const K: usize = 4;
+    const N: usize = 3 * K;
+    const M: usize = N - 3;
+    let hs = SMatrix::<f64, N, N>::from_column_slice(h.as_slice());
+    let mut v = [1.0 / (K as f64).sqrt(); K];
+    v[K - 1] -= 1.0;
+    let beta = 2.0 / v.iter().map(|a| a * a).sum::<f64>();
+    let vm = SMatrix::<f64, N, 3>::from_fn(|r, c| if r % 3 == c { v[r / 3] } else { 0.0 });
+    let hv = hs * vm;
+    let vhv = vm.transpose() * hv;
+    let mut php = hs - (vm * hv.transpose() + hv * vm.transpose()) * beta;
+    php += vm * vhv * vm.transpose() * (beta * beta);
+    let eig = php.fixed_view::<M, M>(0, 0).into_owned().symmetric_eigen();
+    let mut positive = hs;
+    for (j, &l) in eig.eigenvalues.iter().enumerate() {
+        if l < 0.0 {
+            let mut z = SVector::<f64, N>::zeros();
+            z.fixed_rows_mut::<M>(0)
+                .copy_from(&eig.eigenvectors.column(j));
+            let vz = vm.transpose() * z;
+            z -= vm * vz * beta;
+            positive.ger(-l, &z, &z, 1.0);
+        }
+    }
+    DMatrix::from_column_slice(N, N, positive.as_slice())
 }
 
 /// Penalty factor of the SQP's optimality phase for this energy (the planarizer's default
@@ -507,5 +545,41 @@ mod tests {
             );
         }
         assert!(indefinite >= 2, "{indefinite}");
+    }
+
+    /// The quad's stack-matrix positive part is the general one's, bit for bit, on
+    /// compressed and sheared quads (whose Hessians are indefinite, so the clamping runs).
+    #[test]
+    fn quad_positive_part_matches_the_general_one() {
+        let rest = vec![
+            Vec3::new(0.0, 0.0, 0.0),
+            Vec3::new(0.3, 0.02, 0.0),
+            Vec3::new(0.32, 0.27, 0.01),
+            Vec3::new(-0.01, 0.25, 0.0),
+        ];
+        let mut faces = FaceList::new();
+        faces.push(&[0, 1, 2, 3]);
+        let compressed: Vec<Vec3> = rest.iter().map(|p| p * 0.6).collect();
+        let sheared: Vec<Vec3> = rest
+            .iter()
+            .map(|p| Vec3::new(p.x + 0.7 * p.y, 1.3 * p.y, p.z + 0.2 * p.x))
+            .collect();
+        let mut clamped = 0;
+        for (alpha, x) in [
+            (0.0, &compressed),
+            (1.0, &sheared),
+            (0.2, &compressed),
+            (0.2, &sheared),
+        ] {
+            let energy = PlanarEnergy::new(Energy::Arap, &faces, &[false; 4], &rest, alpha);
+            let (kf, exact) = energy.exact_hessian(&energy.groups[0], x).unwrap();
+            let h = &kf + &exact;
+            let general = positive_part_without_translations(&h, 4);
+            if general != h {
+                clamped += 1;
+            }
+            assert_eq!(positive_part_quad(&h), general, "alpha {alpha}");
+        }
+        assert!(clamped >= 2, "{clamped}");
     }
 }
