@@ -21,8 +21,14 @@
 use super::local::{Energy, best_map};
 use crate::mesh::{FaceList, Vec3};
 use crate::planarize::LocalStep;
-use nalgebra::{DMatrix, DVector, Matrix3};
+use nalgebra::allocator::Allocator;
+use nalgebra::{
+    Const, DMatrix, DVector, DefaultAllocator, Dim, Dyn, Matrix3, OMatrix, SMatrix, SVector, U3,
+};
 use std::cell::RefCell;
+
+/// A square matrix of dimension D (dynamic, or fixed for the quads).
+type Square<D> = OMatrix<f64, D, D>;
 
 /// One face's springs: `first..first + rotation` carry the face map, the next `length`
 /// the edge lengths; `local` holds each spring's (i, j) as positions in the face.
@@ -209,35 +215,47 @@ impl PlanarEnergy {
     ///
     /// Both are checked against finite differences of the gradient in the tests below.
     pub(super) fn hessian_correction(&self, g: &FaceSprings, x: &[Vec3]) -> Option<DMatrix<f64>> {
+        // Quads (most faces of the edits) on stack matrices: the same operations in the same
+        // order, without the heap allocations of the dynamic matrices.
+        if g.degree == 4 {
+            let (kf, correction) = self.exact_hessian_in(g, x, Const::<12>)?;
+            let h = kf + correction;
+            let out = if semi_definite(&h, &kf) {
+                correction
+            } else {
+                positive_part_quad(&h) - kf
+            };
+            return Some(DMatrix::from_column_slice(12, 12, out.as_slice()));
+        }
         let (kf, correction) = self.exact_hessian(g, x)?;
-
-        let n = kf.nrows();
         let h = &kf + &correction;
-        // Nothing to project when H + εI has a Cholesky factorization (H ⪰ −εI; H is at
-        // best semi-definite, the translations are in its null space): this skips the eigen
-        // decomposition where it would change nothing. ε = 1e-12 × the mean diagonal, far
-        // below the scale of the step's matrix.
-        let eps = 1e-12 * kf.trace() / n as f64;
-        let shifted = &h + DMatrix::<f64>::identity(n, n) * eps;
-        if shifted.cholesky().is_some() {
+        if semi_definite(&h, &kf) {
             return Some(correction);
         }
-        let positive = if g.degree == 4 {
-            positive_part_quad(&h)
-        } else {
-            positive_part_without_translations(&h, g.degree)
-        };
-        Some(positive - kf)
+        Some(positive_part_without_translations(&h, g.degree) - kf)
     }
 
     /// The springs' matrix K_f of face f and the exact Hessian's difference from it (both
     /// dense over the face's vertices in face order), see [`Self::hessian_correction`].
     fn exact_hessian(&self, g: &FaceSprings, x: &[Vec3]) -> Option<(DMatrix<f64>, DMatrix<f64>)> {
+        self.exact_hessian_in(g, x, Dyn(3 * g.degree))
+    }
+
+    /// [`Self::exact_hessian`] in matrices of dimension `dim` = 3k (dynamic, or fixed for
+    /// the quads).
+    fn exact_hessian_in<D: Dim>(
+        &self,
+        g: &FaceSprings,
+        x: &[Vec3],
+        dim: D,
+    ) -> Option<(Square<D>, Square<D>)>
+    where
+        DefaultAllocator: Allocator<D, D> + Allocator<U3, D> + Allocator<D, U3>,
+    {
         if g.count() == 0 {
             return None;
         }
-        let n = 3 * g.degree;
-        let mut kf = DMatrix::<f64>::zeros(n, n);
+        let mut kf = OMatrix::<f64, D, D>::zeros_generic(dim, dim);
         for (k, &(la, lb)) in (g.first..g.first + g.count()).zip(&g.local) {
             let w = self.springs[k].2;
             for c in 0..3 {
@@ -247,14 +265,14 @@ impl PlanarEnergy {
                 kf[(3 * lb + c, 3 * la + c)] -= w;
             }
         }
-        let mut correction = DMatrix::<f64>::zeros(n, n);
+        let mut correction = OMatrix::<f64, D, D>::zeros_generic(dim, dim);
         if g.rotation > 0 && self.energy == Energy::Arap {
             let (_, s, r) = self.face_map(g, x);
             let p = r.transpose() * s;
             let p = (p + p.transpose()) * 0.5;
             let gm = Matrix3::identity() * p.trace() - p;
             let ginv = gm.cholesky()?.inverse();
-            let mut b = DMatrix::<f64>::zeros(3, n);
+            let mut b = OMatrix::<f64, U3, D>::zeros_generic(U3, dim);
             for (k, &(la, lb)) in (g.first..g.first + g.rotation).zip(&g.local) {
                 let w = self.springs[k].2;
                 let block = self.rest[k].cross_matrix() * r.transpose() * w;
@@ -263,7 +281,6 @@ impl PlanarEnergy {
                     dst += block * sign;
                 }
             }
-            let ginv = DMatrix::from_column_slice(3, 3, ginv.as_slice());
             correction -= b.transpose() * ginv * &b;
         }
         for (k, &(la, lb)) in
@@ -284,6 +301,20 @@ impl PlanarEnergy {
         }
         Some((kf, correction))
     }
+}
+
+/// Nothing to project when H + εI has a Cholesky factorization (H ⪰ −εI; H is at best
+/// semi-definite, the translations are in its null space): this skips the eigen
+/// decomposition where it would change nothing. ε = 1e-12 × the mean diagonal of the
+/// springs' matrix K_f, far below the scale of the step's matrix.
+fn semi_definite<D: Dim>(h: &OMatrix<f64, D, D>, kf: &OMatrix<f64, D, D>) -> bool
+where
+    DefaultAllocator: Allocator<D, D>,
+{
+    let (n, _) = h.shape_generic();
+    let eps = 1e-12 * kf.trace() / n.value() as f64;
+    let shifted = h + OMatrix::<f64, D, D>::identity_generic(n, n) * eps;
+    shifted.cholesky().is_some()
 }
 
 /// The positive part V max(Λ, 0) Vᵀ of a face's Hessian H (3k × 3k, vertex-major over its
@@ -326,12 +357,11 @@ fn positive_part_without_translations(h: &DMatrix<f64>, k: usize) -> DMatrix<f64
 /// operations in the same order on fixed-size 12 × 12 / 9 × 9 matrices (no heap
 /// allocation; the quads of the planar space's edits spent most of the face Hessians' time
 /// here). The unit test `quad_positive_part_matches_the_general_one` compares the two.
-fn positive_part_quad(h: &DMatrix<f64>) -> DMatrix<f64> {
-    use nalgebra::{SMatrix, SVector};
+fn positive_part_quad(h: &SMatrix<f64, 12, 12>) -> SMatrix<f64, 12, 12> {
     const K: usize = 4;
     const N: usize = 3 * K;
     const M: usize = N - 3;
-    let hs = SMatrix::<f64, N, N>::from_column_slice(h.as_slice());
+    let hs = *h;
     let mut v = [1.0 / (K as f64).sqrt(); K];
     v[K - 1] -= 1.0;
     let beta = 2.0 / v.iter().map(|a| a * a).sum::<f64>();
@@ -352,7 +382,7 @@ fn positive_part_quad(h: &DMatrix<f64>) -> DMatrix<f64> {
             positive.ger(-l, &z, &z, 1.0);
         }
     }
-    DMatrix::from_column_slice(N, N, positive.as_slice())
+    positive
 }
 
 /// Penalty factor of the SQP's optimality phase for this energy (the planarizer's default
@@ -578,7 +608,8 @@ mod tests {
             if general != h {
                 clamped += 1;
             }
-            assert_eq!(positive_part_quad(&h), general, "alpha {alpha}");
+            let quad = positive_part_quad(&SMatrix::<f64, 12, 12>::from_column_slice(h.as_slice()));
+            assert_eq!(quad.as_slice(), general.as_slice(), "alpha {alpha}");
         }
         assert!(clamped >= 2, "{clamped}");
     }
