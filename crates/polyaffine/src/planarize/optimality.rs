@@ -99,7 +99,15 @@ impl Planarizer {
         let w = self.scale;
         // Least-squares multipliers first, so the SQP steps start with the right curvature.
         let f_start = self.factorizations;
-        self.least_squares_multipliers(x, x0, &[0.0, 1e4 * w], &mut step)?;
+        // With a local step (the planar space) the shifted estimate had the lower residual
+        // on all three edits of docs/planar-space.md, so the unshifted one is not computed
+        // (one factorization less, the same path).
+        let start_shifts = if local.is_some() {
+            vec![1e4 * w]
+        } else {
+            vec![0.0, 1e4 * w]
+        };
+        self.least_squares_multipliers(x, x0, &start_shifts, &mut step)?;
         // Numeric factorizations per cause, for the trace (in the order printed at the end).
         let mut by_cause = [0usize; 8];
         by_cause[0] = self.factorizations - f_start;
