@@ -509,7 +509,9 @@ fn default_energy_meets_the_edge_ratio_bounds() {
 /// And the iterations: with the per-face projection as the fallback of an indefinite exact
 /// matrix they took 25 and 33 iterations (75 and 117 factorizations); with the
 /// Gauss–Newton fallback and the exact matrix skipped for two iterations after a failure,
-/// 12 and 20 (33 and 75). The bounds leave room for round-off changes of the warm start.
+/// 12 and 20 (33 and 75); with the penalty factor 3e-3 instead of 1e-2 and a single start
+/// multiplier estimate, 12 and 17 (32 and 49: the quadmesh bound of 60 rejects the 75 of
+/// before). The bounds leave room for round-off changes of the warm start.
 #[test]
 fn sqp_iterations_cost_few_factorizations() {
     let six = data_mesh("six_planarized.obj");
@@ -529,7 +531,7 @@ fn sqp_iterations_cost_few_factorizations() {
         let (max_it, max_fact) = if name == "six lift" {
             (18, 50)
         } else {
-            (26, 100)
+            (20, 60)
         };
         assert!(
             it <= max_it && fact <= max_fact,
