@@ -56,7 +56,7 @@ pub(crate) fn cycle(
     let mut g: Vec<Vec<f64>> = vec![Vec::new(); k];
     let mut v0 = Mat::<f64>::zeros(n, k);
     for c in 0..k {
-        let beta = col(r0, c).iter().map(|x| x * x).sum::<f64>().sqrt();
+        let beta = dot(col(r0, c), col(r0, c)).sqrt();
         g[c].push(beta);
         if beta > 0.0 {
             for (v, x) in col_mut(&mut v0, c).iter_mut().zip(col(r0, c)) {
@@ -105,13 +105,13 @@ pub(crate) fn cycle(
             let wc = col_mut(&mut w, c);
             for (i, v) in basis.iter().enumerate() {
                 let vc = col(v, c);
-                let hij: f64 = vc.iter().zip(wc.iter()).map(|(a, b)| a * b).sum();
+                let hij = dot(vc, wc);
                 h[i] = hij;
                 for (wr, vr) in wc.iter_mut().zip(vc) {
                     *wr -= hij * vr;
                 }
             }
-            let hn = wc.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let hn = dot(wc, wc).sqrt();
             h[j + 1] = hn;
             if hn > 0.0 {
                 for (nr, wr) in col_mut(&mut next, c).iter_mut().zip(wc.iter()) {
@@ -199,9 +199,28 @@ pub(crate) fn cycle(
 /// (docs/performance.md).
 pub(crate) fn norm(a: &Mat<f64>) -> f64 {
     (0..a.ncols())
-        .map(|c| col(a, c).iter().map(|x| x * x).sum::<f64>())
+        .map(|c| dot(col(a, c), col(a, c)))
         .sum::<f64>()
         .sqrt()
+}
+
+/// Σ aᵢbᵢ with four independent partial sums. A single running sum is one chain of
+/// dependent additions (one per 4 cycles of latency); the Arnoldi dot products and residual
+/// norms of each GMRES step are over the whole system (2.6k rows per column on six.off), and
+/// with one chain they took most of `cycle`'s own perf samples (docs/performance.md).
+#[inline]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    debug_assert_eq!(a.len(), b.len());
+    let mut acc = [0.0f64; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for i in 0..4 {
+            acc[i] += x[i] * y[i];
+        }
+    }
+    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 fn col(a: &Mat<f64>, c: usize) -> &[f64] {
