@@ -206,8 +206,9 @@ pub(crate) fn norm(a: &Mat<f64>) -> f64 {
 
 /// Σ aᵢbᵢ with four independent partial sums. A single running sum is one chain of
 /// dependent additions (one per 4 cycles of latency); the Arnoldi dot products and residual
-/// norms of each GMRES step are over the whole system (2.6k rows per column on six.off), and
-/// with one chain they took most of `cycle`'s own perf samples (docs/performance.md).
+/// norms of each GMRES step are over the whole system (2.6k rows per column on six.off);
+/// with four sums `cycle` fell from 4.7–4.8 % to 3.6–3.9 % of the perf samples of `bench
+/// deform` on six.off and YasIsland.off (docs/performance.md).
 #[inline]
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     debug_assert_eq!(a.len(), b.len());
