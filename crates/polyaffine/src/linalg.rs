@@ -5,21 +5,26 @@
 //! [`amd_order`], + supernodal/simplicial symbolic structure);
 //! `factorize` can then be called again for new values with the same pattern, and `solve`
 //! is a pair of triangular solves plus a diagonal scale for any number of right-hand sides
-//! at once (x, y and z as three columns). Factorization and solves are sequential
-//! (`Par::Seq`): on the project's 2-core machine two threads did not pay for these
-//! sizes in earlier measurements, which were not kept as a benchmark.
+//! at once (x, y and z as three columns). Factorization and `solve_in_place` are
+//! sequential (`Par::Seq`); `solve_in_place_parallel` splits a large supernodal factor's
+//! elimination tree between two threads (`tree_solve`; docs/performance.md measures it).
+
+mod tree_solve;
 
 use crate::error::{Error, Result};
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::ldlt::factor::{LdltParams, LdltRegularization};
 use faer::sparse::linalg::SupernodalThreshold;
+use faer::sparse::linalg::cholesky::SymbolicCholeskyRaw;
+use faer::sparse::linalg::cholesky::supernodal::SupernodalLdltRef;
 use faer::sparse::linalg::cholesky::{
     CholeskySymbolicParams, LdltRef, SymbolicCholesky, SymmetricOrdering,
     factorize_symbolic_cholesky,
 };
 use faer::sparse::{Argsort, Pair, SparseColMat, SymbolicSparseColMat};
-use faer::{Conj, MatMut, Par, Side, Spec};
+use faer::{Conj, Mat, MatMut, Par, Side, Spec};
 use std::cell::Cell;
+use tree_solve::TreeSolve;
 
 /// How many symbolic analyses and numeric factorizations the sparse LDLᵀ wrapper has done
 /// on the calling thread since it started (see [`factorization_counts`]).
@@ -122,6 +127,11 @@ pub struct SparseLdlt {
     /// structure, so it is allocated once, with the analysis).
     factor_stack: MemBuffer,
     numeric_factorizations: usize,
+    /// `solve_in_place_parallel`'s tree partition (built on its first call; None inside
+    /// when the factor is simplicial, small or its tree does not split) and its permuted
+    /// right-hand side.
+    tree: Option<Option<TreeSolve>>,
+    tree_rhs: Mat<f64>,
 }
 
 impl SparseLdlt {
@@ -196,6 +206,8 @@ impl SparseLdlt {
             stack_cols: 0,
             factor_stack,
             numeric_factorizations: 0,
+            tree: None,
+            tree_rhs: Mat::new(),
         })
     }
 
@@ -253,6 +265,67 @@ impl SparseLdlt {
         );
     }
 
+    /// Factors with fewer stored entries than this are solved by `solve_in_place` even in
+    /// `solve_in_place_parallel`: below it the second thread's start and the
+    /// accumulators cost more than half a solve saves (docs/performance.md).
+    pub const PARALLEL_SOLVE_MIN_NNZ: usize = 1 << 20;
+
+    /// [`Self::solve_in_place`] on two threads: a supernodal factor of at least
+    /// [`Self::PARALLEL_SOLVE_MIN_NNZ`] entries whose elimination tree splits is solved by
+    /// `tree_solve` (each thread reads about half of the factor); others by
+    /// `solve_in_place`. The result does not depend on the number of threads rayon has
+    /// (bit for bit) and differs from `solve_in_place`'s in round-off only.
+    pub fn solve_in_place_parallel(&mut self, rhs: MatMut<'_, f64>) {
+        if self.values.len() < Self::PARALLEL_SOLVE_MIN_NNZ {
+            return self.solve_in_place(rhs);
+        }
+        self.solve_in_place_tree(rhs);
+    }
+
+    /// [`Self::solve_in_place_parallel`] whatever the factor's size.
+    fn solve_in_place_tree(&mut self, mut rhs: MatMut<'_, f64>) {
+        let (n, k) = (rhs.nrows(), rhs.ncols());
+        if k == 0 || n == 0 {
+            return self.solve_in_place(rhs);
+        }
+        let SymbolicCholeskyRaw::Supernodal(supernodal) = self.symbolic.raw() else {
+            return self.solve_in_place(rhs);
+        };
+        let tree = self.tree.get_or_insert_with(|| TreeSolve::new(supernodal));
+        let Some(tree) = tree.as_mut() else {
+            return self.solve_in_place(rhs);
+        };
+        let factor = SupernodalLdltRef::new(supernodal, &self.values);
+        let x = &mut self.tree_rhs;
+        if x.nrows() != n || x.ncols() != k {
+            *x = Mat::zeros(n, k);
+        }
+        match self.symbolic.perm() {
+            Some(perm) => {
+                let (fwd, inv) = perm.arrays();
+                for j in 0..k {
+                    for (i, &f) in fwd.iter().enumerate() {
+                        x[(i, j)] = rhs[(f, j)];
+                    }
+                }
+                tree.solve(factor, x.as_mut());
+                for j in 0..k {
+                    for (i, &p) in inv.iter().enumerate() {
+                        rhs[(i, j)] = x[(p, j)];
+                    }
+                }
+            }
+            None => tree.solve(factor, rhs),
+        }
+    }
+
+    /// The entries of L on each thread and in the shared top of the tree of
+    /// `solve_in_place_parallel`'s partition (None if it solves sequentially or has not run).
+    #[cfg(test)]
+    fn parallel_solve_split(&self) -> Option<[usize; 3]> {
+        self.tree.as_ref()?.as_ref().map(|t| t.weights)
+    }
+
     /// Numeric factorizations of this factor so far (one symbolic analysis, in `analyze`).
     pub fn numeric_factorizations(&self) -> usize {
         self.numeric_factorizations
@@ -282,4 +355,132 @@ pub fn amd_order(pattern: &SymmetricPattern) -> Result<Vec<usize>> {
     )
     .map_err(|e| Error::Numerical(format!("AMD ordering failed: {e:?}")))?;
     Ok(perm)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A g × g grid of 2 × 2 blocks (an SPD "vector Laplacian" plus a shift), and, with
+    /// `rows`, one constraint row per 7th node (quasi-definite: −0.1 on those, negative
+    /// pivots; a small δ would only make both solves less accurate): large enough
+    /// for a supernodal factor whose tree splits.
+    fn system(g: usize, rows: bool) -> (SymmetricPattern, Vec<f64>, Vec<i8>, usize) {
+        let id = |i: usize, j: usize, c: usize| 2 * (j * g + i) + c;
+        let nx = 2 * g * g;
+        let mut entries = Vec::new();
+        let mut values = Vec::new();
+        for j in 0..g {
+            for i in 0..g {
+                for c in 0..2 {
+                    let a = id(i, j, c);
+                    entries.push((a, a));
+                    values.push(4.5 + 0.1 * ((a as f64) * 0.7).sin());
+                    if c == 1 {
+                        entries.push((a, a - 1));
+                        values.push(0.3);
+                    }
+                    for (di, dj) in [(1, 0), (0, 1)] {
+                        if i + di < g && j + dj < g {
+                            entries.push((id(i + di, j + dj, c), a));
+                            values.push(-1.0);
+                        }
+                    }
+                }
+            }
+        }
+        let mut n = nx;
+        if rows {
+            for node in (0..g * g).step_by(7) {
+                let r = n;
+                n += 1;
+                entries.push((r, 2 * node));
+                values.push(1.0);
+                entries.push((r, 2 * node + 1));
+                values.push(-0.5);
+                entries.push((r, r));
+                values.push(-0.1);
+            }
+        }
+        let pattern = SymmetricPattern::new(n, &entries).unwrap();
+        let mut signs = vec![1i8; n];
+        signs[nx..].fill(-1);
+        (pattern, values, signs, n)
+    }
+
+    fn rhs(n: usize, k: usize) -> Mat<f64> {
+        Mat::from_fn(n, k, |i, j| {
+            ((i * 3 + j) as f64 * 0.37).sin() + 0.1 * j as f64
+        })
+    }
+
+    /// max |A x − b| / max |b|, with A from its lower triangle.
+    fn residual(a: &SparseColMat<usize, f64>, x: &Mat<f64>, b: &Mat<f64>) -> f64 {
+        let mut r = b.clone();
+        for col in 0..a.ncols() {
+            let rows = a.row_idx_of_col_raw(col);
+            let vals = a.val_of_col(col);
+            for (&row, &v) in rows.iter().zip(vals) {
+                for j in 0..x.ncols() {
+                    r[(row, j)] -= v * x[(col, j)];
+                    if row != col {
+                        r[(col, j)] -= v * x[(row, j)];
+                    }
+                }
+            }
+        }
+        r.norm_max() / b.norm_max()
+    }
+
+    /// The tree-split solve against faer's sequential one and the residual of A x = b, for
+    /// an SPD and a quasi-definite system and 1, 2 and 3 columns; and the same bits on one
+    /// thread as on two.
+    #[test]
+    fn tree_solve_matches_faer_and_does_not_depend_on_the_thread_count() {
+        for rows in [false, true] {
+            let (pattern, values, signs, n) = system(60, rows);
+            let a = pattern.matrix(&values).unwrap();
+            let mut ldlt = SparseLdlt::analyze(&pattern, signs).unwrap();
+            ldlt.factorize(&a).unwrap();
+            assert!(
+                matches!(ldlt.symbolic.raw(), SymbolicCholeskyRaw::Supernodal(_)),
+                "the test needs a supernodal factor"
+            );
+            for k in 1..=3 {
+                let b = rhs(n, k);
+                let mut seq = b.clone();
+                ldlt.solve_in_place(seq.as_mut());
+                let on = |threads: usize, ldlt: &mut SparseLdlt| {
+                    let pool = rayon::ThreadPoolBuilder::new()
+                        .num_threads(threads)
+                        .build()
+                        .unwrap();
+                    let mut x = b.clone();
+                    pool.install(|| ldlt.solve_in_place_tree(x.as_mut()));
+                    x
+                };
+                let one = on(1, &mut ldlt);
+                let two = on(2, &mut ldlt);
+                let [w0, w1, top] = ldlt.parallel_solve_split().expect("the tree splits");
+                // Both threads get work, and the shared top is a small part.
+                assert!(
+                    w0.min(w1) as f64 > 0.3 * (w0 + w1 + top) as f64,
+                    "{w0} {w1} {top}"
+                );
+                for j in 0..k {
+                    for i in 0..n {
+                        assert_eq!(one[(i, j)].to_bits(), two[(i, j)].to_bits());
+                    }
+                }
+                let diff = (&two - &seq).norm_max() / seq.norm_max();
+                let res = residual(&a, &two, &b);
+                let res_seq = residual(&a, &seq, &b);
+
+                // Same solution up to round-off (1.8e-15 at most here) and a residual of the
+                // same size as faer's (both are backward stable; 1.1e-15 to 1.0e-14 here).
+                assert!(diff < 1e-14, "rows {rows} k {k}: {diff:e}");
+                assert!(res < 3.0 * res_seq, "{res:e} against faer {res_seq:e}");
+            }
+        }
+    }
 }

@@ -604,7 +604,7 @@ impl GlobalSystem {
             // below (warm start, residual check): their 1/c_f² stiffness makes its factor
             // less accurate, and the check refines when the residual is above round-off.
             self.sol.copy_from(&self.rhs);
-            self.ldlt.solve_in_place(self.sol.as_mut());
+            self.ldlt.solve_in_place_parallel(self.sol.as_mut());
             self.profile.solve_ms += t_solve.elapsed().as_secs_f64() * 1e3;
             self.profile.solves += 1;
             for j in 0..k {
@@ -622,11 +622,11 @@ impl GlobalSystem {
             self.sol.copy_from(&self.prev);
             let mut resid = Mat::<f64>::zeros(self.nx + self.ny, k);
             self.residual(&mut resid);
-            self.ldlt.solve_in_place(resid.as_mut());
+            self.ldlt.solve_in_place_parallel(resid.as_mut());
             self.sol += &resid;
         } else {
             self.sol.copy_from(&self.rhs);
-            self.ldlt.solve_in_place(self.sol.as_mut());
+            self.ldlt.solve_in_place_parallel(self.sol.as_mut());
         }
         // Iterative refinement against the unregularized (δ = 0) KKT system. It converges
         // to the exact constrained solution when the constraints are consistent; when they
@@ -661,7 +661,7 @@ impl GlobalSystem {
             Accuracy::Iterate => {
                 // One plain refinement step, and no product to report its residual.
                 if rel >= 1e-10 {
-                    self.ldlt.solve_in_place(resid.as_mut());
+                    self.ldlt.solve_in_place_parallel(resid.as_mut());
                     self.profile.refine_steps += 1;
                     self.sol += &resid;
                 }
@@ -690,7 +690,7 @@ impl GlobalSystem {
                 rhs_norm,
                 TARGET,
                 left.min(CYCLE),
-                &mut |z| ldlt.solve_in_place(z),
+                &mut |z| ldlt.solve_in_place_parallel(z),
                 &mut |z, out| {
                     out.fill(0.0);
                     subtract_product(kkt, nx, delta, z, out);
