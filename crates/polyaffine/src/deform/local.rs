@@ -3,6 +3,22 @@
 
 use nalgebra::Matrix3;
 
+/// Polygon count from which [`map_polygons`] runs on rayon's threads (docs/performance.md,
+/// "Both cores": below it the fork costs more than the second core saves).
+pub(crate) const PARALLEL_MIN_POLYGONS: usize = 4096;
+
+/// `(0..n).map(f).collect()`, on rayon's threads (chunks of at least 1024 polygons) when n
+/// is at least [`PARALLEL_MIN_POLYGONS`]. Each polygon's value is computed alone and the
+/// result keeps the order, so it is the same bit for bit on any number of threads.
+pub(crate) fn map_polygons<T: Send>(n: usize, f: impl Fn(usize) -> T + Sync) -> Vec<T> {
+    use rayon::prelude::*;
+    if n < PARALLEL_MIN_POLYGONS {
+        (0..n).map(f).collect()
+    } else {
+        (0..n).into_par_iter().with_min_len(1024).map(&f).collect()
+    }
+}
+
 /// Which fairness measure the local step projects onto.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -102,6 +118,34 @@ mod tests {
     use super::*;
     use crate::mesh::Vec3;
     use nalgebra::Rotation3;
+
+    /// `map_polygons` above its threshold (on two threads) gives the sequential map's
+    /// values, bit for bit and in order.
+    #[test]
+    fn map_polygons_on_two_threads_equals_the_sequential_map() {
+        let n = 3 * PARALLEL_MIN_POLYGONS + 17;
+        let a = |p: usize| {
+            let x = p as f64;
+            *Rotation3::from_euler_angles(0.7 * x, 1.3 * x.sin(), 0.11 * x).matrix()
+                * Matrix3::from_fn(|r, c| {
+                    f64::from(u8::from(r == c)) + 0.05 * (x + (3 * r + c) as f64).sin()
+                })
+        };
+        let seq: Vec<Matrix3<f64>> = (0..n).map(|p| closest_rotation(&a(p))).collect();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .unwrap();
+        let par = pool.install(|| map_polygons(n, |p| closest_rotation(&a(p))));
+        assert_eq!(par.len(), n);
+        for (x, y) in seq.iter().zip(&par) {
+            assert!(
+                x.iter()
+                    .zip(y.iter())
+                    .all(|(u, v)| u.to_bits() == v.to_bits())
+            );
+        }
+    }
 
     #[test]
     fn rotation_is_a_fixed_point_and_reflections_are_fixed() {

@@ -885,19 +885,16 @@ impl Deformer {
     /// and the objective of eq. 6 with those targets (normalized weights).
     fn evaluate(&self, q: &[Vec3], m: &[Vec3], kind: Energy) -> (Vec<Matrix3<f64>>, f64) {
         let np = self.polygon_vertices.len();
-        // Per polygon: its map, its target and its weighted face term. (Splitting this loop
-        // over both cores with rayon was not faster on the shared 2-core machine: dragon
-        // local step 32–49 ms with two threads against 30–37 ms with one.)
-        let fits: Vec<(Matrix3<f64>, Matrix3<f64>, f64)> = (0..np)
-            .map(|p| {
-                if !self.active[p] {
-                    return (Matrix3::identity(), Matrix3::identity(), 0.0);
-                }
-                let a = self.polygon_map(p, q, m);
-                let t = local::best_map(kind, &a);
-                (a, t, self.weights[p] * (a - t).norm_squared())
-            })
-            .collect();
+        // Per polygon: its map, its target and its weighted face term (on both cores for
+        // large meshes: `local::map_polygons`).
+        let fits: Vec<(Matrix3<f64>, Matrix3<f64>, f64)> = local::map_polygons(np, |p| {
+            if !self.active[p] {
+                return (Matrix3::identity(), Matrix3::identity(), 0.0);
+            }
+            let a = self.polygon_map(p, q, m);
+            let t = local::best_map(kind, &a);
+            (a, t, self.weights[p] * (a - t).norm_squared())
+        });
         let mut e: f64 = fits.iter().map(|f| f.2).sum();
         let maps = |p: usize| &fits[p].0;
         let targets: Vec<Matrix3<f64>> = fits.iter().map(|f| f.1).collect();
