@@ -37,16 +37,21 @@ impl Anderson {
     pub fn step(&mut self, x: &[f64], g: &[f64]) -> Vec<f64> {
         let f: Vec<f64> = g.iter().zip(x).map(|(g, x)| g - x).collect();
         if self.has_prev && self.depth > 0 {
-            let dg: Vec<f64> = g.iter().zip(&self.prev_g).map(|(a, b)| a - b).collect();
-            let df: Vec<f64> = f.iter().zip(&self.prev_f).map(|(a, b)| a - b).collect();
+            // The oldest differences' storage is reused when the history is full (fresh
+            // vectors of this size cost page faults every step).
+            let (mut dg, mut df) = (Vec::new(), Vec::new());
             if self.dg.len() == self.depth {
-                self.dg.pop_front();
-                self.df.pop_front();
+                dg = self.dg.pop_front().expect("full history");
+                df = self.df.pop_front().expect("full history");
                 self.gram.pop_front();
                 for row in &mut self.gram {
                     row.remove(0);
                 }
             }
+            dg.clear();
+            dg.extend(g.iter().zip(&self.prev_g).map(|(a, b)| a - b));
+            df.clear();
+            df.extend(f.iter().zip(&self.prev_f).map(|(a, b)| a - b));
             // The new row and column of the Gram matrix, with the same dot products
             // ⟨df_i, df_j⟩ as a full recomputation.
             let new_row: Vec<f64> = self
@@ -103,8 +108,27 @@ impl Anderson {
     }
 }
 
+/// ⟨a, b⟩ summed in 8 interleaved partial sums (element i into sum i mod 8, then the
+/// sums in order, then the tail). A single running sum waits for each addition to finish
+/// (about 4 cycles per element: 5.9 ms per Anderson step on the 200 × 200 triangle grid,
+/// eleven products of 357 k entries); independent sums vectorize. The order is fixed, so
+/// the result does not depend on anything but a and b.
 fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
+    const LANES: usize = 8;
+    assert_eq!(a.len(), b.len());
+    let (ca, cb) = (a.chunks_exact(LANES), b.chunks_exact(LANES));
+    let (ta, tb) = (ca.remainder(), cb.remainder());
+    let mut acc = [0.0; LANES];
+    for (x, y) in ca.zip(cb) {
+        for l in 0..LANES {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    let mut sum = acc.iter().sum::<f64>();
+    for (x, y) in ta.iter().zip(tb) {
+        sum += x * y;
+    }
+    sum
 }
 
 #[cfg(test)]
@@ -126,6 +150,35 @@ mod tests {
             (x[0] - fixed[0]).abs() < 1e-8 && (x[1] - fixed[1]).abs() < 1e-8,
             "{x:?}"
         );
+    }
+
+    /// The lane-interleaved dot product is the dot product: exact on small integers (every
+    /// partial sum representable), for lengths with and without a tail, and within a few
+    /// ulps of a running sum in extended order on general data.
+    #[test]
+    fn interleaved_dot_is_the_dot_product() {
+        for n in [0usize, 1, 7, 8, 9, 23, 64, 1001] {
+            let a: Vec<f64> = (0..n).map(|i| ((i * 7) % 13) as f64 - 6.0).collect();
+            let b: Vec<f64> = (0..n).map(|i| ((i * 5) % 11) as f64 - 5.0).collect();
+            let exact: i64 = (0..n)
+                .map(|i| ((i * 7) % 13) as i64 - 6)
+                .zip((0..n).map(|i| ((i * 5) % 11) as i64 - 5))
+                .map(|(x, y)| x * y)
+                .sum();
+            assert_eq!(dot(&a, &b), exact as f64, "n = {n}");
+        }
+        let a: Vec<f64> = (0..10_007).map(|i| (i as f64 * 0.37).sin()).collect();
+        let b: Vec<f64> = (0..10_007).map(|i| (i as f64 * 0.91).cos() + 0.5).collect();
+        // Reference: pairs of f64 products summed as a compensated (Kahan) sum.
+        let (mut sum, mut c) = (0.0f64, 0.0f64);
+        for (x, y) in a.iter().zip(&b) {
+            let t = x * y - c;
+            let s = sum + t;
+            c = (s - sum) - t;
+            sum = s;
+        }
+        let abs: f64 = a.iter().zip(&b).map(|(x, y)| (x * y).abs()).sum();
+        assert!((dot(&a, &b) - sum).abs() <= 16.0 * f64::EPSILON * abs);
     }
 
     /// The kept Gram matrix is the one a full recomputation gives, bit for bit, also after
