@@ -108,27 +108,12 @@ impl Anderson {
     }
 }
 
-/// ⟨a, b⟩ summed in 8 interleaved partial sums (element i into sum i mod 8, then the
-/// sums in order, then the tail). A single running sum waits for each addition to finish
-/// (about 4 cycles per element: 5.9 ms per Anderson step on the 200 × 200 triangle grid,
-/// eleven products of 357 k entries); independent sums vectorize. The order is fixed, so
-/// the result does not depend on anything but a and b.
+/// ⟨a, b⟩ as one running sum. Eight interleaved partial sums (vectorized) took Anderson
+/// on the 200 × 200 triangle grid from 6.3–6.9 to 5.8–5.9 ms per iteration, but their other
+/// rounding changed the 100k-face PQ net's least-squares compromise: 20 iterations
+/// instead of 15 (docs/performance.md, "Both cores"); not kept.
 fn dot(a: &[f64], b: &[f64]) -> f64 {
-    const LANES: usize = 8;
-    assert_eq!(a.len(), b.len());
-    let (ca, cb) = (a.chunks_exact(LANES), b.chunks_exact(LANES));
-    let (ta, tb) = (ca.remainder(), cb.remainder());
-    let mut acc = [0.0; LANES];
-    for (x, y) in ca.zip(cb) {
-        for l in 0..LANES {
-            acc[l] += x[l] * y[l];
-        }
-    }
-    let mut sum = acc.iter().sum::<f64>();
-    for (x, y) in ta.iter().zip(tb) {
-        sum += x * y;
-    }
-    sum
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 #[cfg(test)]
@@ -150,35 +135,6 @@ mod tests {
             (x[0] - fixed[0]).abs() < 1e-8 && (x[1] - fixed[1]).abs() < 1e-8,
             "{x:?}"
         );
-    }
-
-    /// The lane-interleaved dot product is the dot product: exact on small integers (every
-    /// partial sum representable), for lengths with and without a tail, and within a few
-    /// ulps of a running sum in extended order on general data.
-    #[test]
-    fn interleaved_dot_is_the_dot_product() {
-        for n in [0usize, 1, 7, 8, 9, 23, 64, 1001] {
-            let a: Vec<f64> = (0..n).map(|i| ((i * 7) % 13) as f64 - 6.0).collect();
-            let b: Vec<f64> = (0..n).map(|i| ((i * 5) % 11) as f64 - 5.0).collect();
-            let exact: i64 = (0..n)
-                .map(|i| ((i * 7) % 13) as i64 - 6)
-                .zip((0..n).map(|i| ((i * 5) % 11) as i64 - 5))
-                .map(|(x, y)| x * y)
-                .sum();
-            assert_eq!(dot(&a, &b), exact as f64, "n = {n}");
-        }
-        let a: Vec<f64> = (0..10_007).map(|i| (i as f64 * 0.37).sin()).collect();
-        let b: Vec<f64> = (0..10_007).map(|i| (i as f64 * 0.91).cos() + 0.5).collect();
-        // Reference: pairs of f64 products summed as a compensated (Kahan) sum.
-        let (mut sum, mut c) = (0.0f64, 0.0f64);
-        for (x, y) in a.iter().zip(&b) {
-            let t = x * y - c;
-            let s = sum + t;
-            c = (s - sum) - t;
-            sum = s;
-        }
-        let abs: f64 = a.iter().zip(&b).map(|(x, y)| (x * y).abs()).sum();
-        assert!((dot(&a, &b) - sum).abs() <= 16.0 * f64::EPSILON * abs);
     }
 
     /// The kept Gram matrix is the one a full recomputation gives, bit for bit, also after
