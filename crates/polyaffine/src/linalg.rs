@@ -266,8 +266,10 @@ impl SparseLdlt {
     }
 
     /// Factors with fewer stored entries than this are solved by `solve_in_place` even in
-    /// `solve_in_place_parallel`: below it the second thread's start and the
-    /// accumulators cost more than half a solve saves (docs/performance.md).
+    /// `solve_in_place_parallel`. A set value, not a measured crossover: the meshes below
+    /// it (six.off, YasIsland.off: 0.07 M) solve in about 0.2 ms, where a fork and the
+    /// accumulators are not worth risking, and the smallest measured factor above it
+    /// (dragon_quad.off, 2.66 M) shows no clear gain yet (docs/performance.md, "Both cores").
     pub const PARALLEL_SOLVE_MIN_NNZ: usize = 1 << 20;
 
     /// [`Self::solve_in_place`] on two threads: a supernodal factor of at least

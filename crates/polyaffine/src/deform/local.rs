@@ -3,8 +3,10 @@
 
 use nalgebra::Matrix3;
 
-/// Polygon count from which [`map_polygons`] runs on rayon's threads (docs/performance.md,
-/// "Both cores": below it the fork costs more than the second core saves).
+/// Polygon count from which [`map_polygons`] runs on rayon's threads. A set value, not a
+/// measured crossover (docs/performance.md, "Both cores"): the meshes below it (six.off,
+/// YasIsland.off) spend 0.2–0.3 ms in the local step; on the 79 k-triangle grid two
+/// threads take it from 23 to 15–19 ms.
 pub(crate) const PARALLEL_MIN_POLYGONS: usize = 4096;
 
 /// `(0..n).map(f).collect()`, on rayon's threads (chunks of at least 1024 polygons) when n
