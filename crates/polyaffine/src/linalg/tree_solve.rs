@@ -20,7 +20,11 @@
 //! The arithmetic is fixed by the partition, which depends only on the symbolic structure,
 //! so the result is the same bit for bit on one thread or two (rayon runs the two halves
 //! one after the other when it has one thread). It differs from faer's sequential solve in
-//! the order of the sums, i.e. in round-off only (unit tests below: against faer's solve).
+//! the order of the sums, i.e. in round-off only (unit test
+//! `tree_solve_matches_faer_and_does_not_depend_on_the_thread_count` in `linalg.rs`).
+//! On the 200 × 200 triangle grid's factor (11.8 M entries) two threads take the global
+//! step's solve from 42–48 to 27–34 ms on a quiet machine (docs/performance.md, "Both
+//! cores").
 
 use faer::MatMut;
 use faer::prelude::ReborrowMut;
