@@ -269,7 +269,8 @@ impl SparseLdlt {
     /// `solve_in_place_parallel`. A set value, not a measured crossover: the meshes below
     /// it (six.off, YasIsland.off: 0.07 M) solve in about 0.2 ms, where a fork and the
     /// accumulators are not worth risking, and the smallest measured factor above it
-    /// (dragon_quad.off, 2.66 M) shows no clear gain yet (docs/performance.md, "Both cores").
+    /// (dragon_quad.off, 2.66 M) gains in two of three measured pairs (docs/performance.md,
+    /// "Both cores").
     pub const PARALLEL_SOLVE_MIN_NNZ: usize = 1 << 20;
 
     /// [`Self::solve_in_place`] on two threads: a supernodal factor of at least
