@@ -37,16 +37,21 @@ impl Anderson {
     pub fn step(&mut self, x: &[f64], g: &[f64]) -> Vec<f64> {
         let f: Vec<f64> = g.iter().zip(x).map(|(g, x)| g - x).collect();
         if self.has_prev && self.depth > 0 {
-            let dg: Vec<f64> = g.iter().zip(&self.prev_g).map(|(a, b)| a - b).collect();
-            let df: Vec<f64> = f.iter().zip(&self.prev_f).map(|(a, b)| a - b).collect();
+            // The oldest differences' storage is reused when the history is full (fresh
+            // vectors of this size cost page faults every step).
+            let (mut dg, mut df) = (Vec::new(), Vec::new());
             if self.dg.len() == self.depth {
-                self.dg.pop_front();
-                self.df.pop_front();
+                dg = self.dg.pop_front().expect("full history");
+                df = self.df.pop_front().expect("full history");
                 self.gram.pop_front();
                 for row in &mut self.gram {
                     row.remove(0);
                 }
             }
+            dg.clear();
+            dg.extend(g.iter().zip(&self.prev_g).map(|(a, b)| a - b));
+            df.clear();
+            df.extend(f.iter().zip(&self.prev_f).map(|(a, b)| a - b));
             // The new row and column of the Gram matrix, with the same dot products
             // ⟨df_i, df_j⟩ as a full recomputation.
             let new_row: Vec<f64> = self
@@ -103,6 +108,10 @@ impl Anderson {
     }
 }
 
+/// ⟨a, b⟩ as one running sum. Eight interleaved partial sums (vectorized) took Anderson
+/// on the 200 × 200 triangle grid from 6.3–6.9 to 5.8–5.9 ms per iteration, but their other
+/// rounding changed the 100k-face PQ net's least-squares compromise: 20 iterations
+/// instead of 15 (docs/performance.md, "Both cores"); not kept.
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
