@@ -301,6 +301,7 @@ impl SparseLdlt {
         if k == 0 || n == 0 {
             return;
         }
+        assert_eq!(n, self.order.len(), "right-hand side of another size");
         if k > self.stack_cols {
             self.stack = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(k, Par::Seq));
             self.stack_cols = k;
@@ -353,6 +354,7 @@ impl SparseLdlt {
         if k == 0 || n == 0 {
             return self.solve_in_place(rhs);
         }
+        assert_eq!(n, self.order.len(), "right-hand side of another size");
         let SymbolicCholeskyRaw::Supernodal(supernodal) = self.symbolic.raw() else {
             return self.solve_in_place(rhs);
         };
