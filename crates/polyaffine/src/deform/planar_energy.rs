@@ -23,7 +23,7 @@ use crate::mesh::{FaceList, Vec3};
 use crate::planarize::LocalStep;
 use nalgebra::allocator::Allocator;
 use nalgebra::{
-    Const, DMatrix, DVector, DefaultAllocator, Dim, Dyn, Matrix3, OMatrix, SMatrix, SVector, U3,
+    Const, DMatrix, DefaultAllocator, Dim, DimDiff, DimSub, Dyn, Matrix3, OMatrix, OVector, U1, U3,
 };
 use std::cell::RefCell;
 
@@ -223,7 +223,7 @@ impl PlanarEnergy {
             let out = if semi_definite(&h, &kf) {
                 correction
             } else {
-                positive_part_quad(&h) - kf
+                positive_part_without_translations(&h, 4) - kf
             };
             return Some(DMatrix::from_column_slice(12, 12, out.as_slice()));
         }
@@ -327,58 +327,51 @@ where
 /// (only the negative pairs: a few rank-one updates, no dense product). PHP itself is a
 /// rank-3 update of H. The same matrix as the full decomposition's up to round-off (a
 /// unit test compares the two), at (3k − 3)³ instead of (3k)³ for the eigen decomposition.
-fn positive_part_without_translations(h: &DMatrix<f64>, k: usize) -> DMatrix<f64> {
-    let n = 3 * k;
-    let m = n - 3;
+/// Generic over the dimension: quads use stack matrices (12 × 12, no heap allocation; the
+/// quads of the planar space's edits spent most of the face Hessians' time here), the
+/// other polygons dynamic ones, with the same operations in the same order (unit test
+/// `quad_positive_part_matches_the_general_one`).
+fn positive_part_without_translations<D>(h: &Square<D>, k: usize) -> Square<D>
+where
+    D: DimSub<U3>,
+    DimDiff<D, U3>: DimSub<U1>,
+    DefaultAllocator: Allocator<D, D>
+        + Allocator<D, U3>
+        + Allocator<U3, D>
+        + Allocator<D>
+        + Allocator<DimDiff<D, U3>, DimDiff<D, U3>>
+        + Allocator<DimDiff<D, U3>>
+        + Allocator<DimDiff<DimDiff<D, U3>, U1>>,
+{
+    let (n, _) = h.shape_generic();
+    let m = n.sub(U3);
     let mut v = vec![1.0 / (k as f64).sqrt(); k];
     v[k - 1] -= 1.0;
     let beta = 2.0 / v.iter().map(|a| a * a).sum::<f64>();
     // V = v ⊗ I₃ (n × 3), P = I − β V Vᵀ; PHP = H − β V (HV)ᵀ − β (HV) Vᵀ + β² V (VᵀHV) Vᵀ.
-    let vm = DMatrix::from_fn(n, 3, |r, c| if r % 3 == c { v[r / 3] } else { 0.0 });
+    let vm = OMatrix::<f64, D, U3>::from_fn_generic(
+        n,
+        U3,
+        |r, c| {
+            if r % 3 == c { v[r / 3] } else { 0.0 }
+        },
+    );
     let hv = h * &vm;
     let vhv = vm.transpose() * &hv;
     let mut php = h - (&vm * hv.transpose() + &hv * vm.transpose()) * beta;
     php += &vm * vhv * vm.transpose() * (beta * beta);
-    let eig = php.view((0, 0), (m, m)).into_owned().symmetric_eigen();
+    let eig = php
+        .generic_view((0, 0), (m, m))
+        .into_owned()
+        .symmetric_eigen();
     let mut positive = h.clone();
     for (j, &l) in eig.eigenvalues.iter().enumerate() {
         if l < 0.0 {
-            let mut z = DVector::<f64>::zeros(n);
-            z.rows_mut(0, m).copy_from(&eig.eigenvectors.column(j));
+            let mut z = OVector::<f64, D>::zeros_generic(n, Const::<1>);
+            z.generic_view_mut((0, 0), (m, Const::<1>))
+                .copy_from(&eig.eigenvectors.column(j));
             let vz = vm.transpose() * &z;
             z -= &vm * vz * beta;
-            positive.ger(-l, &z, &z, 1.0);
-        }
-    }
-    positive
-}
-
-/// [`positive_part_without_translations`] for a quad (k = 4) on stack matrices: the same
-/// operations in the same order on fixed-size 12 × 12 / 9 × 9 matrices (no heap
-/// allocation; the quads of the planar space's edits spent most of the face Hessians' time
-/// here). The unit test `quad_positive_part_matches_the_general_one` compares the two.
-fn positive_part_quad(h: &SMatrix<f64, 12, 12>) -> SMatrix<f64, 12, 12> {
-    const K: usize = 4;
-    const N: usize = 3 * K;
-    const M: usize = N - 3;
-    let hs = *h;
-    let mut v = [1.0 / (K as f64).sqrt(); K];
-    v[K - 1] -= 1.0;
-    let beta = 2.0 / v.iter().map(|a| a * a).sum::<f64>();
-    let vm = SMatrix::<f64, N, 3>::from_fn(|r, c| if r % 3 == c { v[r / 3] } else { 0.0 });
-    let hv = hs * vm;
-    let vhv = vm.transpose() * hv;
-    let mut php = hs - (vm * hv.transpose() + hv * vm.transpose()) * beta;
-    php += vm * vhv * vm.transpose() * (beta * beta);
-    let eig = php.fixed_view::<M, M>(0, 0).into_owned().symmetric_eigen();
-    let mut positive = hs;
-    for (j, &l) in eig.eigenvalues.iter().enumerate() {
-        if l < 0.0 {
-            let mut z = SVector::<f64, N>::zeros();
-            z.fixed_rows_mut::<M>(0)
-                .copy_from(&eig.eigenvectors.column(j));
-            let vz = vm.transpose() * z;
-            z -= vm * vz * beta;
             positive.ger(-l, &z, &z, 1.0);
         }
     }
@@ -420,6 +413,7 @@ impl LocalStep for PlanarEnergy {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::SMatrix;
 
     /// The springs' gradient at x with the local step's targets there (envelope theorem).
     fn gradient(energy: &PlanarEnergy, x: &[Vec3]) -> Vec<Vec3> {
@@ -577,8 +571,8 @@ mod tests {
         assert!(indefinite >= 2, "{indefinite}");
     }
 
-    /// The quad's stack-matrix positive part is the general one's, bit for bit, on
-    /// compressed and sheared quads (whose Hessians are indefinite, so the clamping runs).
+    /// The quad's positive part on stack matrices (12 × 12) is the dynamic matrices' one,
+    /// bit for bit, on compressed and sheared quads (whose Hessians are indefinite, so the clamping runs).
     #[test]
     fn quad_positive_part_matches_the_general_one() {
         let rest = vec![
@@ -608,7 +602,10 @@ mod tests {
             if general != h {
                 clamped += 1;
             }
-            let quad = positive_part_quad(&SMatrix::<f64, 12, 12>::from_column_slice(h.as_slice()));
+            let quad = positive_part_without_translations(
+                &SMatrix::<f64, 12, 12>::from_column_slice(h.as_slice()),
+                4,
+            );
             assert_eq!(quad.as_slice(), general.as_slice(), "alpha {alpha}");
         }
         assert!(clamped >= 2, "{clamped}");
