@@ -24,7 +24,7 @@ use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky,
 };
 use faer::sparse::{Argsort, Pair, SparseColMat, SparseColMatRef, SymbolicSparseColMat};
-use faer::{Conj, Mat, MatMut, Par, Side, Spec};
+use faer::{Conj, Mat, MatMut, MatRef, Par, Side, Spec};
 use std::cell::Cell;
 use tree_solve::TreeSolve;
 
@@ -136,8 +136,8 @@ pub struct SparseLdlt {
     /// The elimination order: `order[k]` is the unknown eliminated k-th (position k of
     /// the permuted system).
     order: Vec<usize>,
-    /// Permuted right-hand sides of a solve (n × columns).
-    permuted_rhs: Vec<f64>,
+    /// Right-hand sides of a solve in elimination order (n × columns), for both solves.
+    permuted_rhs: Mat<f64>,
     values: Vec<f64>,
     /// Regularization signs in elimination order.
     signs: Vec<i8>,
@@ -150,10 +150,8 @@ pub struct SparseLdlt {
     factor_stack: MemBuffer,
     numeric_factorizations: usize,
     /// `solve_in_place_parallel`'s tree partition (built on its first call; None inside
-    /// when the factor is simplicial, small or its tree does not split) and its permuted
-    /// right-hand side.
+    /// when the factor is simplicial, small or its tree does not split).
     tree: Option<Option<TreeSolve>>,
-    tree_rhs: Mat<f64>,
 }
 
 impl SparseLdlt {
@@ -234,7 +232,7 @@ impl SparseLdlt {
             scatter,
             pattern_col_ptr: pattern.symbolic.col_ptr().to_vec(),
             order,
-            permuted_rhs: Vec::new(),
+            permuted_rhs: Mat::new(),
             values,
             signs,
             epsilon: 0.0,
@@ -244,7 +242,6 @@ impl SparseLdlt {
             factor_stack,
             numeric_factorizations: 0,
             tree: None,
-            tree_rhs: Mat::new(),
         })
     }
 
@@ -294,38 +291,25 @@ impl SparseLdlt {
     }
 
     /// Solves A X = B in place for all columns of `rhs` at once.
-    pub fn solve_in_place(&mut self, mut rhs: MatMut<'_, f64>) {
+    pub fn solve_in_place(&mut self, rhs: MatMut<'_, f64>) {
         let k = rhs.ncols();
         let n = rhs.nrows();
         // Nothing to solve; faer's solve asks for scratch even then (and panics without).
         if k == 0 || n == 0 {
             return;
         }
-        assert_eq!(n, self.order.len(), "right-hand side of another size");
         if k > self.stack_cols {
             self.stack = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(k, Par::Seq));
             self.stack_cols = k;
         }
-        // The factor is of P A Pᵀ: solve it for P B, then X = Pᵀ (its solution).
-        self.permuted_rhs.resize(n * k, 0.0);
-        for j in 0..k {
-            let col = &mut self.permuted_rhs[j * n..(j + 1) * n];
-            for (p, &i) in col.iter_mut().zip(&self.order) {
-                *p = rhs[(i, j)];
-            }
-        }
+        permute_rows(&self.order, rhs.as_ref(), &mut self.permuted_rhs);
         LdltRef::new(&self.symbolic, &self.values).solve_in_place_with_conj(
             Conj::No,
-            MatMut::from_column_major_slice_mut(&mut self.permuted_rhs, n, k),
+            self.permuted_rhs.as_mut(),
             Par::Seq,
             MemStack::new(&mut self.stack),
         );
-        for j in 0..k {
-            let col = &self.permuted_rhs[j * n..(j + 1) * n];
-            for (&p, &i) in col.iter().zip(&self.order) {
-                rhs[(i, j)] = p;
-            }
-        }
+        unpermute_rows(&self.order, self.permuted_rhs.as_ref(), rhs);
     }
 
     /// Factors with fewer stored entries than this are solved by `solve_in_place` even in
@@ -349,12 +333,11 @@ impl SparseLdlt {
     }
 
     /// [`Self::solve_in_place_parallel`] whatever the factor's size.
-    fn solve_in_place_tree(&mut self, mut rhs: MatMut<'_, f64>) {
+    fn solve_in_place_tree(&mut self, rhs: MatMut<'_, f64>) {
         let (n, k) = (rhs.nrows(), rhs.ncols());
         if k == 0 || n == 0 {
             return self.solve_in_place(rhs);
         }
-        assert_eq!(n, self.order.len(), "right-hand side of another size");
         let SymbolicCholeskyRaw::Supernodal(supernodal) = self.symbolic.raw() else {
             return self.solve_in_place(rhs);
         };
@@ -363,22 +346,9 @@ impl SparseLdlt {
             return self.solve_in_place(rhs);
         };
         let factor = SupernodalLdltRef::new(supernodal, &self.values);
-        let x = &mut self.tree_rhs;
-        if x.nrows() != n || x.ncols() != k {
-            *x = Mat::zeros(n, k);
-        }
-        // The factor is of P A Pᵀ (see `analyze_with`): solve it for P B, X = Pᵀ (solution).
-        for j in 0..k {
-            for (i, &f) in self.order.iter().enumerate() {
-                x[(i, j)] = rhs[(f, j)];
-            }
-        }
-        tree.solve(factor, x.as_mut());
-        for j in 0..k {
-            for (i, &f) in self.order.iter().enumerate() {
-                rhs[(f, j)] = x[(i, j)];
-            }
-        }
+        permute_rows(&self.order, rhs.as_ref(), &mut self.permuted_rhs);
+        tree.solve(factor, self.permuted_rhs.as_mut());
+        unpermute_rows(&self.order, self.permuted_rhs.as_ref(), rhs);
     }
 
     /// The entries of L on each thread and in the shared top of the tree of
@@ -417,6 +387,31 @@ pub fn amd_order(pattern: &SymmetricPattern) -> Result<Vec<usize>> {
     )
     .map_err(|e| Error::Numerical(format!("AMD ordering failed: {e:?}")))?;
     Ok(perm)
+}
+
+/// The factor is of P A Pᵀ (see `SparseLdlt::analyze_with`), so a solve solves it for
+/// P B, then X = Pᵀ (its solution): `out` ← P B (row k of `out` is row `order[k]` of `b`),
+/// resized to b's shape.
+fn permute_rows(order: &[usize], b: MatRef<'_, f64>, out: &mut Mat<f64>) {
+    let (n, k) = (b.nrows(), b.ncols());
+    assert_eq!(n, order.len(), "right-hand side of another size");
+    if out.nrows() != n || out.ncols() != k {
+        *out = Mat::zeros(n, k);
+    }
+    for j in 0..k {
+        for (p, &i) in order.iter().enumerate() {
+            out[(p, j)] = b[(i, j)];
+        }
+    }
+}
+
+/// `x` ← Pᵀ y, the inverse of [`permute_rows`].
+fn unpermute_rows(order: &[usize], y: MatRef<'_, f64>, mut x: MatMut<'_, f64>) {
+    for j in 0..y.ncols() {
+        for (p, &i) in order.iter().enumerate() {
+            x[(i, j)] = y[(p, j)];
+        }
+    }
 }
 
 /// The structure of P A Pᵀ (`inverse[i]`: the position of unknown i in elimination order)
