@@ -1058,17 +1058,43 @@ fn eliminated_normal_images_give_the_kkt_result_and_a_stationary_point() {
     assert!(s.report.converged);
     assert_monotone(&s.report.energy_history);
 
+    // The same iterates as the KKT form, compared after a fixed number of iterations. (Not
+    // at `tol`: by the tenth iterate the energy is converged to 1e-16, so the Anderson
+    // test E(candidate) ≤ E compares equal energies and its outcome, and with it the
+    // iterate, which moves the vertices by about 1e-10, is set by rounding. The two forms
+    // took 14 and 14 iterations at effa30b, 15 and 13 once the warm start took its
+    // residual from the previous solve; after 12 iterations they then differed by 2.2e-10
+    // of the diagonal (one acceptance more), after 4 to 11 by 3.7e-13 to 8.2e-13.)
+    let fixed = DeformOptions {
+        tol: 1e-300,
+        max_iters: 10,
+        ..opts.clone()
+    };
+    let mut elim = Deformer::new(&mesh, &setup, &fixed).unwrap();
+    let s1 = elim.solve(&elim.targets_from_setup(&setup)).unwrap();
     let mut kkt =
-        Deformer::with_global_options(&mesh, &setup, &opts, Deformer::KKT_DELTA, f64::INFINITY)
+        Deformer::with_global_options(&mesh, &setup, &fixed, Deformer::KKT_DELTA, f64::INFINITY)
             .unwrap();
     let s0 = kkt.solve(&kkt.targets_from_setup(&setup)).unwrap();
     assert_eq!((s0.report.eliminated_faces, s0.report.constraints), (0, nf));
-    assert_eq!(s.report.iterations, s0.report.iterations);
+    assert_eq!((s1.report.iterations, s0.report.iterations), (10, 10));
+    assert!(s.report.iterations > 10, "{}", s.report.iterations);
+    let (h, h0) = (&s1.report.energy_history, &s0.report.energy_history);
+    for k in 0..10 {
+        assert!(
+            (h[k] - h0[k]).abs() <= 1e-12 * h0[k],
+            "iterate {}: {} against {}",
+            k + 1,
+            h[k],
+            h0[k]
+        );
+    }
     let diag = bounding_box_diagonal(&mesh.positions);
-    let dq = max_dist(&s.positions, &s0.positions) / diag;
-    let de = (s.report.energy - s0.report.energy).abs() / s0.report.energy;
+    let dq = max_dist(&s1.positions, &s0.positions) / diag;
+    let de = (s1.report.energy - s0.report.energy).abs() / s0.report.energy;
     eprintln!(
-        "{} iterations; positions differ by {dq:.1e} of the diagonal, energies by {de:.1e}",
+        "{} iterations to tol; after 10, positions differ by {dq:.1e} of the diagonal, energies \
+         by {de:.1e}",
         s.report.iterations
     );
     assert!(dq <= 1e-10 && de <= 1e-12, "{dq:e} {de:e}");

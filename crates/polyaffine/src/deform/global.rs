@@ -132,6 +132,14 @@ pub(crate) struct GlobalSystem {
     warm_start: bool,
     has_warm: bool,
     prev: Mat<f64>,
+    /// The right-hand side of the solve that returned `prev`, and that solve's last
+    /// residual `rhs_prev − K₀ prev` when it was computed (`prev_resid_known`): the next
+    /// warm start then needs no product (see `solve`).
+    prev_rhs: Mat<f64>,
+    prev_resid: Mat<f64>,
+    prev_resid_known: bool,
+    /// Scratch: the residual of the current solution during refinement.
+    resid: Mat<f64>,
 }
 
 /// Cumulative cost of the global solves of one system: right-hand-side assembly, the first
@@ -505,6 +513,10 @@ impl GlobalSystem {
             warm_start: false,
             has_warm: false,
             prev: Mat::zeros(n, k),
+            prev_rhs: Mat::zeros(n, k),
+            prev_resid: Mat::zeros(n, k),
+            prev_resid_known: false,
+            resid: Mat::zeros(n, k),
         })
     }
 
@@ -620,10 +632,26 @@ impl GlobalSystem {
             // local-global iterates the right-hand side changes less and less, so the
             // refinement below needs fewer steps as the iteration converges.
             self.sol.copy_from(&self.prev);
-            let mut resid = Mat::<f64>::zeros(self.nx + self.ny, k);
-            self.residual(&mut resid);
+            let mut resid = std::mem::replace(&mut self.resid, Mat::new());
+            if self.prev_resid_known {
+                // rhs − K₀ prev = (rhs − rhs_prev) + (rhs_prev − K₀ prev), and the last
+                // term is the residual the previous solve ended with: no product. The
+                // two differ by the rounding of the sums (ε ‖rhs‖), far below the
+                // refinement's 1e-14 target.
+                for c in 0..k {
+                    let r = krylov::col_mut(&mut resid, c);
+                    let (b, b0) = (krylov::col(&self.rhs, c), krylov::col(&self.prev_rhs, c));
+                    let r0 = krylov::col(&self.prev_resid, c);
+                    for (i, ri) in r.iter_mut().enumerate() {
+                        *ri = (b[i] - b0[i]) + r0[i];
+                    }
+                }
+            } else {
+                self.residual(&mut resid);
+            }
             self.ldlt.solve_in_place_parallel(resid.as_mut());
             self.sol += &resid;
+            self.resid = resid;
         } else {
             self.sol.copy_from(&self.rhs);
             self.ldlt.solve_in_place_parallel(self.sol.as_mut());
@@ -634,11 +662,15 @@ impl GlobalSystem {
         let t_refine = std::time::Instant::now();
         self.profile.solve_ms += (t_refine - t_solve).as_secs_f64() * 1e3;
         self.profile.solves += 1;
-        let rel = self.refine(accuracy);
+        let (rel, resid_known) = self.refine(accuracy);
         self.profile.refine_ms += t_refine.elapsed().as_secs_f64() * 1e3;
         if self.warm_start {
             self.prev.copy_from(&self.sol);
             self.has_warm = true;
+            self.prev_rhs.copy_from(&self.rhs);
+            // `resid` is scratch: swap, not copy.
+            std::mem::swap(&mut self.prev_resid, &mut self.resid);
+            self.prev_resid_known = resid_known;
         }
         for j in 0..k {
             for (i, d) in self.scale[..self.nx].iter().enumerate() {
@@ -650,31 +682,43 @@ impl GlobalSystem {
     }
 
     /// Refines `sol` until the relative KKT residual is below the target, stalls (the
-    /// constraints are inconsistent) or the step limit is reached; returns the residual.
-    fn refine(&mut self, accuracy: Accuracy) -> f64 {
-        let (n, k) = (self.nx + self.ny, self.coords.len());
+    /// constraints are inconsistent) or the step limit is reached; returns the residual,
+    /// and whether `self.resid` then holds the residual of the returned `sol`.
+    fn refine(&mut self, accuracy: Accuracy) -> (f64, bool) {
         let rhs_norm = krylov::norm(&self.rhs).max(f64::MIN_POSITIVE);
-        let mut resid = Mat::<f64>::zeros(n, k);
+        let mut resid = std::mem::replace(&mut self.resid, Mat::new());
         self.residual(&mut resid);
         let rel = krylov::norm(&resid) / rhs_norm;
-        match accuracy {
+        let out = match accuracy {
             Accuracy::Iterate => {
                 // One plain refinement step, and no product to report its residual.
                 if rel >= 1e-10 {
                     self.ldlt.solve_in_place_parallel(resid.as_mut());
                     self.profile.refine_steps += 1;
                     self.sol += &resid;
+                    (rel, false)
+                } else {
+                    (rel, rel < 1e-12)
                 }
-                rel
             }
-            Accuracy::Exact => self.refine_krylov(resid, rel, rhs_norm),
-        }
+            Accuracy::Exact => {
+                let rel = self.refine_krylov(&mut resid, rel, rhs_norm);
+                // Only a residual at round-off is handed to the next warm start. Where it
+                // stalled at the least-squares violation of inconsistent constraints, the
+                // iterates are sensitive to rounding (the 100k-face PQ net of `bench
+                // deform` took 25 iterations instead of 15 with the residual formed
+                // that way), so the next solve computes its product as before.
+                (rel, rel < 1e-12)
+            }
+        };
+        self.resid = resid;
+        out
     }
 
     /// Refinement to the result's accuracy by restarted GMRES cycles preconditioned by the
     /// regularized factor (`krylov`): fewer back-substitutions than plain refinement
     /// (docs/performance.md, `bench deform`'s `refine_steps_per_iteration`).
-    fn refine_krylov(&mut self, mut resid: Mat<f64>, mut rel: f64, rhs_norm: f64) -> f64 {
+    fn refine_krylov(&mut self, resid: &mut Mat<f64>, mut rel: f64, rhs_norm: f64) -> f64 {
         // 1e-14 is the round-off floor of the residual (2.7e-15 to 8e-15 relative on the
         // meshes of `bench deform`): a lower target was never met (docs/performance.md).
         const TARGET: f64 = 1e-14;
@@ -686,7 +730,7 @@ impl GlobalSystem {
             let (kkt, nx, delta) = (&self.kkt, self.nx, self.delta);
             let ldlt = &mut self.ldlt;
             let cycle = krylov::cycle(
-                &resid,
+                resid,
                 rhs_norm,
                 TARGET,
                 left.min(CYCLE),
@@ -704,8 +748,8 @@ impl GlobalSystem {
             self.sol += &cycle.correction;
             left -= cycle.steps;
             self.profile.refine_steps += cycle.steps;
-            self.residual(&mut resid);
-            let new = krylov::norm(&resid) / rhs_norm;
+            self.residual(resid);
+            let new = krylov::norm(resid) / rhs_norm;
             // Stop when a cycle stalled (inconsistent constraints: the residual reached
             // their least-squares violation), made no progress, or ended with a true
             // residual far above its own estimate: the round-off floor of the residual

@@ -224,11 +224,11 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
-fn col(a: &Mat<f64>, c: usize) -> &[f64] {
+pub(crate) fn col(a: &Mat<f64>, c: usize) -> &[f64] {
     a.col(c).try_as_col_major().expect("contiguous").as_slice()
 }
 
-fn col_mut(a: &mut Mat<f64>, c: usize) -> &mut [f64] {
+pub(crate) fn col_mut(a: &mut Mat<f64>, c: usize) -> &mut [f64] {
     a.col_mut(c)
         .try_as_col_major_mut()
         .expect("contiguous")

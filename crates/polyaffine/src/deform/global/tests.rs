@@ -286,3 +286,61 @@ fn planar_quads_keep_their_rows_beside_eliminated_ones() {
     assert!(res <= tol, "{res:e} > {tol:e}");
     assert!(dq <= tol && dm <= tol, "q differs by {dq:e}, m by {dm:e}");
 }
+
+/// The warm start of `GlobalSystem::solve` forms its residual rhs − K₀ prev as
+/// (rhs − rhs_prev) + (rhs_prev − K₀ prev) from the previous solve's last residual, without
+/// a product. Checked against the same sequence of solves with that residual forgotten (so
+/// formed by the product): the same refinement steps and the same result to round-off, and
+/// the result meets the un-eliminated KKT system. A wrong identity (a sign, a stale rhs)
+/// would start the refinement from a worse residual and cost steps.
+#[test]
+fn the_warm_start_reuses_the_previous_residual_instead_of_a_product() {
+    // Planar quads: every row kept (the KKT path, where the refinement works).
+    let case = Case::new(grid(8, 0.0, 0.0));
+    let nf = case.polygons.len();
+    let system = || {
+        let mut s = GlobalSystem::with_options(
+            &case.problem(),
+            vec![0, 1, 2],
+            &case.held,
+            1e-9,
+            f64::INFINITY,
+        )
+        .unwrap();
+        s.set_warm_start(true);
+        s
+    };
+    let (mut reuse, mut product) = (system(), system());
+    let base = reuse.held_rhs(&case.held_positions, &[]);
+    // Targets that change a little from solve to solve, as between local-global iterates.
+    let t0 = targets(nf);
+    for step in 0..4 {
+        let t: Vec<Matrix3<f64>> = t0
+            .iter()
+            .enumerate()
+            .map(|(f, a)| a * (1.0 + 0.01 * step as f64 * ((f as f64) * 0.7).cos()))
+            .collect();
+        let mut out = Vec::new();
+        for (s, forget) in [(&mut reuse, false), (&mut product, true)] {
+            if forget {
+                s.prev_resid_known = false;
+            }
+            let steps = s.profile.refine_steps;
+            let mut q = case.held_positions.clone();
+            let mut m = vec![Vec3::zeros(); nf];
+            s.solve(&t, &base, &mut q, &mut m, Accuracy::Exact);
+            // A consistent system refined to round-off hands its residual on.
+            assert!(s.prev_resid_known, "solve {step}");
+            out.push((s.profile.refine_steps - steps, q, m));
+        }
+        let (dq, dm) = differences(&out[0].1, &out[1].1, &out[0].2, &out[1].2);
+        assert_eq!(out[0].0, out[1].0, "solve {step}: refinement steps");
+        assert!(dq <= 1e-13 && dm <= 1e-13, "solve {step}: {dq:e} {dm:e}");
+        let res = full_kkt_residual(&reuse, &out[0].1, &out[0].2);
+        assert!(res <= 1e-13, "solve {step}: KKT residual {res:e}");
+        eprintln!(
+            "solve {step}: {} refinement steps, KKT residual {res:.1e}",
+            out[0].0
+        );
+    }
+}
