@@ -23,6 +23,19 @@
 //! The matrix depends only on the mesh, the active faces and which vertices are held, so it
 //! is factored once; each iteration only rebuilds the right-hand side and back-substitutes.
 //!
+//! # Inconsistent constraints
+//! When the edit leaves the affine space, no x meets C x = d. The warm-started solve is
+//! then one step of the method of multipliers from the previous solution (K_δ sol = rhs −
+//! δ y_prev), and the refinement stalls at its first step, which it takes (`krylov`): the
+//! multipliers drift along the null directions of Cᵀ, and the positions move, step after
+//! step, towards least squares in the nearly dependent rows. So a global step is a
+//! compromise that depends on the steps taken before it, not the minimizer of a fixed
+//! problem: the energy of the iterates can rise (README, "Local step and stopping"; `bench
+//! deform`'s `largest_energy_rise`), and where the iteration stops depends on rounding (the
+//! 100k-face net of `bench deform --generated-pq 100000`: 15 iterations, 25 after a
+//! rounding-level change of the warm start; docs/performance.md, "Inconsistent
+//! constraints").
+//!
 //! # Eliminating m_f of non-planar quads
 //! A quad has one compatibility row per coordinate, r·q_f + c_f m_f = 0 (`affine`), whose
 //! coefficient c_f on m_f measures the rest face's non-planarity (it is 0 for a planar

@@ -133,8 +133,10 @@ pub struct DeformReport {
     /// Where the time went.
     pub timings_ms: Timings,
     /// Energy after each iteration; the last entry is the result's. Non-increasing up to
-    /// round-off (tests/deform.rs), except that with [`Deformer::set_lazy_polish`] the
-    /// last entry may exceed the one before.
+    /// round-off when the constraints are consistent (tests/deform.rs), except that with
+    /// [`Deformer::set_lazy_polish`] the last entry may exceed the one before. With
+    /// inconsistent constraints (an edit outside the affine space) it can rise (README,
+    /// "Local step and stopping").
     pub energy_history: Vec<f64>,
     /// Iterations whose Anderson-accelerated step was accepted.
     pub accelerated_iterations: usize,
@@ -723,7 +725,10 @@ impl Deformer {
             let g = self.pack(&gq, &gm);
             // Anderson candidate, accepted only if its energy does not exceed the current
             // energy E(x); otherwise fall back to g, for which E(g) ≤ E(g, T(x)) ≤ E(x)
-            // holds by construction, so the energy never increases. The candidate is an
+            // holds by construction when the global step is exact (consistent
+            // constraints), so the energy never increases. (Inconsistent ones make g a
+            // least-squares compromise and break the first inequality: README, "Local step
+            // and stopping".) The candidate is an
             // affine combination of feasible iterates (coefficients summing to 1), hence
             // feasible itself.
             let mut next = None;

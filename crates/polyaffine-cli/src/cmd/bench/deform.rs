@@ -142,6 +142,12 @@ pub fn run(args: Args) -> Result<()> {
                 },
                 "iterations": r.iterations,
                 "converged": r.converged,
+                // The largest rise of the energy history from one iterate to the next,
+                // relative to the energy before it (0: non-increasing). Round-off with
+                // consistent constraints; with inconsistent ones the iterates are
+                // least-squares compromises and the energy may rise (README, "Local step
+                // and stopping").
+                "largest_energy_rise": largest_rise(&r.energy_history),
                 "rigidity_error": r.rigidity_error,
                 "input_planarity": r.input_planarity,
                 "output_planarity": r.output_planarity,
@@ -162,4 +168,22 @@ pub fn run(args: Args) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// max_k (h[k + 1] − h[k]) / |h[k]|, at least 0.
+fn largest_rise(history: &[f64]) -> f64 {
+    history
+        .windows(2)
+        .map(|w| (w[1] - w[0]) / w[0].abs().max(f64::MIN_POSITIVE))
+        .fold(0.0, f64::max)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn largest_rise_is_relative_to_the_energy_before_and_zero_when_non_increasing() {
+        assert_eq!(super::largest_rise(&[3.0, 2.0, 2.0, 1.0]), 0.0);
+        assert_eq!(super::largest_rise(&[4.0, 2.0, 2.5, 1.0, 1.1]), 0.25);
+        assert_eq!(super::largest_rise(&[1.0]), 0.0);
+    }
 }
