@@ -58,6 +58,7 @@ use faer::Mat;
 use faer::sparse::SparseColMat;
 use nalgebra::Matrix3;
 use product::subtract_product;
+use rhs::TargetProduct;
 
 pub(crate) const NONE: usize = usize::MAX;
 
@@ -113,8 +114,8 @@ pub(crate) struct GlobalSystem {
     delta: f64,
     kkt: SparseColMat<usize, f64>,
     ldlt: SparseLdlt,
-    /// b[row] += coef · T_p[:, c]
-    t_terms: Vec<(usize, usize, Vec3)>,
+    /// b[row] += coef · T_p[:, c], grouped by row (`rhs`).
+    target_product: TargetProduct,
     /// b[row] += coef · held[v][c]
     held_terms: Vec<(usize, usize, f64)>,
     /// b[row] += coef[c] (the identity map of inactive neighbours)
@@ -492,7 +493,7 @@ impl GlobalSystem {
             delta,
             kkt,
             ldlt,
-            t_terms,
+            target_product: TargetProduct::new(n, &t_terms),
             held_terms,
             const_terms,
             first_vertex_row,
@@ -582,18 +583,8 @@ impl GlobalSystem {
     ) -> f64 {
         let k = self.coords.len();
         let t_rhs = std::time::Instant::now();
-        self.rhs.copy_from(base);
-        for &(row, p, coef) in &self.t_terms {
-            let tp = &t[p];
-            for (kk, &coord) in self.coords.iter().enumerate() {
-                self.rhs[(row, kk)] += coef.dot(&tp.column(coord));
-            }
-        }
-        for j in 0..k {
-            for (i, d) in self.scale.iter().enumerate() {
-                self.rhs[(i, j)] *= d;
-            }
-        }
+        self.target_product
+            .apply(t, &self.coords, base, &self.scale, &mut self.rhs);
         let t_solve = std::time::Instant::now();
         self.profile.rhs_ms += (t_solve - t_rhs).as_secs_f64() * 1e3;
         if self.ny == 0 && self.elim_polygons.is_empty() {
@@ -796,5 +787,6 @@ fn defer_stiff_multipliers(
 }
 
 mod product;
+mod rhs;
 #[cfg(test)]
 mod tests;
