@@ -16,6 +16,8 @@ pub struct Anderson {
     gram: VecDeque<Vec<f64>>,
     prev_g: Vec<f64>,
     prev_f: Vec<f64>,
+    /// Storage for the next residual (the previous `prev_f`, recycled).
+    f: Vec<f64>,
     has_prev: bool,
 }
 
@@ -28,14 +30,26 @@ impl Anderson {
             gram: VecDeque::new(),
             prev_g: Vec::new(),
             prev_f: Vec::new(),
+            f: Vec::new(),
             has_prev: false,
         }
     }
 
     /// Given x and g = G(x), returns the accelerated next iterate (or g itself while the
     /// history is empty).
+    ///
+    /// The vector work runs on rayon's threads for long vectors ([`PARALLEL_MIN_LEN`]) and
+    /// gives the same bits on any number of threads: the elementwise parts in fixed
+    /// chunks, each element computed alone; the dot products each as one running sum (one
+    /// per thread, never split), so they round as the sequential [`dot`] does. Splitting a
+    /// dot product into partial sums changed the 100k-face PQ net's iteration count
+    /// (docs/performance.md, "Both cores"); this keeps every figure.
     pub fn step(&mut self, x: &[f64], g: &[f64]) -> Vec<f64> {
-        let f: Vec<f64> = g.iter().zip(x).map(|(g, x)| g - x).collect();
+        let par = g.len() >= PARALLEL_MIN_LEN;
+        let mut f = std::mem::take(&mut self.f);
+        f.resize(g.len(), 0.0);
+        zip_map(par, &mut f, g, x, |g, x| g - x);
+        let mut pushed = false;
         if self.has_prev && self.depth > 0 {
             // The oldest differences' storage is reused when the history is full (fresh
             // vectors of this size cost page faults every step).
@@ -48,30 +62,47 @@ impl Anderson {
                     row.remove(0);
                 }
             }
-            dg.clear();
-            dg.extend(g.iter().zip(&self.prev_g).map(|(a, b)| a - b));
-            df.clear();
-            df.extend(f.iter().zip(&self.prev_f).map(|(a, b)| a - b));
-            // The new row and column of the Gram matrix, with the same dot products
-            // ⟨df_i, df_j⟩ as a full recomputation.
-            let new_row: Vec<f64> = self
-                .df
-                .iter()
-                .map(|d| dot(d, &df))
-                .chain(std::iter::once(dot(&df, &df)))
-                .collect();
-            for (row, &v) in self.gram.iter_mut().zip(&new_row) {
-                row.push(v);
-            }
-            self.gram.push_back(new_row);
+            dg.resize(g.len(), 0.0);
+            df.resize(g.len(), 0.0);
+            zip_map(par, &mut dg, g, &self.prev_g, |a, b| a - b);
+            zip_map(par, &mut df, &f, &self.prev_f, |a, b| a - b);
             self.dg.push_back(dg);
             self.df.push_back(df);
+            pushed = true;
         }
-        self.prev_g.clear();
-        self.prev_g.extend_from_slice(g);
-        self.prev_f.clone_from(&f);
-        self.has_prev = true;
+        // ⟨df_i, df_new⟩ (the Gram matrix's new row and column, the same dot products as a
+        // full recomputation) and ⟨df_i, f⟩ (the normal equations' right-hand side), one
+        // pass over each df_i for both.
         let m = self.df.len();
+        let dots: Vec<(f64, f64)> = {
+            let df = &self.df;
+            let f = &f;
+            let pair = |i: usize| {
+                let last = &df[m - 1];
+                if !pushed {
+                    (0.0, dot(&df[i], f))
+                } else {
+                    dot2(&df[i], last, f)
+                }
+            };
+            if par {
+                use rayon::prelude::*;
+                (0..m).into_par_iter().with_max_len(1).map(pair).collect()
+            } else {
+                (0..m).map(pair).collect()
+            }
+        };
+        if pushed {
+            let row: Vec<f64> = dots.iter().map(|d| d.0).collect();
+            for (r, &v) in self.gram.iter_mut().zip(&row) {
+                r.push(v);
+            }
+            self.gram.push_back(row);
+        }
+        self.prev_g.resize(g.len(), 0.0);
+        copy(par, &mut self.prev_g, g);
+        self.f = std::mem::replace(&mut self.prev_f, f);
+        self.has_prev = true;
         if m == 0 {
             return g.to_vec();
         }
@@ -79,7 +110,7 @@ impl Anderson {
         let mut gram = DMatrix::<f64>::zeros(m, m);
         let mut rhs = DVector::<f64>::zeros(m);
         for i in 0..m {
-            rhs[i] = dot(&self.df[i], &f);
+            rhs[i] = dots[i].1;
             for j in 0..m {
                 gram[(i, j)] = self.gram[i][j];
             }
@@ -97,14 +128,61 @@ impl Anderson {
         if gamma.iter().any(|v| !v.is_finite()) {
             return g.to_vec();
         }
-        let mut out = g.to_vec();
-        for (i, dgi) in self.dg.iter().enumerate() {
-            let c = gamma[i];
-            for (o, d) in out.iter_mut().zip(dgi) {
-                *o -= c * d;
+        // out = g − Σ_i γ_i dg_i, each element's terms subtracted in the order of i.
+        let mut out = vec![0.0; g.len()];
+        let dg: Vec<&[f64]> = self.dg.iter().map(|d| d.as_slice()).collect();
+        let combine = |start: usize, o: &mut [f64]| {
+            for (k, o) in o.iter_mut().enumerate() {
+                let j = start + k;
+                let mut v = g[j];
+                for (d, c) in dg.iter().zip(gamma.iter()) {
+                    v -= c * d[j];
+                }
+                *o = v;
             }
+        };
+        if par {
+            use rayon::prelude::*;
+            out.par_chunks_mut(CHUNK)
+                .enumerate()
+                .for_each(|(c, o)| combine(c * CHUNK, o));
+        } else {
+            combine(0, &mut out);
         }
         out
+    }
+}
+
+/// Vector length from which [`Anderson::step`] uses rayon's threads (a set value: the
+/// meshes below it, six.off and YasIsland.off with 4–6k entries, spend 20–30 µs in it).
+pub(crate) const PARALLEL_MIN_LEN: usize = 32_768;
+/// Elements per chunk of the elementwise parts.
+const CHUNK: usize = 8192;
+
+/// out[j] = op(a[j], b[j]), in fixed chunks on rayon's threads when `par`.
+fn zip_map(par: bool, out: &mut [f64], a: &[f64], b: &[f64], op: impl Fn(f64, f64) -> f64 + Sync) {
+    use rayon::prelude::*;
+    let run = |(c, o): (usize, &mut [f64])| {
+        let s = c * CHUNK;
+        for ((o, &a), &b) in o.iter_mut().zip(&a[s..]).zip(&b[s..]) {
+            *o = op(a, b);
+        }
+    };
+    if par {
+        out.par_chunks_mut(CHUNK).enumerate().for_each(run);
+    } else {
+        out.chunks_mut(CHUNK).enumerate().for_each(run);
+    }
+}
+
+fn copy(par: bool, out: &mut [f64], a: &[f64]) {
+    use rayon::prelude::*;
+    if par {
+        out.par_chunks_mut(CHUNK)
+            .zip(a.par_chunks(CHUNK))
+            .for_each(|(o, a)| o.copy_from_slice(a));
+    } else {
+        out.copy_from_slice(a);
     }
 }
 
@@ -114,6 +192,16 @@ impl Anderson {
 /// instead of 15 (docs/performance.md, "Both cores"); not kept.
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// (⟨a, b⟩, ⟨a, c⟩) in one pass, each the same running sum as [`dot`] (bit for bit).
+fn dot2(a: &[f64], b: &[f64], c: &[f64]) -> (f64, f64) {
+    let (mut ab, mut ac) = (-0.0, -0.0);
+    for ((x, y), z) in a.iter().zip(b).zip(c) {
+        ab += x * y;
+        ac += x * z;
+    }
+    (ab, ac)
 }
 
 #[cfg(test)]
@@ -159,6 +247,86 @@ mod tests {
                     assert_eq!(v.to_bits(), dot(&aa.df[i], &aa.df[j]).to_bits());
                 }
             }
+        }
+    }
+
+    /// The step before its vector work went on rayon's threads (one running sum per dot
+    /// product, recomputed Gram matrix), for the test below.
+    fn reference_steps(depth: usize, xs: &[Vec<f64>], gs: &[Vec<f64>]) -> Vec<Vec<f64>> {
+        let (mut dg, mut df): (VecDeque<Vec<f64>>, VecDeque<Vec<f64>>) = Default::default();
+        let mut prev: Option<(Vec<f64>, Vec<f64>)> = None;
+        let mut outs = Vec::new();
+        for (x, g) in xs.iter().zip(gs) {
+            let f: Vec<f64> = g.iter().zip(x).map(|(g, x)| g - x).collect();
+            if let Some((pg, pf)) = &prev {
+                if dg.len() == depth {
+                    dg.pop_front();
+                    df.pop_front();
+                }
+                dg.push_back(g.iter().zip(pg).map(|(a, b)| a - b).collect());
+                df.push_back(f.iter().zip(pf).map(|(a, b)| a - b).collect());
+            }
+            prev = Some((g.clone(), f.clone()));
+            let m = df.len();
+            if m == 0 {
+                outs.push(g.clone());
+                continue;
+            }
+            let mut gram = DMatrix::<f64>::from_fn(m, m, |i, j| dot(&df[i], &df[j]));
+            let rhs = DVector::<f64>::from_fn(m, |i, _| dot(&df[i], &f));
+            let scale = (0..m).map(|i| gram[(i, i)]).fold(0.0, f64::max);
+            for i in 0..m {
+                gram[(i, i)] += 1e-10 * scale;
+            }
+            let gamma = gram.cholesky().expect("positive definite").solve(&rhs);
+            let mut out = g.clone();
+            for (i, d) in dg.iter().enumerate() {
+                for (o, d) in out.iter_mut().zip(d) {
+                    *o -= gamma[i] * d;
+                }
+            }
+            outs.push(out);
+        }
+        outs
+    }
+
+    /// On vectors long enough for rayon's threads, the steps on one and on two threads
+    /// give the sequential reference's iterates bit for bit, through a full history.
+    #[test]
+    fn steps_on_two_threads_equal_the_sequential_reference() {
+        let n = 2 * PARALLEL_MIN_LEN + 1234;
+        let depth = 3;
+        let g = |x: &[f64], k: usize| -> Vec<f64> {
+            (0..n)
+                .map(|i| 0.95 * x[(i + 1) % n] + 0.03 * ((i * (k + 2)) as f64 * 1e-3).sin())
+                .collect()
+        };
+        // The iterates of the sequence, fed to both as the caller would (x ← step(x, G(x))).
+        for threads in [1, 2] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let mut aa = Anderson::new(depth);
+            let mut x: Vec<f64> = (0..n).map(|i| (i as f64 * 3e-4).cos()).collect();
+            let (mut xs, mut gs, mut outs) = (Vec::new(), Vec::new(), Vec::new());
+            for k in 0..8 {
+                let gx = g(&x, k);
+                let out = pool.install(|| aa.step(&x, &gx));
+                xs.push(x);
+                gs.push(gx);
+                outs.push(out.clone());
+                x = out;
+            }
+            let expect = reference_steps(depth, &xs, &gs);
+            for (k, (a, b)) in outs.iter().zip(&expect).enumerate() {
+                assert!(
+                    a.iter().zip(b).all(|(u, v)| u.to_bits() == v.to_bits()),
+                    "step {k}, {threads} threads"
+                );
+            }
+            // The history was used (the steps are not just G(x)).
+            assert!(outs[7].iter().zip(&gs[7]).any(|(a, b)| a != b));
         }
     }
 }
