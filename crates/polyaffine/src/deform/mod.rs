@@ -42,6 +42,7 @@ use crate::quality::{self, PlanaritySummary};
 use crate::setup::{PlanarCurve, ResolvedSetup};
 use anderson::Anderson;
 use global::{Accuracy, GlobalSystem, NONE, Problem};
+use local::Quat;
 use nalgebra::{Matrix3, Rotation3, Unit};
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
@@ -233,6 +234,23 @@ pub struct Solution {
     pub report: DeformReport,
 }
 
+/// The local step's outputs at one iterate: per polygon its target and the rotation it came
+/// from (the next local step's start).
+#[derive(Default)]
+struct LocalFits {
+    targets: Vec<Matrix3<f64>>,
+    rotations: Vec<Quat>,
+}
+
+/// Buffers of [`Deformer::evaluate`], reused from one evaluation to the next (fresh vectors
+/// of this size cost page faults on every call).
+#[derive(Default)]
+struct Scratch {
+    maps: Vec<Matrix3<f64>>,
+    energies: Vec<f64>,
+    dirichlet: Vec<f64>,
+}
+
 /// Precomputed handle-driven deformation of one mesh with one setup.
 pub struct Deformer {
     rest: PolyMesh,
@@ -264,6 +282,9 @@ pub struct Deformer {
     held: Vec<bool>,
     /// Warm start: last solution's internal positions and normal images.
     warm: Option<(Vec<Vec3>, Vec<Vec3>)>,
+    /// The local step's rotations at the warm start's positions (its next warm start:
+    /// `local::closest_rotation_from`), or empty.
+    rotations: Vec<Quat>,
     setup_ms: f64,
     factorize_ms: f64,
     /// Skip the final exact step unless the iterations converged (interactive editing).
@@ -544,6 +565,7 @@ impl Deformer {
             planar_curves: setup.planar_curves.clone(),
             held: held_flags(setup),
             warm: None,
+            rotations: Vec::new(),
             setup_ms,
             factorize_ms,
             lazy_polish: false,
@@ -594,6 +616,9 @@ impl Deformer {
     /// Forgets the warm start: the next solve starts from the rest pose.
     pub fn reset(&mut self) {
         self.warm = None;
+        // The local step's start rotations change its results by round-off only, but a
+        // reset Deformer must solve bit for bit as a fresh one.
+        self.rotations.clear();
         // The global systems also start their refinement from their last solution: forget
         // it too, so a reset Deformer solves exactly (bit for bit) as a fresh one.
         for s in &mut self.systems {
@@ -618,6 +643,7 @@ impl Deformer {
             })
             .collect();
         self.warm = Some((q, m));
+        self.rotations.clear();
         Ok(())
     }
 
@@ -686,10 +712,22 @@ impl Deformer {
         };
         self.apply_held(&mut q, &held);
         let energy_kind = self.options.energy;
-        let (mut t_maps, mut energy) = if cold {
-            (vec![Matrix3::identity(); np], f64::INFINITY)
+        // The local step's targets and rotations at the current iterate (`cur`), and the
+        // buffers of the next evaluation (`next`, swapped in when it is accepted).
+        let mut scratch = Scratch::default();
+        let mut cur = LocalFits {
+            targets: Vec::new(),
+            rotations: std::mem::take(&mut self.rotations),
+        };
+        let mut next = LocalFits::default();
+        let mut energy = if cold {
+            cur.targets = vec![Matrix3::identity(); np];
+            cur.rotations.clear();
+            f64::INFINITY
         } else {
-            self.evaluate(&q, &m, energy_kind)
+            let e = self.evaluate(&q, &m, energy_kind, &cur.rotations, &mut next, &mut scratch);
+            std::mem::swap(&mut cur, &mut next);
+            e
         };
 
         let mut history = Vec::new();
@@ -718,7 +756,7 @@ impl Deformer {
                 Accuracy::Exact
             };
             for (s, base) in self.systems.iter_mut().zip(&bases) {
-                s.solve(&t_maps, base, &mut gq, &mut gm, accuracy);
+                s.solve(&cur.targets, base, &mut gq, &mut gm, accuracy);
             }
             let g = self.pack(&gq, &gm);
             // Anderson candidate, accepted only if its energy does not exceed the current
@@ -726,32 +764,47 @@ impl Deformer {
             // holds by construction, so the energy never increases. The candidate is an
             // affine combination of feasible iterates (coefficients summing to 1), hence
             // feasible itself.
-            let mut next = None;
+            // Both evaluations start their rotations from the current iterate's.
+            let mut accepted = None;
             if self.options.anderson_depth > 0 && energy.is_finite() {
                 let ta = Instant::now();
                 let cand = aa.step(&x, &g);
                 let (cq, cm) = self.unpack(&cand, &held);
                 anderson_ms += ms(ta);
                 let tl = Instant::now();
-                let (t_c, e_c) = self.evaluate(&cq, &cm, energy_kind);
+                let e_c = self.evaluate(
+                    &cq,
+                    &cm,
+                    energy_kind,
+                    &cur.rotations,
+                    &mut next,
+                    &mut scratch,
+                );
                 local_ms += ms(tl);
                 if e_c <= energy {
                     accelerated += 1;
-                    next = Some((cand, t_c, e_c));
+                    accepted = Some((cand, e_c));
                 }
             }
-            let (nx, nt, ne) = match next {
+            let (nx, ne) = match accepted {
                 Some(n) => n,
                 None => {
                     let tl = Instant::now();
-                    let (t_g, e_g) = self.evaluate(&gq, &gm, energy_kind);
+                    let e_g = self.evaluate(
+                        &gq,
+                        &gm,
+                        energy_kind,
+                        &cur.rotations,
+                        &mut next,
+                        &mut scratch,
+                    );
                     local_ms += ms(tl);
-                    (g, t_g, e_g)
+                    (g, e_g)
                 }
             };
+            std::mem::swap(&mut cur, &mut next);
             let moved = self.max_vertex_move(&x, &nx);
             x = nx;
-            t_maps = nt;
             energy = ne;
             history.push(energy);
             progress(iterations, energy);
@@ -765,16 +818,16 @@ impl Deformer {
         let (mut q, mut m) = self.unpack(&x, &held);
         if converged && self.lazy_polish {
             for (s, base) in self.systems.iter_mut().zip(&bases) {
-                s.solve(&t_maps, base, &mut q, &mut m, Accuracy::Exact);
+                s.solve(&cur.targets, base, &mut q, &mut m, Accuracy::Exact);
             }
-            let (t_final, e_final) = self.evaluate(&q, &m, energy_kind);
-            t_maps = t_final;
-            energy = e_final;
+            energy = self.evaluate(&q, &m, energy_kind, &cur.rotations, &mut next, &mut scratch);
+            std::mem::swap(&mut cur, &mut next);
             history.push(energy);
         }
         let per_iteration = iter_start.elapsed().as_secs_f64() * 1e3 / iterations.max(1) as f64;
-        let solution = self.finish(&q, &m, &t_maps, targets, energy, iterations, converged);
+        let solution = self.finish(&q, &m, &cur.targets, targets, energy, iterations, converged);
         self.warm = Some((q, m));
+        self.rotations = cur.rotations;
         let mut solution = solution?;
         solution.report.energy_history = history;
         solution.report.accelerated_iterations = accelerated;
@@ -881,32 +934,79 @@ impl Deformer {
             .map_from(p, self.polygon_vertices[p].iter().map(|&v| q[v]), m[p])
     }
 
-    /// Local step (§3.1) and energy at (q, m): returns the targets T_p = best_map(A_p)
-    /// and the objective of eq. 6 with those targets (normalized weights).
-    fn evaluate(&self, q: &[Vec3], m: &[Vec3], kind: Energy) -> (Vec<Matrix3<f64>>, f64) {
+    /// Local step (§3.1) and energy at (q, m): writes the targets T_p = best_map(A_p) and
+    /// their rotations into `out` (each polygon's rotation started from `start`, when it
+    /// has one per polygon: `local::closest_rotation_from`) and returns the objective of
+    /// eq. 6 with those targets (normalized weights).
+    fn evaluate(
+        &self,
+        q: &[Vec3],
+        m: &[Vec3],
+        kind: Energy,
+        start: &[Quat],
+        out: &mut LocalFits,
+        scratch: &mut Scratch,
+    ) -> f64 {
+        use rayon::prelude::*;
         let np = self.polygon_vertices.len();
-        // Per polygon: its map, its target and its weighted face term (on both cores for
-        // large meshes: `local::map_polygons`).
-        let fits: Vec<(Matrix3<f64>, Matrix3<f64>, f64)> = local::map_polygons(np, |p| {
+        let warm = start.len() == np;
+        out.targets.resize(np, Matrix3::identity());
+        out.rotations.resize(np, local::IDENTITY);
+        scratch.maps.resize(np, Matrix3::identity());
+        scratch.energies.resize(np, 0.0);
+        // Per polygon: its map, its target, its rotation and its weighted face term (on
+        // both cores for large meshes: `local::fit_polygons`).
+        let fits = local::Fits {
+            maps: &mut scratch.maps,
+            targets: &mut out.targets,
+            rotations: &mut out.rotations,
+            energies: &mut scratch.energies,
+        };
+        local::fit_polygons(fits, |p| {
             if !self.active[p] {
-                return (Matrix3::identity(), Matrix3::identity(), 0.0);
+                return (
+                    Matrix3::identity(),
+                    Matrix3::identity(),
+                    local::IDENTITY,
+                    0.0,
+                );
             }
             let a = self.polygon_map(p, q, m);
-            let t = local::best_map(kind, &a);
-            (a, t, self.weights[p] * (a - t).norm_squared())
+            let (t, r) = local::best_map_from(kind, &a, warm.then(|| &start[p]));
+            (a, t, r, self.weights[p] * (a - t).norm_squared())
         });
-        let mut e: f64 = fits.iter().map(|f| f.2).sum();
-        let maps = |p: usize| &fits[p].0;
-        let targets: Vec<Matrix3<f64>> = fits.iter().map(|f| f.1).collect();
-        for &(f, g, w) in &self.dirichlet {
+        let mut e: f64 = scratch.energies.iter().sum();
+        // The Dirichlet terms each alone (on both cores for large meshes), then summed in
+        // order: the same bits as one sequential loop.
+        let maps = &scratch.maps;
+        let lambda = self.options.lambda;
+        let term = |(t, &(f, g, w)): (&mut f64, &(usize, usize, f64))| {
             let ag = if g == NONE {
                 Matrix3::identity()
             } else {
-                *maps(g)
+                maps[g]
             };
-            e += self.options.lambda * w * (maps(f) - ag).norm_squared();
+            *t = lambda * w * (maps[f] - ag).norm_squared();
+        };
+        scratch.dirichlet.resize(self.dirichlet.len(), 0.0);
+        if self.dirichlet.len() < local::PARALLEL_MIN_POLYGONS {
+            scratch
+                .dirichlet
+                .iter_mut()
+                .zip(&self.dirichlet)
+                .for_each(term);
+        } else {
+            scratch
+                .dirichlet
+                .par_iter_mut()
+                .zip(&self.dirichlet)
+                .with_min_len(2048)
+                .for_each(term);
         }
-        (targets, if e.is_finite() { e } else { f64::INFINITY })
+        for &t in &scratch.dirichlet {
+            e += t;
+        }
+        if e.is_finite() { e } else { f64::INFINITY }
     }
 
     fn apply_held(&self, q: &mut [Vec3], held: &[Vec3]) {
