@@ -44,7 +44,14 @@ impl Anderson {
     /// per thread, never split), so they round as the sequential [`dot`] does. Splitting a
     /// dot product into partial sums changed the 100k-face PQ net's iteration count
     /// (docs/performance.md, "Both cores"); this keeps every figure.
+    #[cfg(test)]
     pub fn step(&mut self, x: &[f64], g: &[f64]) -> Vec<f64> {
+        self.step_into(x, g, Vec::new())
+    }
+
+    /// [`Anderson::step`], the result written into `out`'s storage (the caller's spare
+    /// vector: fresh vectors of this size cost page faults every step).
+    pub fn step_into(&mut self, x: &[f64], g: &[f64], mut out: Vec<f64>) -> Vec<f64> {
         let par = g.len() >= PARALLEL_MIN_LEN;
         let mut f = std::mem::take(&mut self.f);
         f.resize(g.len(), 0.0);
@@ -103,8 +110,13 @@ impl Anderson {
         copy(par, &mut self.prev_g, g);
         self.f = std::mem::replace(&mut self.prev_f, f);
         self.has_prev = true;
+        let fallback = |mut out: Vec<f64>| {
+            out.clear();
+            out.extend_from_slice(g);
+            out
+        };
         if m == 0 {
-            return g.to_vec();
+            return fallback(out);
         }
         // min_γ ‖f − ΔF γ‖ via the (regularized) normal equations; m ≤ depth is tiny.
         let mut gram = DMatrix::<f64>::zeros(m, m);
@@ -117,28 +129,27 @@ impl Anderson {
         }
         let scale = (0..m).map(|i| gram[(i, i)]).fold(0.0, f64::max);
         if !(scale > 0.0) || !scale.is_finite() {
-            return g.to_vec();
+            return fallback(out);
         }
         for i in 0..m {
             gram[(i, i)] += 1e-10 * scale;
         }
         let Some(gamma) = gram.cholesky().map(|c| c.solve(&rhs)) else {
-            return g.to_vec();
+            return fallback(out);
         };
         if gamma.iter().any(|v| !v.is_finite()) {
-            return g.to_vec();
+            return fallback(out);
         }
         // out = g − Σ_i γ_i dg_i, each element's terms subtracted in the order of i.
-        let mut out = vec![0.0; g.len()];
+        out.resize(g.len(), 0.0);
+        // One chunk at a time (in cache), the history vectors subtracted in order.
         let dg: Vec<&[f64]> = self.dg.iter().map(|d| d.as_slice()).collect();
         let combine = |start: usize, o: &mut [f64]| {
-            for (k, o) in o.iter_mut().enumerate() {
-                let j = start + k;
-                let mut v = g[j];
-                for (d, c) in dg.iter().zip(gamma.iter()) {
-                    v -= c * d[j];
+            o.copy_from_slice(&g[start..start + o.len()]);
+            for (d, c) in dg.iter().zip(gamma.iter()) {
+                for (o, d) in o.iter_mut().zip(&d[start..]) {
+                    *o -= c * d;
                 }
-                *o = v;
             }
         };
         if par {

@@ -739,6 +739,8 @@ impl Deformer {
         let mut x = self.pack(&q, &m);
         let mut gq = q.clone();
         let mut gm = m.clone();
+        // The Anderson candidate's buffers, reused from iteration to iteration.
+        let (mut cq, mut cm, mut spare) = (q.clone(), m.clone(), Vec::new());
         let global_before: Vec<_> = self.systems.iter().map(|s| s.profile).collect();
         let (mut local_ms, mut anderson_ms) = (0.0, 0.0);
         let ms = |t: Instant| t.elapsed().as_secs_f64() * 1e3;
@@ -768,8 +770,8 @@ impl Deformer {
             let mut accepted = None;
             if self.options.anderson_depth > 0 && energy.is_finite() {
                 let ta = Instant::now();
-                let cand = aa.step(&x, &g);
-                let (cq, cm) = self.unpack(&cand, &held);
+                let cand = aa.step_into(&x, &g, std::mem::take(&mut spare));
+                self.unpack_into(&cand, &held, &mut cq, &mut cm);
                 anderson_ms += ms(ta);
                 let tl = Instant::now();
                 let e_c = self.evaluate(
@@ -784,10 +786,15 @@ impl Deformer {
                 if e_c <= energy {
                     accelerated += 1;
                     accepted = Some((cand, e_c));
+                } else {
+                    spare = cand;
                 }
             }
             let (nx, ne) = match accepted {
-                Some(n) => n,
+                Some(n) => {
+                    spare = g;
+                    n
+                }
                 None => {
                     let tl = Instant::now();
                     let e_g = self.evaluate(
@@ -804,7 +811,11 @@ impl Deformer {
             };
             std::mem::swap(&mut cur, &mut next);
             let moved = self.max_vertex_move(&x, &nx);
-            x = nx;
+            // The replaced iterate's storage is the next candidate's (no page faults).
+            let old = std::mem::replace(&mut x, nx);
+            if spare.is_empty() {
+                spare = old;
+            }
             energy = ne;
             history.push(energy);
             progress(iterations, energy);
@@ -1027,6 +1038,17 @@ impl Deformer {
             x.extend_from_slice(p.as_slice());
         }
         x
+    }
+
+    /// [`Deformer::unpack`] into `q` and `m` (their storage reused).
+    fn unpack_into(&self, x: &[f64], held: &[Vec3], q: &mut Vec<Vec3>, m: &mut Vec<Vec3>) {
+        let nv = self.rest_n.len();
+        let v3 = |i: usize| Vec3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+        q.clear();
+        q.extend((0..nv).map(v3));
+        m.clear();
+        m.extend((0..self.polygon_vertices.len()).map(|p| v3(nv + p)));
+        self.apply_held(q, held);
     }
 
     fn unpack(&self, x: &[f64], held: &[Vec3]) -> (Vec<Vec3>, Vec<Vec3>) {
