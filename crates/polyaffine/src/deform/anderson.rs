@@ -38,12 +38,13 @@ impl Anderson {
     /// Given x and g = G(x), returns the accelerated next iterate (or g itself while the
     /// history is empty).
     ///
-    /// The vector work runs on rayon's threads for long vectors ([`PARALLEL_MIN_LEN`]) and
-    /// gives the same bits on any number of threads: the elementwise parts in fixed
-    /// chunks, each element computed alone; the dot products each as one running sum (one
-    /// per thread, never split), so they round as the sequential [`dot`] does. Splitting a
-    /// dot product into partial sums changed the 100k-face PQ net's iteration count
-    /// (docs/performance.md, "Both cores"); this keeps every figure.
+    /// Its arithmetic is that of the plain loops (each dot product one running sum, as
+    /// [`dot`]; splitting one into partial sums changed the 100k-face PQ net's iteration
+    /// count, docs/performance.md, "Both cores"), with the Gram row and the normal
+    /// equations' right-hand side in one pass per history vector and the storage
+    /// recycled. It runs on one thread: on rayon's two (dot products side by side,
+    /// elementwise parts in chunks; the same bits) it was not faster on this machine
+    /// (docs/performance.md, "The rest of the loop").
     #[cfg(test)]
     pub fn step(&mut self, x: &[f64], g: &[f64]) -> Vec<f64> {
         self.step_into(x, g, Vec::new())
@@ -52,10 +53,9 @@ impl Anderson {
     /// [`Anderson::step`], the result written into `out`'s storage (the caller's spare
     /// vector: fresh vectors of this size cost page faults every step).
     pub fn step_into(&mut self, x: &[f64], g: &[f64], mut out: Vec<f64>) -> Vec<f64> {
-        let par = g.len() >= PARALLEL_MIN_LEN;
         let mut f = std::mem::take(&mut self.f);
         f.resize(g.len(), 0.0);
-        zip_map(par, &mut f, g, x, |g, x| g - x);
+        zip_map(&mut f, g, x, |g, x| g - x);
         let mut pushed = false;
         if self.has_prev && self.depth > 0 {
             // The oldest differences' storage is reused when the history is full (fresh
@@ -71,8 +71,8 @@ impl Anderson {
             }
             dg.resize(g.len(), 0.0);
             df.resize(g.len(), 0.0);
-            zip_map(par, &mut dg, g, &self.prev_g, |a, b| a - b);
-            zip_map(par, &mut df, &f, &self.prev_f, |a, b| a - b);
+            zip_map(&mut dg, g, &self.prev_g, |a, b| a - b);
+            zip_map(&mut df, &f, &self.prev_f, |a, b| a - b);
             self.dg.push_back(dg);
             self.df.push_back(df);
             pushed = true;
@@ -92,12 +92,7 @@ impl Anderson {
                     dot2(&df[i], last, f)
                 }
             };
-            if par {
-                use rayon::prelude::*;
-                (0..m).into_par_iter().with_max_len(1).map(pair).collect()
-            } else {
-                (0..m).map(pair).collect()
-            }
+            (0..m).map(pair).collect()
         };
         if pushed {
             let row: Vec<f64> = dots.iter().map(|d| d.0).collect();
@@ -107,7 +102,7 @@ impl Anderson {
             self.gram.push_back(row);
         }
         self.prev_g.resize(g.len(), 0.0);
-        copy(par, &mut self.prev_g, g);
+        self.prev_g.copy_from_slice(g);
         self.f = std::mem::replace(&mut self.prev_f, f);
         self.has_prev = true;
         let fallback = |mut out: Vec<f64>| {
@@ -142,58 +137,21 @@ impl Anderson {
         }
         // out = g − Σ_i γ_i dg_i, each element's terms subtracted in the order of i.
         out.resize(g.len(), 0.0);
-        // One chunk at a time (in cache), the history vectors subtracted in order.
-        let dg: Vec<&[f64]> = self.dg.iter().map(|d| d.as_slice()).collect();
-        let combine = |start: usize, o: &mut [f64]| {
-            o.copy_from_slice(&g[start..start + o.len()]);
-            for (d, c) in dg.iter().zip(gamma.iter()) {
-                for (o, d) in o.iter_mut().zip(&d[start..]) {
-                    *o -= c * d;
-                }
+        // The history vectors subtracted in order (streaming passes).
+        out.copy_from_slice(g);
+        for (d, c) in self.dg.iter().zip(gamma.iter()) {
+            for (o, d) in out.iter_mut().zip(d) {
+                *o -= c * d;
             }
-        };
-        if par {
-            use rayon::prelude::*;
-            out.par_chunks_mut(CHUNK)
-                .enumerate()
-                .for_each(|(c, o)| combine(c * CHUNK, o));
-        } else {
-            combine(0, &mut out);
         }
         out
     }
 }
 
-/// Vector length from which [`Anderson::step`] uses rayon's threads (a set value: the
-/// meshes below it, six.off and YasIsland.off with 4–6k entries, spend 20–30 µs in it).
-pub(crate) const PARALLEL_MIN_LEN: usize = 32_768;
-/// Elements per chunk of the elementwise parts.
-const CHUNK: usize = 8192;
-
-/// out[j] = op(a[j], b[j]), in fixed chunks on rayon's threads when `par`.
-fn zip_map(par: bool, out: &mut [f64], a: &[f64], b: &[f64], op: impl Fn(f64, f64) -> f64 + Sync) {
-    use rayon::prelude::*;
-    let run = |(c, o): (usize, &mut [f64])| {
-        let s = c * CHUNK;
-        for ((o, &a), &b) in o.iter_mut().zip(&a[s..]).zip(&b[s..]) {
-            *o = op(a, b);
-        }
-    };
-    if par {
-        out.par_chunks_mut(CHUNK).enumerate().for_each(run);
-    } else {
-        out.chunks_mut(CHUNK).enumerate().for_each(run);
-    }
-}
-
-fn copy(par: bool, out: &mut [f64], a: &[f64]) {
-    use rayon::prelude::*;
-    if par {
-        out.par_chunks_mut(CHUNK)
-            .zip(a.par_chunks(CHUNK))
-            .for_each(|(o, a)| o.copy_from_slice(a));
-    } else {
-        out.copy_from_slice(a);
+/// out[j] = op(a[j], b[j]).
+fn zip_map(out: &mut [f64], a: &[f64], b: &[f64], op: impl Fn(f64, f64) -> f64) {
+    for ((o, &a), &b) in out.iter_mut().zip(a).zip(b) {
+        *o = op(a, b);
     }
 }
 
@@ -261,7 +219,7 @@ mod tests {
         }
     }
 
-    /// The step before its vector work went on rayon's threads (one running sum per dot
+    /// The step as it was before the fused passes (one running sum per dot
     /// product, recomputed Gram matrix), for the test below.
     fn reference_steps(depth: usize, xs: &[Vec<f64>], gs: &[Vec<f64>]) -> Vec<Vec<f64>> {
         let (mut dg, mut df): (VecDeque<Vec<f64>>, VecDeque<Vec<f64>>) = Default::default();
@@ -301,11 +259,11 @@ mod tests {
         outs
     }
 
-    /// On vectors long enough for rayon's threads, the steps on one and on two threads
-    /// give the sequential reference's iterates bit for bit, through a full history.
+    /// The steps (fused dot products, recycled storage) give the reference's iterates bit
+    /// for bit through a full history, in a 1-thread and a 2-thread pool.
     #[test]
-    fn steps_on_two_threads_equal_the_sequential_reference() {
-        let n = 2 * PARALLEL_MIN_LEN + 1234;
+    fn steps_equal_the_reference_on_one_and_two_threads() {
+        let n = 66_770;
         let depth = 3;
         let g = |x: &[f64], k: usize| -> Vec<f64> {
             (0..n)

@@ -14,10 +14,10 @@ use nalgebra::Matrix3;
 
 /// Row count from which [`TargetProduct::apply`] splits the rows over rayon's threads
 /// (chunks of [`CHUNK_ROWS`]). Measured (docs/performance.md, "The rest of the loop"): on
-/// six.off (2.0k rows) and YasIsland.off (2.7k) the right-hand side takes 20–30 µs, which a
-/// thread hand-off would not pay back; the triangle grid (119k rows) and the 100k-face PQ
-/// net (262k) gain from two threads.
-pub(crate) const PARALLEL_MIN_ROWS: usize = 16_384;
+/// six.off and YasIsland.off (2.0k, 2.7k rows, 20–50 µs) threads at every size were
+/// slower, on dragon_quad.off (24.5k rows, 1.1 ms) no faster; the triangle grid (119k
+/// rows) and the 100k-face PQ net (262k) gain from two threads.
+pub(crate) const PARALLEL_MIN_ROWS: usize = 65_536;
 const CHUNK_ROWS: usize = 4096;
 
 /// The terms b[row] += coef · T_p[:, coord], grouped by row.
