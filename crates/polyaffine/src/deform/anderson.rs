@@ -37,14 +37,6 @@ impl Anderson {
 
     /// Given x and g = G(x), returns the accelerated next iterate (or g itself while the
     /// history is empty).
-    ///
-    /// Its arithmetic is that of the plain loops (each dot product one running sum, as
-    /// [`dot`]; splitting one into partial sums changed the 100k-face PQ net's iteration
-    /// count, docs/performance.md, "Both cores"), with the Gram row and the normal
-    /// equations' right-hand side in one pass per history vector and the storage
-    /// recycled. It runs on one thread: on rayon's two (dot products side by side,
-    /// elementwise parts in chunks; the same bits) it was not faster on this machine
-    /// (docs/performance.md, "The rest of the loop").
     #[cfg(test)]
     pub fn step(&mut self, x: &[f64], g: &[f64]) -> Vec<f64> {
         self.step_into(x, g, Vec::new())
@@ -52,6 +44,14 @@ impl Anderson {
 
     /// [`Anderson::step`], the result written into `out`'s storage (the caller's spare
     /// vector: fresh vectors of this size cost page faults every step).
+    ///
+    /// Its arithmetic is that of the plain loops (each dot product one running sum, as
+    /// `dot`; splitting one into partial sums changed the 100k-face PQ net's iteration
+    /// count, docs/performance.md, "Both cores"), with the Gram row and the normal
+    /// equations' right-hand side in one pass per history vector and the storage
+    /// recycled. It runs on one thread: on rayon's two (dot products side by side,
+    /// elementwise parts in chunks; the same bits) it was not faster on this machine
+    /// (docs/performance.md, "The rest of the loop").
     pub fn step_into(&mut self, x: &[f64], g: &[f64], mut out: Vec<f64>) -> Vec<f64> {
         let mut f = std::mem::take(&mut self.f);
         f.resize(g.len(), 0.0);
@@ -81,19 +81,10 @@ impl Anderson {
         // full recomputation) and ⟨df_i, f⟩ (the normal equations' right-hand side), one
         // pass over each df_i for both.
         let m = self.df.len();
-        let dots: Vec<(f64, f64)> = {
-            let df = &self.df;
-            let f = &f;
-            let pair = |i: usize| {
-                let last = &df[m - 1];
-                if !pushed {
-                    (0.0, dot(&df[i], f))
-                } else {
-                    dot2(&df[i], last, f)
-                }
-            };
-            (0..m).map(pair).collect()
-        };
+        // (Without a new difference the history is empty: m = 0.)
+        let dots: Vec<(f64, f64)> = (0..m)
+            .map(|i| dot2(&self.df[i], &self.df[m - 1], &f))
+            .collect();
         if pushed {
             let row: Vec<f64> = dots.iter().map(|d| d.0).collect();
             for (r, &v) in self.gram.iter_mut().zip(&row) {
@@ -135,10 +126,10 @@ impl Anderson {
         if gamma.iter().any(|v| !v.is_finite()) {
             return fallback(out);
         }
-        // out = g − Σ_i γ_i dg_i, each element's terms subtracted in the order of i.
-        out.resize(g.len(), 0.0);
-        // The history vectors subtracted in order (streaming passes).
-        out.copy_from_slice(g);
+        // out = g − Σ_i γ_i dg_i, each element's terms subtracted in the order of i
+        // (streaming passes).
+        out.clear();
+        out.extend_from_slice(g);
         for (d, c) in self.dg.iter().zip(gamma.iter()) {
             for (o, d) in out.iter_mut().zip(d) {
                 *o -= c * d;
@@ -158,12 +149,14 @@ fn zip_map(out: &mut [f64], a: &[f64], b: &[f64], op: impl Fn(f64, f64) -> f64) 
 /// ⟨a, b⟩ as one running sum. Eight interleaved partial sums (vectorized) took Anderson
 /// on the 200 × 200 triangle grid from 6.3–6.9 to 5.8–5.9 ms per iteration, but their other
 /// rounding changed the 100k-face PQ net's least-squares compromise: 20 iterations
-/// instead of 15 (docs/performance.md, "Both cores"); not kept.
+/// instead of 15 (docs/performance.md, "Both cores"); not kept. (`step` computes it
+/// inside `dot2`; this one is the tests' reference.)
+#[cfg(test)]
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-/// (⟨a, b⟩, ⟨a, c⟩) in one pass, each the same running sum as [`dot`] (bit for bit).
+/// (⟨a, b⟩, ⟨a, c⟩) in one pass, each the same running sum as `dot` (bit for bit).
 fn dot2(a: &[f64], b: &[f64], c: &[f64]) -> (f64, f64) {
     let (mut ab, mut ac) = (-0.0, -0.0);
     for ((x, y), z) in a.iter().zip(b).zip(c) {
