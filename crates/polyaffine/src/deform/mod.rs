@@ -24,6 +24,7 @@
 mod anderson;
 pub(crate) mod global;
 mod handles;
+mod iterate;
 mod krylov;
 pub mod local;
 mod planar_energy;
@@ -40,8 +41,8 @@ use crate::error::{Element, Error, Result};
 use crate::mesh::{PolyMesh, Topology, Vec3};
 use crate::quality::{self, PlanaritySummary};
 use crate::setup::{PlanarCurve, ResolvedSetup};
-use anderson::Anderson;
-use global::{Accuracy, GlobalSystem, NONE, Problem};
+use global::{GlobalSystem, NONE, Problem};
+use local::Quat;
 use nalgebra::{Matrix3, Rotation3, Unit};
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
@@ -266,6 +267,9 @@ pub struct Deformer {
     held: Vec<bool>,
     /// Warm start: last solution's internal positions and normal images.
     warm: Option<(Vec<Vec3>, Vec<Vec3>)>,
+    /// The local step's rotations at the warm start's positions (its next warm start:
+    /// `local::closest_rotation_from`), or empty.
+    rotations: Vec<Quat>,
     setup_ms: f64,
     factorize_ms: f64,
     /// Skip the final exact step unless the iterations converged (interactive editing).
@@ -546,6 +550,7 @@ impl Deformer {
             planar_curves: setup.planar_curves.clone(),
             held: held_flags(setup),
             warm: None,
+            rotations: Vec::new(),
             setup_ms,
             factorize_ms,
             lazy_polish: false,
@@ -596,6 +601,9 @@ impl Deformer {
     /// Forgets the warm start: the next solve starts from the rest pose.
     pub fn reset(&mut self) {
         self.warm = None;
+        // The local step's start rotations change its results by round-off only, but a
+        // reset Deformer must solve bit for bit as a fresh one.
+        self.rotations.clear();
         // The global systems also start their refinement from their last solution: forget
         // it too, so a reset Deformer solves exactly (bit for bit) as a fresh one.
         for s in &mut self.systems {
@@ -620,6 +628,7 @@ impl Deformer {
             })
             .collect();
         self.warm = Some((q, m));
+        self.rotations.clear();
         Ok(())
     }
 
@@ -634,177 +643,6 @@ impl Deformer {
     /// [`Deformer::handle_vertices`]).
     pub fn solve(&mut self, targets: &[Vec3]) -> Result<Solution> {
         self.solve_with_progress(targets, &mut |_, _| {})
-    }
-
-    /// [`Deformer::solve`], calling `progress(iteration, energy)` after every iteration
-    /// (for progress bars and editors).
-    pub fn solve_with_progress(
-        &mut self,
-        targets: &[Vec3],
-        progress: &mut dyn FnMut(usize, f64),
-    ) -> Result<Solution> {
-        let t0 = Instant::now();
-        if targets.len() != self.handle_vertices.len() {
-            return Err(Error::invalid_setup(format!(
-                "expected {} handle targets, got {}",
-                self.handle_vertices.len(),
-                targets.len()
-            )));
-        }
-        if let Some(k) = targets
-            .iter()
-            .position(|t| !t.iter().all(|c| c.is_finite()))
-        {
-            return Err(Error::invalid_setup(format!(
-                "handle target {k} (vertex {}) is not finite",
-                self.handle_vertices[k]
-            )));
-        }
-        let np = self.polygon_vertices.len();
-        // Held positions: rest everywhere, then plane values, then handle targets (handles
-        // take precedence).
-        let mut held = self.rest_n.clone();
-        for &(v, z) in &self.plane_held {
-            held[v].z = z;
-        }
-        for (&v, &t) in self.handle_vertices.iter().zip(targets) {
-            held[v] = self.to_internal(t);
-        }
-        let bases: Vec<_> = self
-            .systems
-            .iter()
-            .map(|s| s.held_rhs(&held, &[]))
-            .collect();
-
-        // Start: the warm start (with the new held values) or the rest pose with identity
-        // targets for the first global step.
-        let (mut q, m, cold) = match self.warm.take() {
-            Some((q, m)) => (q, m, false),
-            None => (
-                self.rest_n.clone(),
-                (0..np).map(|p| self.compat.rest_normal_image(p)).collect(),
-                true,
-            ),
-        };
-        self.apply_held(&mut q, &held);
-        let energy_kind = self.options.energy;
-        let (mut t_maps, mut energy) = if cold {
-            (vec![Matrix3::identity(); np], f64::INFINITY)
-        } else {
-            self.evaluate(&q, &m, energy_kind)
-        };
-
-        let mut history = Vec::new();
-        let mut aa = Anderson::new(self.options.anderson_depth);
-        let mut accelerated = 0;
-        let mut iterations = 0;
-        let mut converged = false;
-        let iter_start = Instant::now();
-        let mut x = self.pack(&q, &m);
-        let mut gq = q.clone();
-        let mut gm = m.clone();
-        let global_before: Vec<_> = self.systems.iter().map(|s| s.profile).collect();
-        let (mut local_ms, mut anderson_ms) = (0.0, 0.0);
-        let ms = |t: Instant| t.elapsed().as_secs_f64() * 1e3;
-        while iterations < self.options.max_iters {
-            iterations += 1;
-            // Plain local-global step: g = G(x) = argmin E(·, T(x)), the global step, solved
-            // to the accuracy of the result (refinement to round-off or to the
-            // least-squares violation of inconsistent constraints). So every iterate is as
-            // feasible as the result, the energies in the history and the convergence test
-            // are measured on feasible points, and no final step is needed (issue 12 §3:
-            // a cheaper iterate followed by an exact polish raised the energy by ~1 %).
-            let accuracy = if self.lazy_polish {
-                Accuracy::Iterate
-            } else {
-                Accuracy::Exact
-            };
-            for (s, base) in self.systems.iter_mut().zip(&bases) {
-                s.solve(&t_maps, base, &mut gq, &mut gm, accuracy);
-            }
-            let g = self.pack(&gq, &gm);
-            // Anderson candidate, accepted only if its energy does not exceed the current
-            // energy E(x); otherwise fall back to g, for which E(g) ≤ E(g, T(x)) ≤ E(x)
-            // holds by construction when the global step is exact (consistent
-            // constraints), so the energy never increases. (Inconsistent ones make g a
-            // least-squares compromise and break the first inequality: README, "Local step
-            // and stopping".) The candidate is an
-            // affine combination of feasible iterates (coefficients summing to 1), hence
-            // feasible itself.
-            let mut next = None;
-            if self.options.anderson_depth > 0 && energy.is_finite() {
-                let ta = Instant::now();
-                let cand = aa.step(&x, &g);
-                let (cq, cm) = self.unpack(&cand, &held);
-                anderson_ms += ms(ta);
-                let tl = Instant::now();
-                let (t_c, e_c) = self.evaluate(&cq, &cm, energy_kind);
-                local_ms += ms(tl);
-                if e_c <= energy {
-                    accelerated += 1;
-                    next = Some((cand, t_c, e_c));
-                }
-            }
-            let (nx, nt, ne) = match next {
-                Some(n) => n,
-                None => {
-                    let tl = Instant::now();
-                    let (t_g, e_g) = self.evaluate(&gq, &gm, energy_kind);
-                    local_ms += ms(tl);
-                    (g, t_g, e_g)
-                }
-            };
-            let moved = self.max_vertex_move(&x, &nx);
-            x = nx;
-            t_maps = nt;
-            energy = ne;
-            history.push(energy);
-            progress(iterations, energy);
-            if moved < self.options.tol {
-                converged = true;
-                break;
-            }
-        }
-        // Lazy mode (editors): iterates were only refined once, so a converged slice ends
-        // with one exact global step; an unconverged slice returns the cheap iterate.
-        let (mut q, mut m) = self.unpack(&x, &held);
-        if converged && self.lazy_polish {
-            for (s, base) in self.systems.iter_mut().zip(&bases) {
-                s.solve(&t_maps, base, &mut q, &mut m, Accuracy::Exact);
-            }
-            let (t_final, e_final) = self.evaluate(&q, &m, energy_kind);
-            t_maps = t_final;
-            energy = e_final;
-            history.push(energy);
-        }
-        let per_iteration = iter_start.elapsed().as_secs_f64() * 1e3 / iterations.max(1) as f64;
-        let solution = self.finish(&q, &m, &t_maps, targets, energy, iterations, converged);
-        self.warm = Some((q, m));
-        let mut solution = solution?;
-        solution.report.energy_history = history;
-        solution.report.accelerated_iterations = accelerated;
-        let its = iterations.max(1) as f64;
-        let mut profile = StepProfile {
-            local_ms: local_ms / its,
-            anderson_ms: anderson_ms / its,
-            ..Default::default()
-        };
-        for (s, before) in self.systems.iter().zip(&global_before) {
-            let p = s.profile;
-            profile.rhs_ms += (p.rhs_ms - before.rhs_ms) / its;
-            profile.solve_ms += (p.solve_ms - before.solve_ms) / its;
-            profile.refine_ms += (p.refine_ms - before.refine_ms) / its;
-            profile.refine_steps += (p.refine_steps - before.refine_steps) as f64 / its;
-            profile.factor_nnz += s.factor_nnz();
-        }
-        solution.report.profile = profile;
-        solution.report.timings_ms = Timings {
-            setup: self.setup_ms,
-            factorize: self.factorize_ms,
-            per_iteration,
-            total: t0.elapsed().as_secs_f64() * 1e3,
-        };
-        Ok(solution)
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -886,34 +724,6 @@ impl Deformer {
             .map_from(p, self.polygon_vertices[p].iter().map(|&v| q[v]), m[p])
     }
 
-    /// Local step (§3.1) and energy at (q, m): returns the targets T_p = best_map(A_p)
-    /// and the objective of eq. 6 with those targets (normalized weights).
-    fn evaluate(&self, q: &[Vec3], m: &[Vec3], kind: Energy) -> (Vec<Matrix3<f64>>, f64) {
-        let np = self.polygon_vertices.len();
-        // Per polygon: its map, its target and its weighted face term (on both cores for
-        // large meshes: `local::map_polygons`).
-        let fits: Vec<(Matrix3<f64>, Matrix3<f64>, f64)> = local::map_polygons(np, |p| {
-            if !self.active[p] {
-                return (Matrix3::identity(), Matrix3::identity(), 0.0);
-            }
-            let a = self.polygon_map(p, q, m);
-            let t = local::best_map(kind, &a);
-            (a, t, self.weights[p] * (a - t).norm_squared())
-        });
-        let mut e: f64 = fits.iter().map(|f| f.2).sum();
-        let maps = |p: usize| &fits[p].0;
-        let targets: Vec<Matrix3<f64>> = fits.iter().map(|f| f.1).collect();
-        for &(f, g, w) in &self.dirichlet {
-            let ag = if g == NONE {
-                Matrix3::identity()
-            } else {
-                *maps(g)
-            };
-            e += self.options.lambda * w * (maps(f) - ag).norm_squared();
-        }
-        (targets, if e.is_finite() { e } else { f64::INFINITY })
-    }
-
     fn apply_held(&self, q: &mut [Vec3], held: &[Vec3]) {
         for s in &self.systems {
             for (v, &i) in s.free.iter().enumerate() {
@@ -932,6 +742,17 @@ impl Deformer {
             x.extend_from_slice(p.as_slice());
         }
         x
+    }
+
+    /// [`Deformer::unpack`] into `q` and `m` (their storage reused).
+    fn unpack_into(&self, x: &[f64], held: &[Vec3], q: &mut Vec<Vec3>, m: &mut Vec<Vec3>) {
+        let nv = self.rest_n.len();
+        let v3 = |i: usize| Vec3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+        q.clear();
+        q.extend((0..nv).map(v3));
+        m.clear();
+        m.extend((0..self.polygon_vertices.len()).map(|p| v3(nv + p)));
+        self.apply_held(q, held);
     }
 
     fn unpack(&self, x: &[f64], held: &[Vec3]) -> (Vec<Vec3>, Vec<Vec3>) {
