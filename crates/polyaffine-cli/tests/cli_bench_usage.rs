@@ -73,3 +73,55 @@ fn bench_deform_rejects_a_bad_elimination_threshold() {
         assert_eq!(line["elimination"], echoed, "{t}: {line}");
     }
 }
+
+/// `bench deform --ordering` (docs/performance.md, "Nested dissection (METIS) against
+/// AMD"): the report names the ordering kept and each candidate's factor size. By default
+/// only AMD's is analysed; `smaller` analyses METIS's too and keeps the smaller factor;
+/// below METIS's size threshold (quadmesh_planar.obj) `metis` falls back to AMD.
+#[test]
+fn bench_deform_reports_the_ordering_and_both_factor_sizes() {
+    let run = |args: &[&str]| -> serde_json::Value {
+        let out = Command::new(env!("CARGO_BIN_EXE_polyaffine"))
+            .args(["bench", "deform", "--runs", "1", "--max-iters", "2"])
+            .args(args)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let nnz = |line: &serde_json::Value, key: &str| line[key].as_u64().unwrap();
+    // A generated net whose KKT system has more unknowns than METIS's threshold (5000).
+    let net = ["--generated-pq", "2500"];
+    let amd = run(&net);
+    assert_eq!(amd["ordering"], "amd", "{amd}");
+    assert_eq!(nnz(&amd, "factor_nnz_metis"), 0, "{amd}");
+    assert_eq!(
+        nnz(&amd, "factor_nnz_amd"),
+        nnz(&amd, "factor_nnz"),
+        "{amd}"
+    );
+    let both = run(&[&net[..], &["--ordering", "smaller"]].concat());
+    let (a, m) = (nnz(&both, "factor_nnz_amd"), nnz(&both, "factor_nnz_metis"));
+    assert_eq!(a, nnz(&amd, "factor_nnz"), "{both}");
+    assert!(m > 0, "{both}");
+    assert_eq!(nnz(&both, "factor_nnz"), a.min(m), "{both}");
+    assert_eq!(
+        both["ordering"],
+        if m < a { "metis" } else { "amd" },
+        "{both}"
+    );
+    let metis = run(&[&net[..], &["--ordering", "metis"]].concat());
+    assert_eq!(metis["ordering"], "metis", "{metis}");
+    assert_eq!(nnz(&metis, "factor_nnz"), m, "{metis}");
+    let small = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../polyaffine/tests/data/quadmesh_planar.obj"
+    );
+    let fallback = run(&[small, "--ordering", "metis"]);
+    assert_eq!(fallback["ordering"], "amd", "{fallback}");
+    assert_eq!(nnz(&fallback, "factor_nnz_metis"), 0, "{fallback}");
+}

@@ -107,5 +107,8 @@ pub mod setup;
 pub mod shape_space;
 
 pub use error::{Element, Error, Location, Result};
-pub use linalg::{FactorizationCounts, factorization_counts};
+pub use linalg::{
+    FactorizationCounts, FillOrdering, FillOrderingPolicy, factorization_counts,
+    fill_ordering_policy, set_fill_ordering_policy,
+};
 pub use mesh::{FaceList, PolyMesh, Topology, Vec3};

@@ -1,8 +1,11 @@
 //! Sparse symmetric factorization, shared by every setup object (Deformer, Planarizer,
 //! Interpolator, ShapeSpace).
 //!
-//! The pattern is analysed once (AMD ordering, or a caller's adjustment of it from
-//! [`amd_order`], + supernodal/simplicial symbolic structure);
+//! The pattern is analysed once (a fill-reducing ordering, + supernodal/simplicial
+//! symbolic structure): AMD's and, for patterns of at least
+//! [`ordering::METIS_MIN_UNKNOWNS`] unknowns, METIS's nested dissection are both analysed
+//! and the one whose factor stores fewer entries is kept (`ordering`; a caller may
+//! adjust the candidates, as the deformation's KKT system does);
 //! the factor is of the matrix permuted into that order once, at the analysis, so
 //! `factorize` only scatters new values into place (faer would otherwise permute the whole
 //! matrix at every factorization). `factorize` can be called again for new values with the
@@ -12,6 +15,7 @@
 //! sequential (`Par::Seq`); `solve_in_place_parallel` splits a large supernodal factor's
 //! elimination tree between two threads (`tree_solve`; docs/performance.md measures it).
 
+pub mod ordering;
 mod tree_solve;
 
 use crate::error::{Error, Result};
@@ -27,6 +31,11 @@ use faer::sparse::{Argsort, Pair, SparseColMat, SparseColMatRef, SymbolicSparseC
 use faer::{Conj, Mat, MatMut, MatRef, Par, Side, Spec};
 use std::cell::Cell;
 use tree_solve::TreeSolve;
+
+pub use ordering::{
+    FillOrdering, FillOrderingPolicy, amd_order, fill_ordering_policy, metis_order,
+    set_fill_ordering_policy,
+};
 
 /// How many symbolic analyses and numeric factorizations the sparse LDLᵀ wrapper has done
 /// on the calling thread since it started (see [`factorization_counts`]).
@@ -136,6 +145,9 @@ pub struct SparseLdlt {
     /// The elimination order: `order[k]` is the unknown eliminated k-th (position k of
     /// the permuted system).
     order: Vec<usize>,
+    /// Where `order` came from, and every candidate order's factor size.
+    ordering: FillOrdering,
+    candidate_nnz: Vec<(FillOrdering, usize)>,
     /// Right-hand sides of a solve in elimination order (n × columns), for both solves.
     permuted_rhs: Mat<f64>,
     values: Vec<f64>,
@@ -156,19 +168,34 @@ pub struct SparseLdlt {
 
 impl SparseLdlt {
     /// Symbolic analysis of `pattern` (done once per pattern), with faer's choice between
-    /// the simplicial and the supernodal factorization.
+    /// the simplicial and the supernodal factorization, on the better of
+    /// [`candidate_orders`].
     pub fn analyze(pattern: &SymmetricPattern, signs: Vec<i8>) -> Result<Self> {
-        Self::analyze_with(pattern, signs, SupernodalThreshold::AUTO, None)
+        let candidates = candidate_orders(pattern)?;
+        Self::analyze_with(pattern, signs, SupernodalThreshold::AUTO, candidates)
     }
 
     /// [`Self::analyze`] with a given elimination order (`order[k]` is the unknown
-    /// eliminated k-th), e.g. [`amd_order`] adjusted by the caller.
+    /// eliminated k-th).
+    #[cfg(test)]
     pub fn analyze_ordered(
         pattern: &SymmetricPattern,
         signs: Vec<i8>,
         order: &[usize],
     ) -> Result<Self> {
-        Self::analyze_with(pattern, signs, SupernodalThreshold::AUTO, Some(order))
+        let candidates = vec![(FillOrdering::Given, order.to_vec())];
+        Self::analyze_with(pattern, signs, SupernodalThreshold::AUTO, candidates)
+    }
+
+    /// [`Self::analyze`] on the candidate order (e.g. [`candidate_orders`] adjusted by the
+    /// caller) whose factor stores the fewest entries; the first of equal ones. At least
+    /// one candidate.
+    pub fn analyze_candidates(
+        pattern: &SymmetricPattern,
+        signs: Vec<i8>,
+        candidates: Vec<(FillOrdering, Vec<usize>)>,
+    ) -> Result<Self> {
+        Self::analyze_with(pattern, signs, SupernodalThreshold::AUTO, candidates)
     }
 
     /// [`Self::analyze`] preferring the supernodal (dense-block) factorization, for
@@ -176,39 +203,53 @@ impl SparseLdlt {
     /// keeps them simplicial, which factors hex_mesh.obj's system about 1.6× slower
     /// (docs/planarize.md, "Against mpfp").
     pub fn analyze_blocked(pattern: &SymmetricPattern, signs: Vec<i8>) -> Result<Self> {
-        Self::analyze_with(pattern, signs, SupernodalThreshold(0.25), None)
+        let candidates = candidate_orders(pattern)?;
+        Self::analyze_with(pattern, signs, SupernodalThreshold(0.25), candidates)
     }
 
     fn analyze_with(
         pattern: &SymmetricPattern,
         signs: Vec<i8>,
         supernodal: SupernodalThreshold,
-        order: Option<&[usize]>,
+        candidates: Vec<(FillOrdering, Vec<usize>)>,
     ) -> Result<Self> {
         assert_eq!(signs.len(), pattern.n);
+        assert!(!candidates.is_empty(), "no candidate order");
         let n = pattern.n;
-        let order = match order {
-            Some(o) => o.to_vec(),
-            None => amd_order(pattern)?,
-        };
-        let mut inverse = vec![0usize; n];
-        for (k, &i) in order.iter().enumerate() {
-            inverse[i] = k;
+        // Every candidate's symbolic factor (a small cost next to one numeric
+        // factorization: docs/performance.md); the one storing the fewest values wins.
+        let mut best = None;
+        let mut candidate_nnz = Vec::with_capacity(candidates.len());
+        for (ordering, order) in candidates {
+            assert_eq!(order.len(), n, "an order of another size");
+            let mut inverse = vec![0usize; n];
+            for (k, &i) in order.iter().enumerate() {
+                inverse[i] = k;
+            }
+            // faer 0.24 reads the pattern of an identity-ordered analysis as the upper
+            // triangle (whatever `side` says); the supernodal numeric factorization reads
+            // the lower one, the simplicial one the upper.
+            let upper = permute_pattern(&pattern.symbolic, &inverse, Side::Upper);
+            let symbolic = factorize_symbolic_cholesky(
+                upper.0.as_ref(),
+                Side::Upper,
+                SymmetricOrdering::Identity,
+                CholeskySymbolicParams {
+                    supernodal_flop_ratio_threshold: supernodal,
+                    ..Default::default()
+                },
+            )
+            .map_err(|e| Error::Numerical(format!("symbolic factorization failed: {e:?}")))?;
+            let nnz = symbolic.len_val();
+            candidate_nnz.push((ordering, nnz));
+            if best
+                .as_ref()
+                .is_none_or(|(_, _, _, s): &(_, _, _, SymbolicCholesky<usize>)| nnz < s.len_val())
+            {
+                best = Some((ordering, order, (inverse, upper), symbolic));
+            }
         }
-        // faer 0.24 reads the pattern of an identity-ordered analysis as the upper
-        // triangle (whatever `side` says); the supernodal numeric factorization reads the
-        // lower one, the simplicial one the upper.
-        let upper = permute_pattern(&pattern.symbolic, &inverse, Side::Upper);
-        let symbolic = factorize_symbolic_cholesky(
-            upper.0.as_ref(),
-            Side::Upper,
-            SymmetricOrdering::Identity,
-            CholeskySymbolicParams {
-                supernodal_flop_ratio_threshold: supernodal,
-                ..Default::default()
-            },
-        )
-        .map_err(|e| Error::Numerical(format!("symbolic factorization failed: {e:?}")))?;
+        let (ordering, order, (inverse, upper), symbolic) = best.expect("one candidate");
         let (side, (permuted, scatter)) = match symbolic.raw() {
             SymbolicCholeskyRaw::Supernodal(_) => (
                 Side::Lower,
@@ -232,6 +273,8 @@ impl SparseLdlt {
             scatter,
             pattern_col_ptr: pattern.symbolic.col_ptr().to_vec(),
             order,
+            ordering,
+            candidate_nnz,
             permuted_rhs: Mat::new(),
             values,
             signs,
@@ -367,26 +410,50 @@ impl SparseLdlt {
     pub fn factor_nnz(&self) -> usize {
         self.values.len()
     }
+
+    /// The ordering the factor's elimination order came from.
+    pub fn ordering(&self) -> FillOrdering {
+        self.ordering
+    }
+
+    /// Each candidate order analysed, with the number of values its factor would store
+    /// (the chosen one's is [`Self::factor_nnz`]), in the order they were given.
+    pub fn candidate_nnz(&self) -> &[(FillOrdering, usize)] {
+        &self.candidate_nnz
+    }
 }
 
-/// faer's AMD elimination order of `pattern` (the one [`SparseLdlt::analyze`] uses):
-/// `order[k]` is the unknown eliminated k-th.
-pub fn amd_order(pattern: &SymmetricPattern) -> Result<Vec<usize>> {
-    use faer::sparse::linalg::amd;
-    let n = pattern.n;
-    let nnz = pattern.symbolic.row_idx().len();
-    let mut perm = vec![0usize; n];
-    let mut inv = vec![0usize; n];
-    let mut mem = MemBuffer::new(amd::order_maybe_unsorted_scratch::<usize>(n, nnz));
-    amd::order_maybe_unsorted(
-        &mut perm,
-        &mut inv,
-        pattern.symbolic.as_ref(),
-        amd::Control::default(),
-        MemStack::new(&mut mem),
-    )
-    .map_err(|e| Error::Numerical(format!("AMD ordering failed: {e:?}")))?;
-    Ok(perm)
+/// The candidate elimination orders [`SparseLdlt::analyze`] chooses from, under the
+/// process's [`FillOrderingPolicy`] (see [`candidate_orders_with`]).
+pub fn candidate_orders(pattern: &SymmetricPattern) -> Result<Vec<(FillOrdering, Vec<usize>)>> {
+    candidate_orders_with(pattern, ordering::fill_ordering_policy())
+}
+
+/// [`candidate_orders`] under a given policy: AMD's order, METIS's, or both. METIS is
+/// called only for a pattern of at least [`ordering::METIS_MIN_UNKNOWNS`] unknowns; below
+/// that, or if it fails, AMD's order stands in for it (not an error: AMD's is always a
+/// valid order).
+pub fn candidate_orders_with(
+    pattern: &SymmetricPattern,
+    policy: FillOrderingPolicy,
+) -> Result<Vec<(FillOrdering, Vec<usize>)>> {
+    let metis = || {
+        (pattern.n >= ordering::METIS_MIN_UNKNOWNS)
+            .then(|| metis_order(pattern).ok())
+            .flatten()
+    };
+    Ok(match policy {
+        FillOrderingPolicy::Amd => vec![(FillOrdering::Amd, amd_order(pattern)?)],
+        FillOrderingPolicy::Metis => match metis() {
+            Some(order) => vec![(FillOrdering::Metis, order)],
+            None => vec![(FillOrdering::Amd, amd_order(pattern)?)],
+        },
+        FillOrderingPolicy::Smaller => {
+            let mut candidates = vec![(FillOrdering::Amd, amd_order(pattern)?)];
+            candidates.extend(metis().map(|order| (FillOrdering::Metis, order)));
+            candidates
+        }
+    })
 }
 
 /// The factor is of P A Pᵀ (see `SparseLdlt::analyze_with`), so a solve solves it for

@@ -52,7 +52,7 @@
 use super::krylov;
 use crate::affine::CompatibilitySystem;
 use crate::error::Result;
-use crate::linalg::{SparseLdlt, SymmetricPattern};
+use crate::linalg::{FillOrdering, SparseLdlt, SymmetricPattern};
 use crate::mesh::Vec3;
 use faer::Mat;
 use faer::sparse::SparseColMat;
@@ -471,12 +471,15 @@ impl GlobalSystem {
                 }
             }
         }
-        let mut ldlt = if ny > 0 && !elim_polygons.is_empty() {
-            let order = defer_stiff_multipliers(&pattern, &entries, nx, &stiff_unknowns)?;
-            SparseLdlt::analyze_ordered(&pattern, signs, &order)?
-        } else {
-            SparseLdlt::analyze(&pattern, signs)?
-        };
+        // The policy's candidate orders (AMD's by default; METIS's too with
+        // `FillOrderingPolicy::Smaller`, the smaller factor kept), each adjusted.
+        let mut candidates = crate::linalg::candidate_orders(&pattern)?;
+        if ny > 0 && !elim_polygons.is_empty() {
+            for (_, order) in &mut candidates {
+                *order = defer_stiff_multipliers(order, &entries, nx, &stiff_unknowns);
+            }
+        }
+        let mut ldlt = SparseLdlt::analyze_candidates(&pattern, signs, candidates)?;
         ldlt.set_regularization(1e-13, 1e-8);
         ldlt.factorize(&kkt)?;
         let factorize_ms = t0.elapsed().as_secs_f64() * 1e3;
@@ -521,8 +524,28 @@ impl GlobalSystem {
     }
 
     /// Stored entries of the LDLᵀ factor (its fill).
+    #[cfg(test)]
     pub fn factor_nnz(&self) -> usize {
         self.ldlt.factor_nnz()
+    }
+
+    /// Adds this system's factor to a solve's profile: its size, each candidate
+    /// ordering's size, and its ordering if it is at least as large as the factors added
+    /// before it together (a deformation has one system, or two: x/y and z, where this
+    /// is the larger one's).
+    pub(super) fn add_factor_profile(&self, profile: &mut super::StepProfile) {
+        let nnz = self.ldlt.factor_nnz();
+        if nnz >= profile.factor_nnz {
+            profile.ordering = self.ldlt.ordering();
+        }
+        profile.factor_nnz += nnz;
+        for &(ordering, nnz) in self.ldlt.candidate_nnz() {
+            match ordering {
+                FillOrdering::Amd => profile.factor_nnz_amd += nnz,
+                FillOrdering::Metis => profile.factor_nnz_metis += nnz,
+                FillOrdering::Given => {}
+            }
+        }
     }
 
     /// Numeric factorizations of this system so far (1: it is factored in `with_options`).
@@ -752,11 +775,11 @@ impl GlobalSystem {
     }
 }
 
-/// AMD's elimination order of the KKT pattern, with every multiplier whose row has a stiff
-/// unknown (a vertex of an eliminated face) moved to just after the last of its row's
-/// unknowns; everything else keeps AMD's relative order.
+/// A fill-reducing elimination order of the KKT pattern (AMD's or METIS's), with every
+/// multiplier whose row has a stiff unknown (a vertex of an eliminated face) moved to just
+/// after the last of its row's unknowns; everything else keeps its relative order.
 ///
-/// Why: with AMD's order a multiplier is often pivoted before its unknowns, with pivot −δ;
+/// Why: with AMD's order (METIS's too, less often: docs/performance.md) a multiplier is often pivoted before its unknowns, with pivot −δ;
 /// its update adds CᵀC/δ to them, so the factor behaves like a penalty method with
 /// penalty 1/δ. An eliminated face adds stiffness of order 1/c_f² to its vertices as well,
 /// and the two together made the factor useless on dragon_quad.off (at threshold 0.01 and
@@ -766,13 +789,12 @@ impl GlobalSystem {
 /// moving all of them costs much fill (dragon 5.87 M → 15.8 M entries without elimination,
 /// docs/performance.md), moving the few rows kept next to eliminated faces little.
 fn defer_stiff_multipliers(
-    pattern: &SymmetricPattern,
+    order: &[usize],
     entries: &[(usize, usize)],
     nx: usize,
     stiff: &[bool],
-) -> Result<Vec<usize>> {
-    let n = pattern.dim();
-    let order = crate::linalg::amd_order(pattern)?;
+) -> Vec<usize> {
+    let n = order.len();
     let mut pos = vec![0usize; n];
     for (k, &i) in order.iter().enumerate() {
         pos[i] = k;
@@ -792,7 +814,7 @@ fn defer_stiff_multipliers(
         }
     }
     key.sort_unstable();
-    Ok(key.into_iter().map(|(_, _, i)| i).collect())
+    key.into_iter().map(|(_, _, i)| i).collect()
 }
 
 mod product;

@@ -109,6 +109,13 @@ pub struct StepProfile {
     pub refine_steps: f64,
     /// Stored entries of the LDLᵀ factor(s).
     pub factor_nnz: usize,
+    /// The fill-reducing ordering of the factor (of the largest one, if several).
+    pub ordering: crate::FillOrdering,
+    /// Stored entries the factor(s) would have had on AMD's order, and on METIS's (0: not
+    /// analysed, below [`crate::linalg`]'s METIS size threshold); one is `factor_nnz`.
+    pub factor_nnz_amd: usize,
+    /// See `factor_nnz_amd`.
+    pub factor_nnz_metis: usize,
 }
 
 /// The report of one solve; its JSON keys are a contract (`deform --report`).
@@ -790,7 +797,7 @@ impl Deformer {
             profile.solve_ms += (p.solve_ms - before.solve_ms) / its;
             profile.refine_ms += (p.refine_ms - before.refine_ms) / its;
             profile.refine_steps += (p.refine_steps - before.refine_steps) as f64 / its;
-            profile.factor_nnz += s.factor_nnz();
+            s.add_factor_profile(&mut profile);
         }
         solution.report.profile = profile;
         solution.report.timings_ms = Timings {

@@ -2,15 +2,15 @@
 //! 10 % slab at one end of the longest bbox axis and rotate the opposite 10 % slab by 60°
 //! (`Setup::slab_bend`), then report setup/factor time, time per iteration, iterations,
 //! rigidity and planarity (input vs output), the largest edge stretch, the per-iteration
-//! step medians (local, rhs, solve, refine, anderson) and nnz(L), one JSON line per
-//! (mesh, λ).
+//! step medians (local, rhs, solve, refine, anderson), nnz(L) and the fill-reducing
+//! ordering, one JSON line per (mesh, λ).
 
 use crate::cmd::deform::{EnergyArg, WeightArg, options};
 use polyaffine::deform::{Deformer, StepProfile};
 use polyaffine::generate::TranslationalParams;
 use polyaffine::io::read_mesh;
 use polyaffine::setup::Setup;
-use polyaffine::{PolyMesh, Result, Topology};
+use polyaffine::{FillOrderingPolicy, PolyMesh, Result, Topology};
 use std::path::PathBuf;
 
 #[derive(clap::Args)]
@@ -53,9 +53,25 @@ pub struct Args {
     /// docs/performance.md)
     #[arg(long, default_value_t = Deformer::ELIMINATION_THRESHOLD)]
     pub elimination: f64,
+    /// Fill-reducing ordering of the factors: amd, metis (nested dissection), or smaller
+    /// (both analysed, the smaller factor kept; docs/performance.md)
+    #[arg(long, value_enum, default_value = "amd")]
+    pub ordering: OrderingArg,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum OrderingArg {
+    Amd,
+    Metis,
+    Smaller,
 }
 
 pub fn run(args: Args) -> Result<()> {
+    polyaffine::set_fill_ordering_policy(match args.ordering {
+        OrderingArg::Amd => FillOrderingPolicy::Amd,
+        OrderingArg::Metis => FillOrderingPolicy::Metis,
+        OrderingArg::Smaller => FillOrderingPolicy::Smaller,
+    });
     let mut meshes: Vec<(String, PolyMesh)> = Vec::new();
     for p in &args.meshes {
         meshes.push((p.display().to_string(), read_mesh(p)?.mesh));
@@ -157,6 +173,11 @@ pub fn run(args: Args) -> Result<()> {
                 },
                 "refine_steps_per_iteration": step(|p| p.refine_steps),
                 "factor_nnz": r.profile.factor_nnz,
+                // The fill-reducing ordering kept and each candidate's factor size (0: not
+                // analysed, by the --ordering policy or, METIS, below its size threshold).
+                "ordering": r.profile.ordering,
+                "factor_nnz_amd": r.profile.factor_nnz_amd,
+                "factor_nnz_metis": r.profile.factor_nnz_metis,
             });
             println!("{line}");
         }
