@@ -112,7 +112,8 @@ pub struct StepProfile {
     /// The fill-reducing ordering of the factor (of the largest one, if several).
     pub ordering: crate::FillOrdering,
     /// Stored entries the factor(s) would have had on AMD's order, and on METIS's (0: not
-    /// analysed, below [`crate::linalg`]'s METIS size threshold); one is `factor_nnz`.
+    /// analysed: not asked for by the ordering policy, or METIS below its size threshold);
+    /// one of them is `factor_nnz`.
     pub factor_nnz_amd: usize,
     /// See `factor_nnz_amd`.
     pub factor_nnz_metis: usize,

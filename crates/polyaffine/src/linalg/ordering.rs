@@ -26,10 +26,10 @@ use std::sync::atomic::{AtomicU8, Ordering as AtomicOrdering};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum FillOrdering {
-    /// faer's approximate minimum degree ([`amd_order`]).
+    /// faer's approximate minimum degree.
     #[default]
     Amd,
-    /// METIS's nested dissection ([`metis_order`]).
+    /// METIS's nested dissection (`METIS_NodeND`).
     Metis,
     /// An order the caller gave as it is.
     Given,
@@ -43,7 +43,7 @@ pub enum FillOrderingPolicy {
     /// AMD only (the default: METIS is not called).
     #[default]
     Amd,
-    /// METIS's order (AMD's below [`METIS_MIN_UNKNOWNS`] unknowns or if METIS fails).
+    /// METIS's order (AMD's below 5000 unknowns, or if METIS fails).
     Metis,
     /// Both analysed, the one whose factor stores fewer entries kept (AMD's on a tie).
     Smaller,
