@@ -779,9 +779,9 @@ impl GlobalSystem {
 /// multiplier whose row has a stiff unknown (a vertex of an eliminated face) moved to just
 /// after the last of its row's unknowns; everything else keeps its relative order.
 ///
-/// Why: with AMD's order (METIS's too, less often: docs/performance.md) a multiplier is often pivoted before its unknowns, with pivot −δ;
-/// its update adds CᵀC/δ to them, so the factor behaves like a penalty method with
-/// penalty 1/δ. An eliminated face adds stiffness of order 1/c_f² to its vertices as well,
+/// Why: with a fill-reducing order (AMD's; METIS's alike) a multiplier is often pivoted
+/// before its unknowns, with pivot −δ; its update adds CᵀC/δ to them, so the factor
+/// behaves like a penalty method with penalty 1/δ. An eliminated face adds stiffness of order 1/c_f² to its vertices as well,
 /// and the two together made the factor useless on dragon_quad.off (at threshold 0.01 and
 /// δ = 1e-9: non-finite values in the factorization; at 0.02: GMRES stalls and the
 /// deformation diverges). Pivoting such a multiplier after its unknowns gives it a Schur

@@ -7,8 +7,8 @@
 //! Measured (docs/performance.md, "Nested dissection (METIS) against AMD"): on the large
 //! meshes METIS's factor is smaller (the generated 100k-face PQ net 31.1 M entries against
 //! AMD's 42.6 M, the 200 × 200 triangle grid 9.9 M against 11.8 M, dragon_quad.off within
-//! 1 %), but METIS takes 10 times AMD's time (2.0–2.2 s of CPU against 0.16–0.2 s on the
-//! PQ net), more than the smaller factor saves in a solve of 10–20 iterations, and the
+//! 1 %), but METIS takes 7–15 times AMD's time (2.0–2.2 s of CPU against 0.16–0.2 s on
+//! the PQ net), more than the smaller factor saves in a solve of 10–20 iterations, and the
 //! back-substitutions gain less than the entries (14 % and 9 %: ND's supernodes are
 //! smaller). So the default is AMD; [`FillOrderingPolicy::Smaller`] is for factors kept
 //! for many solves.
@@ -74,10 +74,11 @@ pub fn fill_ordering_policy() -> FillOrderingPolicy {
 }
 
 /// Patterns of fewer unknowns than this are ordered by AMD whatever the policy: METIS is
-/// not called. Measured on the deformation's KKT systems (docs/performance.md): below it
-/// METIS's factor is larger than AMD's (six.off 1955 unknowns +0.8 %, YasIsland.off 2706
-/// +4.1 %, gitter.off 3613 +3.7 %, quadmesh_planar.obj 239 +0.6 %) and its call takes 5–20
-/// times AMD's; the first mesh above it where it is smaller is dragon_quad.off (24k, −0.8 %).
+/// not called. A set value between the measured crossovers on the deformation's KKT
+/// systems (docs/performance.md): METIS's factor is larger than AMD's up to gitter.off
+/// (3613 unknowns, +3.7 %; six.off +0.8 %, YasIsland.off +4.1 %, quadmesh_planar.obj
+/// +0.6 %), where its call takes 3–22 times AMD's, and first smaller on dragon_quad.off
+/// (24 455, −0.8 %).
 pub const METIS_MIN_UNKNOWNS: usize = 5000;
 
 /// faer's AMD elimination order of `pattern`: `order[k]` is the unknown eliminated k-th.
