@@ -52,11 +52,12 @@
 use super::krylov;
 use crate::affine::CompatibilitySystem;
 use crate::error::Result;
-use crate::linalg::{FillOrdering, SparseLdlt, SymmetricPattern};
+use crate::linalg::{SparseLdlt, SymmetricPattern};
 use crate::mesh::Vec3;
 use faer::Mat;
 use faer::sparse::SparseColMat;
 use nalgebra::Matrix3;
+use order::defer_stiff_multipliers;
 use product::subtract_product;
 
 pub(crate) const NONE: usize = usize::MAX;
@@ -529,25 +530,6 @@ impl GlobalSystem {
         self.ldlt.factor_nnz()
     }
 
-    /// Adds this system's factor to a solve's profile: its size, each candidate
-    /// ordering's size, and its ordering if it is at least as large as the factors added
-    /// before it together (a deformation has one system, or two: x/y and z, where this
-    /// is the larger one's).
-    pub(super) fn add_factor_profile(&self, profile: &mut super::StepProfile) {
-        let nnz = self.ldlt.factor_nnz();
-        if nnz >= profile.factor_nnz {
-            profile.ordering = self.ldlt.ordering();
-        }
-        profile.factor_nnz += nnz;
-        for &(ordering, nnz) in self.ldlt.candidate_nnz() {
-            match ordering {
-                FillOrdering::Amd => profile.factor_nnz_amd += nnz,
-                FillOrdering::Metis => profile.factor_nnz_metis += nnz,
-                FillOrdering::Given => {}
-            }
-        }
-    }
-
     /// Numeric factorizations of this system so far (1: it is factored in `with_options`).
     pub fn numeric_factorizations(&self) -> usize {
         self.ldlt.numeric_factorizations()
@@ -775,48 +757,7 @@ impl GlobalSystem {
     }
 }
 
-/// A fill-reducing elimination order of the KKT pattern (AMD's or METIS's), with every
-/// multiplier whose row has a stiff unknown (a vertex of an eliminated face) moved to just
-/// after the last of its row's unknowns; everything else keeps its relative order.
-///
-/// Why: with a fill-reducing order (AMD's; METIS's alike) a multiplier is often pivoted
-/// before its unknowns, with pivot −δ; its update adds CᵀC/δ to them, so the factor
-/// behaves like a penalty method with penalty 1/δ. An eliminated face adds stiffness of order 1/c_f² to its vertices as well,
-/// and the two together made the factor useless on dragon_quad.off (at threshold 0.01 and
-/// δ = 1e-9: non-finite values in the factorization; at 0.02: GMRES stalls and the
-/// deformation diverges). Pivoting such a multiplier after its unknowns gives it a Schur
-/// complement pivot −δ − C H⁻¹ Cᵀ instead, and no 1/δ update. Only these rows are moved:
-/// moving all of them costs much fill (dragon 5.87 M → 15.8 M entries without elimination,
-/// docs/performance.md), moving the few rows kept next to eliminated faces little.
-fn defer_stiff_multipliers(
-    order: &[usize],
-    entries: &[(usize, usize)],
-    nx: usize,
-    stiff: &[bool],
-) -> Vec<usize> {
-    let n = order.len();
-    let mut pos = vec![0usize; n];
-    for (k, &i) in order.iter().enumerate() {
-        pos[i] = k;
-    }
-    let mut deferred = vec![false; n];
-    for &(i, j) in entries {
-        if i >= nx && j < nx && stiff[j] {
-            deferred[i] = true;
-        }
-    }
-    // Sort key: (position, multipliers after the unknown they wait for, index).
-    let mut key: Vec<(usize, bool, usize)> = (0..n).map(|i| (pos[i], false, i)).collect();
-    for &(i, j) in entries {
-        if i >= nx && j < nx && deferred[i] && pos[j] > key[i].0 {
-            key[i].0 = pos[j];
-            key[i].1 = true;
-        }
-    }
-    key.sort_unstable();
-    key.into_iter().map(|(_, _, i)| i).collect()
-}
-
+mod order;
 mod product;
 #[cfg(test)]
 mod tests;
