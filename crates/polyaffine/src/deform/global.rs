@@ -70,6 +70,7 @@ use crate::mesh::Vec3;
 use faer::Mat;
 use faer::sparse::SparseColMat;
 use nalgebra::Matrix3;
+use order::defer_stiff_multipliers;
 use product::subtract_product;
 use rhs::TargetProduct;
 
@@ -493,12 +494,15 @@ impl GlobalSystem {
                 }
             }
         }
-        let mut ldlt = if ny > 0 && !elim_polygons.is_empty() {
-            let order = defer_stiff_multipliers(&pattern, &entries, nx, &stiff_unknowns)?;
-            SparseLdlt::analyze_ordered(&pattern, signs, &order)?
-        } else {
-            SparseLdlt::analyze(&pattern, signs)?
-        };
+        // The policy's candidate orders (AMD's by default; METIS's too with
+        // `FillOrderingPolicy::Smaller`, the smaller factor kept), each adjusted.
+        let mut candidates = crate::linalg::candidate_orders(&pattern)?;
+        if ny > 0 && !elim_polygons.is_empty() {
+            for (_, order) in &mut candidates {
+                *order = defer_stiff_multipliers(order, &entries, nx, &stiff_unknowns);
+            }
+        }
+        let mut ldlt = SparseLdlt::analyze_candidates(&pattern, signs, candidates)?;
         ldlt.set_regularization(1e-13, 1e-8);
         ldlt.factorize(&kkt)?;
         let factorize_ms = t0.elapsed().as_secs_f64() * 1e3;
@@ -547,6 +551,7 @@ impl GlobalSystem {
     }
 
     /// Stored entries of the LDLᵀ factor (its fill).
+    #[cfg(test)]
     pub fn factor_nnz(&self) -> usize {
         self.ldlt.factor_nnz()
     }
@@ -800,49 +805,7 @@ impl GlobalSystem {
     }
 }
 
-/// AMD's elimination order of the KKT pattern, with every multiplier whose row has a stiff
-/// unknown (a vertex of an eliminated face) moved to just after the last of its row's
-/// unknowns; everything else keeps AMD's relative order.
-///
-/// Why: with AMD's order a multiplier is often pivoted before its unknowns, with pivot −δ;
-/// its update adds CᵀC/δ to them, so the factor behaves like a penalty method with
-/// penalty 1/δ. An eliminated face adds stiffness of order 1/c_f² to its vertices as well,
-/// and the two together made the factor useless on dragon_quad.off (at threshold 0.01 and
-/// δ = 1e-9: non-finite values in the factorization; at 0.02: GMRES stalls and the
-/// deformation diverges). Pivoting such a multiplier after its unknowns gives it a Schur
-/// complement pivot −δ − C H⁻¹ Cᵀ instead, and no 1/δ update. Only these rows are moved:
-/// moving all of them costs much fill (dragon 5.87 M → 15.8 M entries without elimination,
-/// docs/performance.md), moving the few rows kept next to eliminated faces little.
-fn defer_stiff_multipliers(
-    pattern: &SymmetricPattern,
-    entries: &[(usize, usize)],
-    nx: usize,
-    stiff: &[bool],
-) -> Result<Vec<usize>> {
-    let n = pattern.dim();
-    let order = crate::linalg::amd_order(pattern)?;
-    let mut pos = vec![0usize; n];
-    for (k, &i) in order.iter().enumerate() {
-        pos[i] = k;
-    }
-    let mut deferred = vec![false; n];
-    for &(i, j) in entries {
-        if i >= nx && j < nx && stiff[j] {
-            deferred[i] = true;
-        }
-    }
-    // Sort key: (position, multipliers after the unknown they wait for, index).
-    let mut key: Vec<(usize, bool, usize)> = (0..n).map(|i| (pos[i], false, i)).collect();
-    for &(i, j) in entries {
-        if i >= nx && j < nx && deferred[i] && pos[j] > key[i].0 {
-            key[i].0 = pos[j];
-            key[i].1 = true;
-        }
-    }
-    key.sort_unstable();
-    Ok(key.into_iter().map(|(_, _, i)| i).collect())
-}
-
+mod order;
 mod product;
 mod rhs;
 #[cfg(test)]

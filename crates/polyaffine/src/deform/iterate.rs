@@ -225,7 +225,7 @@ impl Deformer {
             profile.solve_ms += (p.solve_ms - before.solve_ms) / its;
             profile.refine_ms += (p.refine_ms - before.refine_ms) / its;
             profile.refine_steps += (p.refine_steps - before.refine_steps) as f64 / its;
-            profile.factor_nnz += s.factor_nnz();
+            s.add_factor_profile(&mut profile);
         }
         solution.report.profile = profile;
         solution.report.timings_ms = Timings {

@@ -110,6 +110,14 @@ pub struct StepProfile {
     pub refine_steps: f64,
     /// Stored entries of the LDLᵀ factor(s).
     pub factor_nnz: usize,
+    /// The fill-reducing ordering of the factor (of the largest one, if several).
+    pub ordering: crate::FillOrdering,
+    /// Stored entries the factor(s) would have had on AMD's order, and on METIS's (0: not
+    /// analysed: not asked for by the ordering policy, or METIS below its size threshold);
+    /// one of them is `factor_nnz`.
+    pub factor_nnz_amd: usize,
+    /// See `factor_nnz_amd`.
+    pub factor_nnz_metis: usize,
 }
 
 /// The report of one solve; its JSON keys are a contract (`deform --report`).
