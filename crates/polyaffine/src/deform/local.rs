@@ -86,7 +86,7 @@ pub enum Energy {
 /// 3×3 SVD; A within 10 % of a rotation (the usual case in a local-global solve) takes 2–3
 /// scaled steps and one final unscaled one (test
 /// `near_rotations_take_two_to_three_newton_steps`). Folded (det ≤ 0), nearly singular or
-/// non-finite maps use the SVD. [`closest_rotation_from`] is the same rotation from a
+/// non-finite maps use the SVD. `closest_rotation_from` is the same rotation from a
 /// nearby start.
 pub fn closest_rotation(a: &Matrix3<f64>) -> Matrix3<f64> {
     polar_rotation(a).unwrap_or_else(|| svd_rotation(a))
