@@ -376,25 +376,7 @@ mod tests {
         let mut worst: f64 = 0.0;
         let mut newton = 0;
         let mut worst_newton: f64 = 0.0;
-        for i in 0..3000 {
-            let x = i as f64;
-            let r = *Rotation3::from_euler_angles(0.7 * x, 1.3 * x.sin(), 0.11 * x).matrix();
-            let stretch = 10f64.powf(2.5 * (0.37 * x).sin());
-            let s = Matrix3::new(
-                1.0 + 0.3 * (0.5 * x).sin(),
-                0.2 * (0.3 * x).cos(),
-                0.1,
-                0.0,
-                stretch,
-                0.4 * (0.9 * x).sin(),
-                0.05,
-                0.0,
-                0.8 + 0.1 * (1.7 * x).cos(),
-            );
-            let a = r * s * 10f64.powf(3.0 * (0.21 * x).cos());
-            if a.determinant() <= 0.0 {
-                continue;
-            }
+        for a in stretched_maps() {
             let expect = svd_rotation(&a);
             let got = closest_rotation(&a);
             if polar_rotation(&a).is_some() {
@@ -464,8 +446,7 @@ mod tests {
         }
     }
 
-    /// Maps from near-rotations to strongly stretched ones at several scales (det > 0),
-    /// as in `newton_polar_factor_matches_the_svd_rotation`.
+    /// Maps from near-rotations to strongly stretched ones at several scales (det > 0).
     fn stretched_maps() -> Vec<Matrix3<f64>> {
         (0..3000)
             .map(|i| {
