@@ -32,9 +32,9 @@
 //! compromise that depends on the steps taken before it, not the minimizer of a fixed
 //! problem: the energy of the iterates can rise (README, "Local step and stopping"; `bench
 //! deform`'s `largest_energy_rise`), and where the iteration stops depends on rounding (the
-//! 100k-face net of `bench deform --generated-pq 100000`: 15 iterations, 25 after a
-//! rounding-level change of the warm start; docs/performance.md, "Inconsistent
-//! constraints").
+//! 100k-face net of `bench deform --generated-pq 100000` took 15 iterations at effa30b, 17
+//! with the cheaper closest rotations of `local`, 25 in a trial that formed the warm
+//! start's residual by a sum; docs/performance.md, "Inconsistent constraints").
 //!
 //! # Eliminating m_f of non-planar quads
 //! A quad has one compatibility row per coordinate, r·q_f + c_f m_f = 0 (`affine`), whose
