@@ -2,10 +2,11 @@
 //! Interpolator, ShapeSpace).
 //!
 //! The pattern is analysed once (a fill-reducing ordering, + supernodal/simplicial
-//! symbolic structure): AMD's and, for patterns of at least
-//! [`ordering::METIS_MIN_UNKNOWNS`] unknowns, METIS's nested dissection are both analysed
-//! and the one whose factor stores fewer entries is kept (`ordering`; a caller may
-//! adjust the candidates, as the deformation's KKT system does);
+//! symbolic structure): AMD's order by default; under the process's
+//! [`FillOrderingPolicy`] METIS's nested dissection instead (`Metis`), or both analysed and
+//! the one whose factor stores fewer entries kept (`Smaller`), METIS only for patterns of at
+//! least [`ordering::METIS_MIN_UNKNOWNS`] unknowns (`ordering`; a caller may adjust the
+//! candidates, as the deformation's KKT system does);
 //! the factor is of the matrix permuted into that order once, at the analysis, so
 //! `factorize` only scatters new values into place (faer would otherwise permute the whole
 //! matrix at every factorization). `factorize` can be called again for new values with the
