@@ -384,8 +384,7 @@ mod tests {
             }
             newton += usize::from(polar_rotation(&a).is_some());
             worst = worst.max((got - expect).norm());
-            assert!((got.transpose() * got - Matrix3::identity()).norm() < 1e-14);
-            assert!((got.determinant() - 1.0).abs() < 1e-14);
+            assert_rotation(&got);
         }
         assert!(
             worst < 1e-12,
@@ -402,11 +401,8 @@ mod tests {
         let mut counts = [0usize; 31];
         for i in 0..500 {
             let x = i as f64;
-            let r = *Rotation3::from_euler_angles(0.7 * x, 1.3 * x.sin(), 0.11 * x).matrix();
-            // Up to 10 % away from the rotation, in every direction and scale.
-            let eps = 0.1 * ((0.37 * x).sin() + 1.0) / 2.0;
-            let e = Matrix3::from_fn(|a, b| ((a * 3 + b) as f64 * 1.7 + 0.3 * x).sin());
-            let a = r * (Matrix3::identity() + e * (eps / e.norm())) * (1.0 + 0.5 * x.cos());
+            // Up to 10 % away from a rotation, in every direction, and at every scale.
+            let a = near_rotation(x) * (1.0 + 0.5 * x.cos());
             let (got, steps) = polar_newton(&a).expect("well conditioned");
             assert!((got - svd_rotation(&a)).norm() < 1e-13);
             counts[steps] += 1;
@@ -444,6 +440,21 @@ mod tests {
             let other = r * turn * (sc * (1.0 + 0.05 * (0.53 * x).cos()));
             assert!((b - other).norm() >= best - 1e-14);
         }
+    }
+
+    /// A map within 10 % of a rotation (the usual local-step input), a different one and
+    /// a different direction of the 10 % for each x.
+    fn near_rotation(x: f64) -> Matrix3<f64> {
+        let r = *Rotation3::from_euler_angles(0.7 * x, 1.3 * x.sin(), 0.11 * x).matrix();
+        let eps = 0.1 * ((0.37 * x).sin() + 1.0) / 2.0;
+        let e = Matrix3::from_fn(|a, b| ((a * 3 + b) as f64 * 1.7 + 0.3 * x).sin());
+        r * (Matrix3::identity() + e * (eps / e.norm()))
+    }
+
+    /// Asserts that `r` is a rotation to 1e-14 (orthonormal, det 1).
+    fn assert_rotation(r: &Matrix3<f64>) {
+        assert!((r.transpose() * r - Matrix3::identity()).norm() < 1e-14);
+        assert!((r.determinant() - 1.0).abs() < 1e-14);
     }
 
     /// Maps from near-rotations to strongly stretched ones at several scales (det > 0).
@@ -489,8 +500,7 @@ mod tests {
                 };
                 let (got, q) = closest_rotation_from(a, Some(&start));
                 worst = worst.max((got - expect).norm());
-                assert!((got.transpose() * got - Matrix3::identity()).norm() < 1e-14);
-                assert!((got.determinant() - 1.0).abs() < 1e-14);
+                assert_rotation(&got);
                 assert!((quat_matrix(&q) - got).norm() < 1e-14);
                 warm_route += usize::from(well_conditioned(a) && polar_warm(a, &start).is_some());
             }
@@ -509,10 +519,7 @@ mod tests {
     fn newton_steps_do_not_depend_on_a_start_rotation() {
         for i in 0..500 {
             let x = i as f64;
-            let r = *Rotation3::from_euler_angles(0.7 * x, 1.3 * x.sin(), 0.11 * x).matrix();
-            let eps = 0.1 * ((0.37 * x).sin() + 1.0) / 2.0;
-            let e = Matrix3::from_fn(|a, b| ((a * 3 + b) as f64 * 1.7 + 0.3 * x).sin());
-            let a = r * (Matrix3::identity() + e * (eps / e.norm()));
+            let a = near_rotation(x);
             let prev = closest_rotation(&a) * Rotation3::new(Vec3::new(1e-3, 0.0, 0.0)).matrix();
             let (_, cold) = polar_newton(&a).expect("well conditioned");
             let (_, from_prev) = polar_newton(&(prev.transpose() * a)).expect("well conditioned");
@@ -527,10 +534,7 @@ mod tests {
     fn a_near_start_takes_fewer_steps_than_newton() {
         for i in 0..500 {
             let x = i as f64;
-            let r = *Rotation3::from_euler_angles(0.7 * x, 1.3 * x.sin(), 0.11 * x).matrix();
-            let eps = 0.1 * ((0.37 * x).sin() + 1.0) / 2.0;
-            let e = Matrix3::from_fn(|a, b| ((a * 3 + b) as f64 * 1.7 + 0.3 * x).sin());
-            let a = r * (Matrix3::identity() + e * (eps / e.norm())) * (1.0 + 0.5 * x.cos());
+            let a = near_rotation(x) * (1.0 + 0.5 * x.cos());
             let exact = svd_rotation(&a);
             let axis = Vec3::new(x.sin(), (1.3 * x).cos(), 0.5).normalize();
             let (_, newton) = polar_newton(&a).expect("well conditioned");
