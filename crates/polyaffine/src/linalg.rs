@@ -15,13 +15,18 @@
 //! at once (x, y and z as three columns). Factorization and `solve_in_place` are
 //! sequential (`Par::Seq`); `solve_in_place_parallel` splits a large supernodal factor's
 //! elimination tree between two threads (`tree_solve`; docs/performance.md measures it).
+//! Supernodal factors are solved by our own kernels (`supernode_kernels`: rows of
+//! right-hand sides side by side, AVX2/FMA where the CPU has it), simplicial ones by
+//! faer's solve.
 
 pub mod ordering;
+mod supernode_kernels;
 mod tree_solve;
 
 use crate::error::{Error, Result};
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::ldlt::factor::{LdltParams, LdltRegularization};
+use faer::prelude::ReborrowMut;
 use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::linalg::cholesky::supernodal::SupernodalLdltRef;
 use faer::sparse::linalg::cholesky::{
@@ -31,7 +36,8 @@ use faer::sparse::linalg::cholesky::{
 use faer::sparse::{Argsort, Pair, SparseColMat, SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, Mat, MatMut, MatRef, Par, Side, Spec};
 use std::cell::Cell;
-use tree_solve::TreeSolve;
+use supernode_kernels::{Kernel, Row};
+use tree_solve::{SequentialSolve, TreeSolve};
 
 pub use ordering::{
     FillOrdering, FillOrderingPolicy, amd_order, fill_ordering_policy, metis_order,
@@ -165,6 +171,12 @@ pub struct SparseLdlt {
     /// `solve_in_place_parallel`'s tree partition (built on its first call; None inside
     /// when the factor is simplicial, small or its tree does not split).
     tree: Option<Option<TreeSolve>>,
+    /// The one-thread supernodal solve's node list and scratch (built on first use).
+    sequential: Option<SequentialSolve>,
+    /// The right-hand sides of a supernodal solve, rows side by side (`supernode_kernels::Row`).
+    rows_buf: Vec<f64>,
+    /// Which compiled kernels the supernodal solves run (the CPU's best; tests pin one).
+    kernel: Kernel,
 }
 
 impl SparseLdlt {
@@ -286,6 +298,9 @@ impl SparseLdlt {
             factor_stack,
             numeric_factorizations: 0,
             tree: None,
+            sequential: None,
+            rows_buf: Vec::new(),
+            kernel: Kernel::detected(),
         })
     }
 
@@ -334,8 +349,16 @@ impl SparseLdlt {
         Ok(())
     }
 
-    /// Solves A X = B in place for all columns of `rhs` at once.
+    /// Solves A X = B in place for all columns of `rhs` at once (one thread).
     pub fn solve_in_place(&mut self, rhs: MatMut<'_, f64>) {
+        if matches!(self.symbolic.raw(), SymbolicCholeskyRaw::Supernodal(_)) {
+            return self.solve_supernodal(rhs, false);
+        }
+        self.solve_in_place_faer(rhs);
+    }
+
+    /// faer's own solve (the simplicial factors' path, and the tests' reference).
+    fn solve_in_place_faer(&mut self, rhs: MatMut<'_, f64>) {
         let k = rhs.ncols();
         let n = rhs.nrows();
         // Nothing to solve; faer's solve asks for scratch even then (and panics without).
@@ -378,21 +401,52 @@ impl SparseLdlt {
 
     /// [`Self::solve_in_place_parallel`] whatever the factor's size.
     fn solve_in_place_tree(&mut self, rhs: MatMut<'_, f64>) {
-        let (n, k) = (rhs.nrows(), rhs.ncols());
-        if k == 0 || n == 0 {
+        if !matches!(self.symbolic.raw(), SymbolicCholeskyRaw::Supernodal(_)) {
             return self.solve_in_place(rhs);
         }
+        self.solve_supernodal(rhs, true);
+    }
+
+    /// The supernodal solve with our kernels (`tree_solve`): the right-hand sides gathered
+    /// into the factor's order four columns at a time, side by side in rows
+    /// (`supernode_kernels::Row`), solved on two threads when `parallel` and the tree splits, else
+    /// on one, and scattered back.
+    fn solve_supernodal(&mut self, mut rhs: MatMut<'_, f64>, parallel: bool) {
+        let (n, k) = (rhs.nrows(), rhs.ncols());
+        if k == 0 || n == 0 {
+            return;
+        }
+        assert_eq!(n, self.order.len(), "right-hand side of another size");
         let SymbolicCholeskyRaw::Supernodal(supernodal) = self.symbolic.raw() else {
-            return self.solve_in_place(rhs);
-        };
-        let tree = self.tree.get_or_insert_with(|| TreeSolve::new(supernodal));
-        let Some(tree) = tree.as_mut() else {
-            return self.solve_in_place(rhs);
+            unreachable!("a supernodal factor");
         };
         let factor = SupernodalLdltRef::new(supernodal, &self.values);
-        permute_rows(&self.order, rhs.as_ref(), &mut self.permuted_rhs);
-        tree.solve(factor, self.permuted_rhs.as_mut());
-        unpermute_rows(&self.order, self.permuted_rhs.as_ref(), rhs);
+        let tree = if parallel {
+            self.tree
+                .get_or_insert_with(|| TreeSolve::new(supernodal))
+                .as_mut()
+        } else {
+            None
+        };
+        let mut solver = match tree {
+            Some(tree) => Solver::Tree(tree),
+            None => Solver::Sequential(
+                self.sequential
+                    .get_or_insert_with(|| SequentialSolve::new(supernodal)),
+            ),
+        };
+        let (kernel, order, buf) = (self.kernel, &self.order, &mut self.rows_buf);
+        let mut j = 0;
+        while j < k {
+            let w = (k - j).min(4);
+            let cols = rhs.rb_mut().subcols_mut(j, w);
+            match w {
+                1 => solve_rows::<1>(kernel, factor, order, cols, buf, &mut solver),
+                2 => solve_rows::<2>(kernel, factor, order, cols, buf, &mut solver),
+                _ => solve_rows::<4>(kernel, factor, order, cols, buf, &mut solver),
+            }
+            j += w;
+        }
     }
 
     /// The entries of L on each thread and in the shared top of the tree of
@@ -455,6 +509,47 @@ pub fn candidate_orders_with(
             candidates
         }
     })
+}
+
+/// The supernodal solve a call runs: on two threads over the tree's partition, or on one.
+enum Solver<'a> {
+    Tree(&'a mut TreeSolve),
+    Sequential(&'a mut SequentialSolve),
+}
+
+/// Up to W columns of `rhs` (original order) solved in place: gathered into the factor's
+/// order as rows of W (padded with zeros), solved, scattered back.
+fn solve_rows<const W: usize>(
+    kernel: Kernel,
+    factor: SupernodalLdltRef<'_, usize, f64>,
+    order: &[usize],
+    mut rhs: MatMut<'_, f64>,
+    buf: &mut Vec<f64>,
+    solver: &mut Solver<'_>,
+) {
+    let (n, w) = (rhs.nrows(), rhs.ncols());
+    debug_assert!(w <= W);
+    buf.resize(n * W, 0.0);
+    let rows: &mut [Row<W>] = buf.as_chunks_mut::<W>().0;
+    for c in 0..w {
+        let col = rhs.as_ref().col(c);
+        for (row, &i) in rows.iter_mut().zip(order) {
+            row[c] = col[i];
+        }
+    }
+    for row in rows.iter_mut() {
+        row[w..].fill(0.0);
+    }
+    match solver {
+        Solver::Tree(t) => t.solve(kernel, factor, rows),
+        Solver::Sequential(s) => s.solve(kernel, factor, rows),
+    }
+    for c in 0..w {
+        let mut col = rhs.rb_mut().col_mut(c);
+        for (row, &i) in rows.iter().zip(order) {
+            col[i] = row[c];
+        }
+    }
 }
 
 /// The factor is of P A Pᵀ (see `SparseLdlt::analyze_with`), so a solve solves it for
@@ -621,7 +716,7 @@ mod tests {
             for k in 1..=3 {
                 let b = rhs(n, k);
                 let mut seq = b.clone();
-                ldlt.solve_in_place(seq.as_mut());
+                ldlt.solve_in_place_faer(seq.as_mut());
                 let on = |threads: usize, ldlt: &mut SparseLdlt| {
                     let pool = rayon::ThreadPoolBuilder::new()
                         .num_threads(threads)
@@ -652,6 +747,58 @@ mod tests {
                 // same size as faer's (both are backward stable; 1.1e-15 to 1.0e-14 here).
                 assert!(diff < 1e-14, "rows {rows} k {k}: {diff:e}");
                 assert!(res < 3.0 * res_seq, "{res:e} against faer {res_seq:e}");
+            }
+        }
+    }
+
+    /// Our supernodal solve, in both compiled versions (AVX2/FMA where this CPU has it, and
+    /// the portable one), on one thread and on the tree's two, against faer's solve and by
+    /// its residual: 1 to 5 columns (groups of four rows side by side, padded: 3 and 5 leave
+    /// padding lanes), an SPD and a quasi-definite system, and a 4-column solve before a
+    /// 3-column one (stale padding in the reused buffer must not leak).
+    #[test]
+    fn supernodal_kernels_match_faer_for_any_column_count() {
+        let kernels = if Kernel::detected() == Kernel::Portable {
+            vec![Kernel::Portable]
+        } else {
+            vec![Kernel::detected(), Kernel::Portable]
+        };
+        for rows in [false, true] {
+            let (pattern, values, signs, n) = system(60, rows);
+            let a = pattern.matrix(&values).unwrap();
+            let mut ldlt = SparseLdlt::analyze(&pattern, signs).unwrap();
+            ldlt.factorize(&a).unwrap();
+            assert!(matches!(
+                ldlt.symbolic.raw(),
+                SymbolicCholeskyRaw::Supernodal(_)
+            ));
+            for &kernel in &kernels {
+                ldlt.kernel = kernel;
+                for k in [1, 2, 3, 4, 5, 4, 3] {
+                    let b = rhs(n, k);
+                    let mut reference = b.clone();
+                    ldlt.solve_in_place_faer(reference.as_mut());
+                    let res_faer = residual(&a, &reference, &b);
+                    for tree in [false, true] {
+                        let mut x = b.clone();
+                        if tree {
+                            ldlt.solve_in_place_tree(x.as_mut());
+                        } else {
+                            ldlt.solve_in_place(x.as_mut());
+                        }
+                        let diff = (&x - &reference).norm_max() / reference.norm_max();
+                        let res = residual(&a, &x, &b);
+                        // Round-off apart (a few ε here): faer's is as backward stable.
+                        assert!(
+                            diff < 1e-14,
+                            "{kernel:?} rows {rows} k {k} tree {tree}: {diff:e}"
+                        );
+                        assert!(
+                            res < 3.0 * res_faer.max(1e-16),
+                            "{kernel:?} k {k}: {res:e} against faer {res_faer:e}"
+                        );
+                    }
+                }
             }
         }
     }

@@ -48,8 +48,8 @@ impl Anderson {
     /// Its arithmetic is that of the plain loops (each dot product one running sum, as
     /// `dot`; splitting one into partial sums changed the 100k-face PQ net's iteration
     /// count, docs/performance.md, "Both cores"), with the Gram row and the normal
-    /// equations' right-hand side in one pass per history vector and the storage
-    /// recycled. It runs on one thread: on rayon's two (dot products side by side,
+    /// equations' right-hand side for all history vectors in one pass over the elements,
+    /// the combination in another, and the storage recycled. It runs on one thread: on rayon's two (dot products side by side,
     /// elementwise parts in chunks; the same bits) it was not faster on this machine
     /// (docs/performance.md, "The rest of the loop").
     pub fn step_into(&mut self, x: &[f64], g: &[f64], mut out: Vec<f64>) -> Vec<f64> {
@@ -82,9 +82,11 @@ impl Anderson {
         // pass over each df_i for both.
         let m = self.df.len();
         // (Without a new difference the history is empty: m = 0.)
-        let dots: Vec<(f64, f64)> = (0..m)
-            .map(|i| dot2(&self.df[i], &self.df[m - 1], &f))
-            .collect();
+        let dots: Vec<(f64, f64)> = if m == 0 {
+            Vec::new()
+        } else {
+            history_dots(&self.df, &f)
+        };
         if pushed {
             let row: Vec<f64> = dots.iter().map(|d| d.0).collect();
             for (r, &v) in self.gram.iter_mut().zip(&row) {
@@ -129,13 +131,81 @@ impl Anderson {
         // out = g − Σ_i γ_i dg_i, each element's terms subtracted in the order of i
         // (streaming passes).
         out.clear();
-        out.extend_from_slice(g);
-        for (d, c) in self.dg.iter().zip(gamma.iter()) {
-            for (o, d) in out.iter_mut().zip(d) {
-                *o -= c * d;
+        out.resize(g.len(), 0.0);
+        combine(&mut out, g, &self.dg, gamma.as_slice());
+        out
+    }
+}
+
+/// Up to this many history vectors are read side by side in one pass (`history_dots`,
+/// `combine`); longer histories take one pass per vector.
+const FUSED_MAX: usize = 8;
+
+/// (⟨df_i, df_new⟩, ⟨df_i, f⟩) for every history vector df_i (df_new the last), each the
+/// same running sum in element order as `dot2` (so the same bits), in one pass over the
+/// elements for histories up to `FUSED_MAX`: df_new and f are read once instead of once per
+/// history vector.
+fn history_dots(df: &VecDeque<Vec<f64>>, f: &[f64]) -> Vec<(f64, f64)> {
+    fn fixed<const M: usize>(df: &VecDeque<Vec<f64>>, f: &[f64]) -> Vec<(f64, f64)> {
+        let n = f.len();
+        let v: [&[f64]; M] = std::array::from_fn(|i| &df[i][..n]);
+        let new = v[M - 1];
+        let (mut ab, mut ac) = ([-0.0; M], [-0.0; M]);
+        for j in 0..n {
+            let (nj, fj) = (new[j], f[j]);
+            for i in 0..M {
+                let d = v[i][j];
+                ab[i] += d * nj;
+                ac[i] += d * fj;
             }
         }
-        out
+        ab.into_iter().zip(ac).collect()
+    }
+    match df.len() {
+        1 => fixed::<1>(df, f),
+        2 => fixed::<2>(df, f),
+        3 => fixed::<3>(df, f),
+        4 => fixed::<4>(df, f),
+        5 => fixed::<5>(df, f),
+        6 => fixed::<6>(df, f),
+        7 => fixed::<7>(df, f),
+        8 => fixed::<FUSED_MAX>(df, f),
+        m => (0..m).map(|i| dot2(&df[i], &df[m - 1], f)).collect(),
+    }
+}
+
+/// out = g − Σ_i γ_i dg_i, each element's terms subtracted in the order of i (the same bits
+/// as one pass per history vector), in one pass for histories up to `FUSED_MAX`.
+fn combine(out: &mut [f64], g: &[f64], dg: &VecDeque<Vec<f64>>, gamma: &[f64]) {
+    fn fixed<const M: usize>(out: &mut [f64], g: &[f64], dg: &VecDeque<Vec<f64>>, gamma: &[f64]) {
+        let n = g.len();
+        let v: [&[f64]; M] = std::array::from_fn(|i| &dg[i][..n]);
+        let c: [f64; M] = std::array::from_fn(|i| gamma[i]);
+        for (j, o) in out[..n].iter_mut().enumerate() {
+            let mut e = g[j];
+            for i in 0..M {
+                e -= c[i] * v[i][j];
+            }
+            *o = e;
+        }
+    }
+    match dg.len() {
+        1 => fixed::<1>(out, g, dg, gamma),
+        2 => fixed::<2>(out, g, dg, gamma),
+        3 => fixed::<3>(out, g, dg, gamma),
+        4 => fixed::<4>(out, g, dg, gamma),
+        5 => fixed::<5>(out, g, dg, gamma),
+        6 => fixed::<6>(out, g, dg, gamma),
+        7 => fixed::<7>(out, g, dg, gamma),
+        8 => fixed::<FUSED_MAX>(out, g, dg, gamma),
+        _ => {
+            out.copy_from_slice(g);
+            for (d, c) in dg.iter().zip(gamma) {
+                for (o, d) in out.iter_mut().zip(d) {
+                    *o -= c * d;
+                }
+            }
+        }
     }
 }
 
@@ -257,7 +327,13 @@ mod tests {
     #[test]
     fn steps_equal_the_reference_on_one_and_two_threads() {
         let n = 66_770;
-        let depth = 3;
+        // 3: the fused passes; 10: longer than `FUSED_MAX`, one pass per vector.
+        for depth in [3, 10] {
+            steps_equal_the_reference(n, depth);
+        }
+    }
+
+    fn steps_equal_the_reference(n: usize, depth: usize) {
         let g = |x: &[f64], k: usize| -> Vec<f64> {
             (0..n)
                 .map(|i| 0.95 * x[(i + 1) % n] + 0.03 * ((i * (k + 2)) as f64 * 1e-3).sin())
@@ -272,7 +348,7 @@ mod tests {
             let mut aa = Anderson::new(depth);
             let mut x: Vec<f64> = (0..n).map(|i| (i as f64 * 3e-4).cos()).collect();
             let (mut xs, mut gs, mut outs) = (Vec::new(), Vec::new(), Vec::new());
-            for k in 0..8 {
+            for k in 0..depth + 5 {
                 let gx = g(&x, k);
                 let out = pool.install(|| aa.step(&x, &gx));
                 xs.push(x);
@@ -288,7 +364,8 @@ mod tests {
                 );
             }
             // The history was used (the steps are not just G(x)).
-            assert!(outs[7].iter().zip(&gs[7]).any(|(a, b)| a != b));
+            let last = outs.len() - 1;
+            assert!(outs[last].iter().zip(&gs[last]).any(|(a, b)| a != b));
         }
     }
 }

@@ -1,9 +1,9 @@
-//! The triangular solves of a supernodal LDLᵀ factor on two threads, split over the
-//! elimination tree.
+//! The triangular solves of a supernodal LDLᵀ factor, on one thread (`SequentialSolve`)
+//! or on two, split over the elimination tree (`TreeSolve`), with the kernels of
+//! `supernode_kernels` (one pass over each supernode, rows of right-hand sides side by side).
 //!
 //! A back-substitution reads the whole factor twice (forward and backward) and does little
-//! arithmetic per entry; on one core faer's solve reads it at about 3.5 GB/s, well below
-//! what two cores can stream. Splitting the right-hand-side columns between threads would
+//! arithmetic per entry. Splitting the right-hand-side columns between threads would
 //! make each thread read the whole factor; splitting the *tree* makes each read half of it.
 //!
 //! The supernodal elimination tree is cut into a top part T (closed under ancestors: the
@@ -20,14 +20,12 @@
 //! The arithmetic is fixed by the partition, which depends only on the symbolic structure,
 //! so the result is the same bit for bit on one thread or two (rayon runs the two halves
 //! one after the other when it has one thread). It differs from faer's sequential solve in
-//! the order of the sums, i.e. in round-off only (unit test
-//! `tree_solve_matches_faer_and_does_not_depend_on_the_thread_count` in `linalg.rs`).
-//! On the 200 × 200 triangle grid's factor (11.8 M entries) two threads take the global
-//! step's solve from 42–48 to 27–34 ms on a quiet machine (docs/performance.md, "Both
-//! cores").
+//! the order of the sums, i.e. in round-off only (unit tests
+//! `tree_solve_matches_faer_and_does_not_depend_on_the_thread_count` and
+//! `supernodal_kernels_match_faer_for_any_column_count` in `linalg.rs`). Measured in
+//! docs/performance.md ("Both cores", "SIMD rows for the supernodal solve").
 
-use faer::MatMut;
-use faer::prelude::ReborrowMut;
+use super::supernode_kernels::{Kernel, Row, Rows, backward, forward};
 use faer::sparse::linalg::cholesky::supernodal::{SupernodalLdltRef, SymbolicSupernodalCholesky};
 
 const TOP: u32 = u32::MAX;
@@ -197,250 +195,97 @@ impl TreeSolve {
         })
     }
 
-    /// Solves L D Lᵀ x = b in place for every column of `x` (already permuted to the
-    /// factor's order), three columns at a time.
-    pub fn solve(&mut self, factor: SupernodalLdltRef<'_, usize, f64>, mut x: MatMut<'_, f64>) {
-        let mut j = 0;
-        while j < x.ncols() {
-            let k = (x.ncols() - j).min(3);
-            let cols = x.rb_mut().subcols_mut(j, k);
-            match k {
-                1 => self.solve_cols::<1>(factor, cols),
-                2 => self.solve_cols::<2>(factor, cols),
-                _ => self.solve_cols::<3>(factor, cols),
-            }
-            j += k;
-        }
-    }
-
-    fn solve_cols<const K: usize>(
+    /// Solves L D Lᵀ x = b in place on two threads for the right-hand sides `x` (rows in the
+    /// factor's order, W side by side: [`Row`]) with the kernels `kernel`.
+    pub fn solve<const W: usize>(
         &mut self,
+        kernel: Kernel,
         factor: SupernodalLdltRef<'_, usize, f64>,
-        x: MatMut<'_, f64>,
+        x: &mut [Row<W>],
     ) {
-        assert_eq!(x.nrows(), self.top_pos.len());
-        assert_eq!(x.row_stride(), 1, "column-major right-hand side");
+        assert_eq!(x.len(), self.top_pos.len());
         let nt = self.top_rows.len();
         for b in 0..2 {
             self.scratch[b].clear();
-            self.scratch[b].resize(self.max_pattern * K, 0.0);
+            self.scratch[b].resize(self.max_pattern * W, 0.0);
             self.acc[b].clear();
-            self.acc[b].resize(nt * K, 0.0);
+            self.acc[b].resize(nt * W, 0.0);
         }
-        let x = Columns::<K> {
-            ptr: x.as_ptr_mut(),
-            col_stride: x.col_stride() as usize,
+        let rows = Rows::<W> {
+            ptr: x.as_mut_ptr(),
         };
         let (bins, split, top_pos) = (&self.bins, &self.split, &self.top_pos);
         {
             let [s0, s1] = &mut self.scratch;
             let [a0, a1] = &mut self.acc;
-            // Each bin writes only its own subtrees' rows and its accumulator (`Columns`).
+            let (s0, s1) = (s0.as_chunks_mut::<W>().0, s1.as_chunks_mut::<W>().0);
+            let (a0, a1) = (a0.as_chunks_mut::<W>().0, a1.as_chunks_mut::<W>().0);
+            // Each bin writes only its own subtrees' rows and its accumulator (`Rows`).
             rayon::join(
-                || forward(factor, x, &bins[0], split, top_pos, s0, a0),
-                || forward(factor, x, &bins[1], split, top_pos, s1, a1),
+                || forward(kernel, factor, rows, &bins[0], split, top_pos, s0, a0),
+                || forward(kernel, factor, rows, &bins[1], split, top_pos, s1, a1),
             );
         }
-        for (j, c) in (0..K).map(|j| (j, x.col(j))) {
-            for (p, &r) in self.top_rows.iter().enumerate() {
-                // SAFETY: one thread here; r < nrows.
-                unsafe {
-                    *c.add(r) -= self.acc[0][j * nt + p];
-                    *c.add(r) -= self.acc[1][j * nt + p];
-                }
+        let (a0, a1) = (
+            self.acc[0].as_chunks::<W>().0,
+            self.acc[1].as_chunks::<W>().0,
+        );
+        for (p, &r) in self.top_rows.iter().enumerate() {
+            // SAFETY: one thread here; r < nrows.
+            let xr = unsafe { rows.row(r) };
+            for i in 0..W {
+                xr[i] -= a0[p][i];
+                xr[i] -= a1[p][i];
             }
         }
-        for &s in &self.top {
-            forward_node(factor, x, s, usize::MAX, &[], &mut self.scratch[0], &mut []);
-        }
-        for &s in self.top.iter().rev() {
-            backward_node(factor, x, s, &mut self.scratch[0]);
-        }
+        let s0 = self.scratch[0].as_chunks_mut::<W>().0;
+        forward(kernel, factor, rows, &self.top, &[], &[], s0, &mut []);
+        backward(kernel, factor, rows, &self.top, s0);
         let [s0, s1] = &mut self.scratch;
+        let (s0, s1) = (s0.as_chunks_mut::<W>().0, s1.as_chunks_mut::<W>().0);
         // T's rows are only read in this phase.
         rayon::join(
-            || backward(factor, x, &bins[0], s0),
-            || backward(factor, x, &bins[1], s1),
+            || backward(kernel, factor, rows, &bins[0], s0),
+            || backward(kernel, factor, rows, &bins[1], s1),
         );
     }
 }
 
-/// K columns of a column-major block, shared by the two threads of a solve: each thread
-/// writes only the rows of its own subtrees and reads those and T's, which no thread
-/// writes meanwhile (module docs), so no element is written by one thread while another
-/// accesses it.
-#[derive(Clone, Copy)]
-struct Columns<const K: usize> {
-    ptr: *mut f64,
-    col_stride: usize,
+/// The one-thread supernodal solve with the same kernels: every supernode in order.
+pub(crate) struct SequentialSolve {
+    nodes: Vec<usize>,
+    max_pattern: usize,
+    scratch: Vec<f64>,
 }
-// SAFETY: see the type's comment.
-unsafe impl<const K: usize> Send for Columns<K> {}
-unsafe impl<const K: usize> Sync for Columns<K> {}
 
-impl<const K: usize> Columns<K> {
-    fn col(&self, j: usize) -> *mut f64 {
-        // SAFETY: j < K columns of the block.
-        unsafe { self.ptr.add(j * self.col_stride) }
+impl SequentialSolve {
+    pub fn new(symbolic: &SymbolicSupernodalCholesky<usize>) -> Self {
+        let ns = symbolic.n_supernodes();
+        let max_pattern = (0..ns)
+            .map(|s| symbolic.supernode(s).pattern().len())
+            .max()
+            .unwrap_or(0);
+        SequentialSolve {
+            nodes: (0..ns).collect(),
+            max_pattern,
+            scratch: Vec::new(),
+        }
     }
 
-    /// Rows start..start + len of every column.
-    ///
-    /// SAFETY: the caller's thread owns these rows (see the type) and holds no other view of
-    /// them.
-    #[allow(clippy::mut_from_ref)]
-    unsafe fn rows(&self, start: usize, len: usize) -> [&mut [f64]; K] {
-        std::array::from_fn(|j| unsafe {
-            std::slice::from_raw_parts_mut(self.col(j).add(start), len)
-        })
-    }
-}
-
-fn forward<const K: usize>(
-    factor: SupernodalLdltRef<'_, usize, f64>,
-    x: Columns<K>,
-    nodes: &[usize],
-    split: &[usize],
-    top_pos: &[usize],
-    scratch: &mut [f64],
-    acc: &mut [f64],
-) {
-    for &s in nodes {
-        forward_node(factor, x, s, split[s], top_pos, scratch, acc);
-    }
-}
-
-fn backward<const K: usize>(
-    factor: SupernodalLdltRef<'_, usize, f64>,
-    x: Columns<K>,
-    nodes: &[usize],
-    scratch: &mut [f64],
-) {
-    for &s in nodes.iter().rev() {
-        backward_node(factor, x, s, scratch);
-    }
-}
-
-/// Supernode s: its first column, its width, its row pattern (below the diagonal block)
-/// and its values, column-major with leading dimension width + pattern length.
-fn node(factor: SupernodalLdltRef<'_, usize, f64>, s: usize) -> (usize, usize, &[usize], &[f64]) {
-    let sym = factor.symbolic();
-    let (start, end) = (sym.supernode_begin()[s], sym.supernode_end()[s]);
-    let pattern = sym.supernode(s).pattern();
-    let vals = &factor.values()[sym.col_ptr_for_val()[s]..sym.col_ptr_for_val()[s + 1]];
-    (start, end - start, pattern, vals)
-}
-
-/// Forward step of supernode s in one pass over its values (faer's solve instead calls a
-/// triangular solve and a matrix product, whose packing reads the block once more): for
-/// each column c in turn, x_c is final; the rows below it in the diagonal block are
-/// updated in x, the pattern rows in `tmp`, which is then scattered (rows from `split` on,
-/// T's, into `acc`, indexed by `top_pos`, column-major). Then y_s ← D_s⁻¹ y_s, which no
-/// later forward step reads.
-fn forward_node<const K: usize>(
-    factor: SupernodalLdltRef<'_, usize, f64>,
-    x: Columns<K>,
-    s: usize,
-    split: usize,
-    top_pos: &[usize],
-    scratch: &mut [f64],
-    acc: &mut [f64],
-) {
-    let (start, size, pattern, vals) = node(factor, s);
-    let np = pattern.len();
-    let ld = size + np;
-    let tmp = &mut scratch[..np * K];
-    tmp.fill(0.0);
-    {
-        // SAFETY: supernode s's own rows belong to the calling thread (Columns).
-        let mut xs = unsafe { x.rows(start, size) };
-        let t: [&mut [f64]; K] = {
-            let mut rest = &mut tmp[..];
-            std::array::from_fn(|_| {
-                let (head, tail) = std::mem::take(&mut rest).split_at_mut(np);
-                rest = tail;
-                head
-            })
+    /// Solves L D Lᵀ x = b in place for `x` (rows in the factor's order).
+    pub fn solve<const W: usize>(
+        &mut self,
+        kernel: Kernel,
+        factor: SupernodalLdltRef<'_, usize, f64>,
+        x: &mut [Row<W>],
+    ) {
+        self.scratch.clear();
+        self.scratch.resize(self.max_pattern * W, 0.0);
+        let tmp = self.scratch.as_chunks_mut::<W>().0;
+        let rows = Rows::<W> {
+            ptr: x.as_mut_ptr(),
         };
-        for c in 0..size {
-            let col = &vals[c * ld..(c + 1) * ld];
-            let (top, bot) = col.split_at(size);
-            let xc: [f64; K] = std::array::from_fn(|j| xs[j][c]);
-            for r in c + 1..size {
-                let l = top[r];
-                for j in 0..K {
-                    xs[j][r] -= l * xc[j];
-                }
-            }
-            for (r, &l) in bot.iter().enumerate() {
-                for j in 0..K {
-                    t[j][r] += l * xc[j];
-                }
-            }
-        }
-        for c in 0..size {
-            let d_inv = vals[c * ld + c].recip();
-            for xj in xs.iter_mut() {
-                xj[c] *= d_inv;
-            }
-        }
-    }
-    let cut = split.min(np);
-    let nt = acc.len() / K;
-    for j in 0..K {
-        let t = &tmp[j * np..(j + 1) * np];
-        let c = x.col(j);
-        for (idx, &i) in pattern[..cut].iter().enumerate() {
-            // SAFETY: rows before `cut` are in the calling thread's subtree (or, for T's
-            // nodes, `split` is MAX and one thread runs).
-            unsafe { *c.add(i) -= t[idx] };
-        }
-        for (idx, &i) in pattern.iter().enumerate().skip(cut) {
-            acc[j * nt + top_pos[i]] += t[idx];
-        }
-    }
-}
-
-/// Backward step of supernode s in one pass over its values: for each column c from the
-/// last, x_c ← x_c − Σ_{r>c} L_rc x_r over the diagonal block (rows already final) and
-/// the pattern rows (gathered first).
-fn backward_node<const K: usize>(
-    factor: SupernodalLdltRef<'_, usize, f64>,
-    x: Columns<K>,
-    s: usize,
-    scratch: &mut [f64],
-) {
-    let (start, size, pattern, vals) = node(factor, s);
-    let np = pattern.len();
-    let ld = size + np;
-    let tmp = &mut scratch[..np * K];
-    for j in 0..K {
-        let c = x.col(j);
-        for (idx, &i) in pattern.iter().enumerate() {
-            // SAFETY: reads of ancestors' rows, which no thread writes in this phase.
-            tmp[j * np + idx] = unsafe { *c.add(i) };
-        }
-    }
-    let t: [&[f64]; K] = std::array::from_fn(|j| &tmp[j * np..(j + 1) * np]);
-    // SAFETY: supernode s's own rows belong to the calling thread.
-    let xs = unsafe { x.rows(start, size) };
-    for c in (0..size).rev() {
-        let col = &vals[c * ld..(c + 1) * ld];
-        let (top, bot) = col.split_at(size);
-        let mut sum = [0.0; K];
-        for r in c + 1..size {
-            let l = top[r];
-            for j in 0..K {
-                sum[j] += l * xs[j][r];
-            }
-        }
-        for (r, &l) in bot.iter().enumerate() {
-            for j in 0..K {
-                sum[j] += l * t[j][r];
-            }
-        }
-        for j in 0..K {
-            xs[j][c] -= sum[j];
-        }
+        forward(kernel, factor, rows, &self.nodes, &[], &[], tmp, &mut []);
+        backward(kernel, factor, rows, &self.nodes, tmp);
     }
 }
