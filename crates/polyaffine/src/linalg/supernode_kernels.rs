@@ -591,10 +591,28 @@ mod avx2 {
                 for k in (0..w).rev() {
                     let col = lo + k;
                     let vcol = &vals[col * ld_..col * ld_ + size];
-                    let mut sum = sums[k];
-                    for r in col + 1..size {
-                        sum = _mm256_fmadd_pd(bc(vcol[r]), ld(&xs[r]), sum);
+                    // Four partial sums (an FMA's latency is four of its issue slots).
+                    let mut part = [
+                        sums[k],
+                        _mm256_setzero_pd(),
+                        _mm256_setzero_pd(),
+                        _mm256_setzero_pd(),
+                    ];
+                    let mut r = col + 1;
+                    while r + 4 <= size {
+                        for (q, p) in part.iter_mut().enumerate() {
+                            *p = _mm256_fmadd_pd(bc(vcol[r + q]), ld(&xs[r + q]), *p);
+                        }
+                        r += 4;
                     }
+                    while r < size {
+                        part[0] = _mm256_fmadd_pd(bc(vcol[r]), ld(&xs[r]), part[0]);
+                        r += 1;
+                    }
+                    let sum = _mm256_add_pd(
+                        _mm256_add_pd(part[0], part[1]),
+                        _mm256_add_pd(part[2], part[3]),
+                    );
                     let v = _mm256_sub_pd(ld(&xs[col]), sum);
                     st(&mut xs[col], v);
                 }
