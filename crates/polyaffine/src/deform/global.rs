@@ -155,6 +155,10 @@ pub(crate) struct GlobalSystem {
     prev_resid_known: bool,
     /// Scratch: the residual of the current solution during refinement.
     resid: Mat<f64>,
+    /// Consecutive refinements that removed less than 1 % of the residual (ending above
+    /// 1e-10), and the relative residual the last one ended at (`refine`).
+    dead_refinements: usize,
+    dead_floor: Option<f64>,
 }
 
 /// Cumulative cost of the global solves of one system: right-hand-side assembly, the first
@@ -166,6 +170,9 @@ pub(crate) struct SolveProfile {
     pub refine_ms: f64,
     pub solves: usize,
     pub refine_steps: usize,
+    /// Refinements not run because the residual sat at the level where two refinements
+    /// in a row removed less than 1 % of it (`refine`).
+    pub skipped_refinements: usize,
 }
 
 #[derive(Clone, Copy)]
@@ -535,6 +542,8 @@ impl GlobalSystem {
             prev_resid: Mat::zeros(n, k),
             prev_resid_known: false,
             resid: Mat::zeros(n, k),
+            dead_refinements: 0,
+            dead_floor: None,
         })
     }
 
@@ -543,11 +552,15 @@ impl GlobalSystem {
     pub fn set_warm_start(&mut self, on: bool) {
         self.warm_start = on;
         self.has_warm = false;
+        self.dead_refinements = 0;
+        self.dead_floor = None;
     }
 
     /// Forgets the previous solution, so the next solve starts cold (as a fresh system).
     pub fn forget_previous(&mut self) {
         self.has_warm = false;
+        self.dead_refinements = 0;
+        self.dead_floor = None;
     }
 
     /// Stored entries of the LDLᵀ factor (its fill).
@@ -711,7 +724,34 @@ impl GlobalSystem {
                 }
             }
             Accuracy::Exact => {
+                // A refinement that removed less than 1 % of the residual twice in a row,
+                // with the residual still at the level where it stopped, is not repeated:
+                // the residual sits at the least-squares violation of inconsistent
+                // constraints, which no refinement lowers (the 100k-face PQ net of `bench
+                // deform`: 9.629e-5 before and after in every solve), and each skipped
+                // refinement is a back-substitution and two products saved. A residual that
+                // left that level (by 1 %) is refined again. (A single weak cycle is not
+                // enough: hex_mesh.obj's refinement went from 6.5e-7 to 6.3e-7 in one solve
+                // and to 5e-12 in the next.) docs/performance.md, "Skipping the dead
+                // refinement".
+                if let Some(floor) = self.dead_floor
+                    && self.dead_refinements >= 2
+                    && (rel - floor).abs() <= 0.01 * floor
+                {
+                    self.profile.skipped_refinements += 1;
+                    self.resid = resid;
+                    // `resid` is this solution's residual, for the next warm start.
+                    return (rel, true);
+                }
+                let before = rel;
                 let rel = self.refine_krylov(&mut resid, rel, rhs_norm);
+                if rel > 1e-10 && rel > 0.99 * before {
+                    self.dead_refinements += 1;
+                    self.dead_floor = Some(rel);
+                } else {
+                    self.dead_refinements = 0;
+                    self.dead_floor = None;
+                }
                 // Only a residual at round-off is handed to the next warm start. Where it
                 // stalled at the least-squares violation of inconsistent constraints, the
                 // iterates are sensitive to rounding (the 100k-face PQ net of `bench

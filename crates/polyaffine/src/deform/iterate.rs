@@ -225,6 +225,8 @@ impl Deformer {
             profile.solve_ms += (p.solve_ms - before.solve_ms) / its;
             profile.refine_ms += (p.refine_ms - before.refine_ms) / its;
             profile.refine_steps += (p.refine_steps - before.refine_steps) as f64 / its;
+            profile.skipped_refinements +=
+                (p.skipped_refinements - before.skipped_refinements) as f64 / its;
             s.add_factor_profile(&mut profile);
         }
         solution.report.profile = profile;

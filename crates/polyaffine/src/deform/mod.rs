@@ -108,6 +108,9 @@ pub struct StepProfile {
     pub anderson_ms: f64,
     /// Refinement back-substitutions per iteration.
     pub refine_steps: f64,
+    /// Refinements skipped per iteration: the residual sat at the least-squares violation
+    /// of inconsistent constraints, which two refinements in a row did not lower by 1 %.
+    pub skipped_refinements: f64,
     /// Stored entries of the LDLᵀ factor(s).
     pub factor_nnz: usize,
     /// The fill-reducing ordering of the factor (of the largest one, if several).

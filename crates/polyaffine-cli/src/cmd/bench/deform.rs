@@ -178,6 +178,7 @@ pub fn run(args: Args) -> Result<()> {
                     "anderson": step(|p| p.anderson_ms),
                 },
                 "refine_steps_per_iteration": step(|p| p.refine_steps),
+                "skipped_refinements_per_iteration": step(|p| p.skipped_refinements),
                 "factor_nnz": r.profile.factor_nnz,
                 // The fill-reducing ordering kept and each candidate's factor size (0: not
                 // analysed, by the --ordering policy or, METIS, below its size threshold).

@@ -344,3 +344,92 @@ fn the_warm_start_reuses_the_previous_residual_instead_of_a_product() {
         );
     }
 }
+
+/// A refinement that cannot lower the residual (inconsistent constraints: two copies of one
+/// vertex condition with different values) is skipped once two in a row removed less than
+/// 1 % of it, as long as the residual stays at that level; skipping loses nothing (the
+/// skipped solve's KKT residual is within 1 % of that of the same solve refined); a
+/// residual that leaves the level is refined again; a consistent system never skips.
+#[test]
+fn a_refinement_that_cannot_lower_the_residual_is_skipped() {
+    let case = Case::new(grid(8, 0.0, 0.0));
+    let nf = case.polygons.len();
+    // A free interior vertex, conditioned twice with values 0.05 apart.
+    let v = 4 * 9 + 4;
+    assert!(!case.held[v]);
+    let rows = vec![vec![(v, 1.0)], vec![(v, 1.0)]];
+    let p = case.mesh.positions[v];
+    let values = [p, p + Vec3::new(0.05, 0.0, 0.0)];
+    let system = |rows: &[Vec<(usize, f64)>]| {
+        let problem = Problem {
+            vertex_rows: rows,
+            ..case.problem()
+        };
+        let mut s =
+            GlobalSystem::with_options(&problem, vec![0, 1, 2], &case.held, 1e-9, f64::INFINITY)
+                .unwrap();
+        s.set_warm_start(true);
+        s
+    };
+    let t0 = targets(nf);
+    let t_at = |step: usize, jump: f64| -> Vec<Matrix3<f64>> {
+        t0.iter()
+            .enumerate()
+            .map(|(f, a)| a * (1.0 + 1e-3 * step as f64 * ((f as f64) * 0.7).cos() + jump))
+            .collect()
+    };
+    let (mut skipping, mut refined) = (system(&rows), system(&rows));
+    let base = skipping.held_rhs(&case.held_positions, &values);
+    let mut skipped_solves = Vec::new();
+    for step in 0..6 {
+        let jump = if step == 5 { 1.0 } else { 0.0 };
+        let t = t_at(step, jump);
+        let mut res = [0.0; 2];
+        let mut refine_steps = [0; 2];
+        for (k, s) in [&mut skipping, &mut refined].into_iter().enumerate() {
+            if k == 1 {
+                // The twin always refines.
+                s.dead_refinements = 0;
+            }
+            let (steps, skipped) = (s.profile.refine_steps, s.profile.skipped_refinements);
+            let mut q = case.held_positions.clone();
+            let mut m = vec![Vec3::zeros(); nf];
+            res[k] = s.solve(&t, &base, &mut q, &mut m, Accuracy::Exact);
+            refine_steps[k] = s.profile.refine_steps - steps;
+            if k == 0 && s.profile.skipped_refinements > skipped {
+                skipped_solves.push(step);
+            }
+        }
+        eprintln!(
+            "solve {step}: residual {:.3e} / refined twin {:.3e}, refinement steps {} / {}",
+            res[0], res[1], refine_steps[0], refine_steps[1]
+        );
+        assert!(res[1] > 1e-6, "the rows are inconsistent: {:e}", res[1]);
+        assert!(
+            res[0] <= 1.01 * res[1],
+            "solve {step}: {:e} > {:e}",
+            res[0],
+            res[1]
+        );
+        if skipped_solves.last() != Some(&step) {
+            assert!(
+                refine_steps[0] > 0,
+                "solve {step}: neither refined nor skipped"
+            );
+        }
+    }
+    // The first two solves refine (and find the refinement dead), the next three skip, and
+    // the jump in the targets moves the residual off that level: refined again.
+    assert_eq!(skipped_solves, vec![2, 3, 4]);
+
+    // Consistent rows (one copy): nothing is skipped, every residual at round-off.
+    let mut consistent = system(&rows[..1]);
+    let base = consistent.held_rhs(&case.held_positions, &values[..1]);
+    for step in 0..6 {
+        let mut q = case.held_positions.clone();
+        let mut m = vec![Vec3::zeros(); nf];
+        let res = consistent.solve(&t_at(step, 0.0), &base, &mut q, &mut m, Accuracy::Exact);
+        assert!(res < 1e-13, "solve {step}: {res:e}");
+    }
+    assert_eq!(consistent.profile.skipped_refinements, 0);
+}
