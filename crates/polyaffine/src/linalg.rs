@@ -20,6 +20,7 @@
 //! faer's solve.
 
 pub mod ordering;
+mod simd;
 mod supernode_kernels;
 mod tree_solve;
 
@@ -35,8 +36,8 @@ use faer::sparse::linalg::cholesky::{
 };
 use faer::sparse::{Argsort, Pair, SparseColMat, SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, Mat, MatMut, MatRef, Par, Side, Spec};
+use simd::{Kernel, Row};
 use std::cell::Cell;
-use supernode_kernels::{Kernel, Row};
 use tree_solve::{SequentialSolve, TreeSolve};
 
 pub use ordering::{
@@ -173,8 +174,8 @@ pub struct SparseLdlt {
     tree: Option<Option<TreeSolve>>,
     /// The one-thread supernodal solve's node list and scratch (built on first use).
     sequential: Option<SequentialSolve>,
-    /// The right-hand sides of a supernodal solve, rows side by side (`supernode_kernels::Row`).
-    rows_buf: Vec<f64>,
+    /// The right-hand sides of a supernodal solve, rows side by side (`simd::Row`).
+    rows_buf: Vec<Row>,
     /// Which compiled kernels the supernodal solves run (the CPU's best; tests pin one).
     kernel: Kernel,
 }
@@ -409,7 +410,7 @@ impl SparseLdlt {
 
     /// The supernodal solve with our kernels (`tree_solve`): the right-hand sides gathered
     /// into the factor's order four columns at a time, side by side in rows
-    /// (`supernode_kernels::Row`), solved on two threads when `parallel` and the tree splits, else
+    /// (`simd::Row`), solved on two threads when `parallel` and the tree splits, else
     /// on one, and scattered back.
     fn solve_supernodal(&mut self, mut rhs: MatMut<'_, f64>, parallel: bool) {
         let (n, k) = (rhs.nrows(), rhs.ncols());
@@ -436,16 +437,9 @@ impl SparseLdlt {
             ),
         };
         let (kernel, order, buf) = (self.kernel, &self.order, &mut self.rows_buf);
-        let mut j = 0;
-        while j < k {
-            let w = (k - j).min(4);
-            let cols = rhs.rb_mut().subcols_mut(j, w);
-            match w {
-                1 => solve_rows::<1>(kernel, factor, order, cols, buf, &mut solver),
-                2 => solve_rows::<2>(kernel, factor, order, cols, buf, &mut solver),
-                _ => solve_rows::<4>(kernel, factor, order, cols, buf, &mut solver),
-            }
-            j += w;
+        for j in (0..k).step_by(4) {
+            let cols = rhs.rb_mut().subcols_mut(j, (k - j).min(4));
+            solve_rows(kernel, factor, order, cols, buf, &mut solver);
         }
     }
 
@@ -517,37 +511,36 @@ enum Solver<'a> {
     Sequential(&'a mut SequentialSolve),
 }
 
-/// Up to W columns of `rhs` (original order) solved in place: gathered into the factor's
-/// order as rows of W (padded with zeros), solved, scattered back.
-fn solve_rows<const W: usize>(
+/// Up to four columns of `rhs` (original order) solved in place: gathered into the
+/// factor's order as rows (padded with zeros), solved, scattered back.
+fn solve_rows(
     kernel: Kernel,
     factor: SupernodalLdltRef<'_, usize, f64>,
     order: &[usize],
     mut rhs: MatMut<'_, f64>,
-    buf: &mut Vec<f64>,
+    buf: &mut Vec<Row>,
     solver: &mut Solver<'_>,
 ) {
     let (n, w) = (rhs.nrows(), rhs.ncols());
-    debug_assert!(w <= W);
-    buf.resize(n * W, 0.0);
-    let rows: &mut [Row<W>] = buf.as_chunks_mut::<W>().0;
+    debug_assert!(w <= 4);
+    buf.resize(n, Row::default());
+    for row in buf.iter_mut() {
+        *row = Row::default();
+    }
     for c in 0..w {
         let col = rhs.as_ref().col(c);
-        for (row, &i) in rows.iter_mut().zip(order) {
-            row[c] = col[i];
+        for (row, &i) in buf.iter_mut().zip(order) {
+            row.0[c] = col[i];
         }
     }
-    for row in rows.iter_mut() {
-        row[w..].fill(0.0);
-    }
     match solver {
-        Solver::Tree(t) => t.solve(kernel, factor, rows),
-        Solver::Sequential(s) => s.solve(kernel, factor, rows),
+        Solver::Tree(t) => t.solve(kernel, factor, buf),
+        Solver::Sequential(s) => s.solve(kernel, factor, buf),
     }
     for c in 0..w {
         let mut col = rhs.rb_mut().col_mut(c);
-        for (row, &i) in rows.iter().zip(order) {
-            col[i] = row[c];
+        for (row, &i) in buf.iter().zip(order) {
+            col[i] = row.0[c];
         }
     }
 }
@@ -758,11 +751,7 @@ mod tests {
     /// 3-column one (stale padding in the reused buffer must not leak).
     #[test]
     fn supernodal_kernels_match_faer_for_any_column_count() {
-        let kernels = if Kernel::detected() == Kernel::Portable {
-            vec![Kernel::Portable]
-        } else {
-            vec![Kernel::detected(), Kernel::Portable]
-        };
+        let kernels = Kernel::all();
         for rows in [false, true] {
             let (pattern, values, signs, n) = system(60, rows);
             let a = pattern.matrix(&values).unwrap();

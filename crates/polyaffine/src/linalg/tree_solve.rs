@@ -25,7 +25,8 @@
 //! `supernodal_kernels_match_faer_for_any_column_count` in `linalg.rs`). Measured in
 //! docs/performance.md ("Both cores", "SIMD rows for the supernodal solve").
 
-use super::supernode_kernels::{Kernel, Row, Rows, backward, forward};
+use super::simd::{Kernel, Row};
+use super::supernode_kernels::{Rows, backward, forward};
 use faer::sparse::linalg::cholesky::supernodal::{SupernodalLdltRef, SymbolicSupernodalCholesky};
 
 const TOP: u32 = u32::MAX;
@@ -46,8 +47,8 @@ pub(crate) struct TreeSolve {
     /// Entries of L in each bin and in T (for the tests).
     #[cfg_attr(not(test), allow(dead_code))]
     pub weights: [usize; 3],
-    scratch: [Vec<f64>; 2],
-    acc: [Vec<f64>; 2],
+    scratch: [Vec<Row>; 2],
+    acc: [Vec<Row>; 2],
 }
 
 impl TreeSolve {
@@ -197,52 +198,49 @@ impl TreeSolve {
 
     /// Solves L D Lᵀ x = b in place on two threads for the right-hand sides `x` (rows in the
     /// factor's order, W side by side: [`Row`]) with the kernels `kernel`.
-    pub fn solve<const W: usize>(
+    pub fn solve(
         &mut self,
         kernel: Kernel,
         factor: SupernodalLdltRef<'_, usize, f64>,
-        x: &mut [Row<W>],
+        x: &mut [Row],
     ) {
         assert_eq!(x.len(), self.top_pos.len());
         let nt = self.top_rows.len();
         for b in 0..2 {
             self.scratch[b].clear();
-            self.scratch[b].resize(self.max_pattern * W, 0.0);
+            self.scratch[b].resize(self.max_pattern, Row::default());
             self.acc[b].clear();
-            self.acc[b].resize(nt * W, 0.0);
+            self.acc[b].resize(nt, Row::default());
         }
-        let rows = Rows::<W> {
+        let rows = Rows {
             ptr: x.as_mut_ptr(),
         };
         let (bins, split, top_pos) = (&self.bins, &self.split, &self.top_pos);
         {
             let [s0, s1] = &mut self.scratch;
             let [a0, a1] = &mut self.acc;
-            let (s0, s1) = (s0.as_chunks_mut::<W>().0, s1.as_chunks_mut::<W>().0);
-            let (a0, a1) = (a0.as_chunks_mut::<W>().0, a1.as_chunks_mut::<W>().0);
+            let (s0, s1) = (s0.as_mut_slice(), s1.as_mut_slice());
+            let (a0, a1) = (a0.as_mut_slice(), a1.as_mut_slice());
             // Each bin writes only its own subtrees' rows and its accumulator (`Rows`).
             rayon::join(
                 || forward(kernel, factor, rows, &bins[0], split, top_pos, s0, a0),
                 || forward(kernel, factor, rows, &bins[1], split, top_pos, s1, a1),
             );
         }
-        let (a0, a1) = (
-            self.acc[0].as_chunks::<W>().0,
-            self.acc[1].as_chunks::<W>().0,
-        );
+        let (a0, a1) = (self.acc[0].as_slice(), self.acc[1].as_slice());
         for (p, &r) in self.top_rows.iter().enumerate() {
             // SAFETY: one thread here; r < nrows.
             let xr = unsafe { rows.row(r) };
-            for i in 0..W {
-                xr[i] -= a0[p][i];
-                xr[i] -= a1[p][i];
+            for i in 0..4 {
+                xr.0[i] -= a0[p].0[i];
+                xr.0[i] -= a1[p].0[i];
             }
         }
-        let s0 = self.scratch[0].as_chunks_mut::<W>().0;
+        let s0 = self.scratch[0].as_mut_slice();
         forward(kernel, factor, rows, &self.top, &[], &[], s0, &mut []);
         backward(kernel, factor, rows, &self.top, s0);
         let [s0, s1] = &mut self.scratch;
-        let (s0, s1) = (s0.as_chunks_mut::<W>().0, s1.as_chunks_mut::<W>().0);
+        let (s0, s1) = (s0.as_mut_slice(), s1.as_mut_slice());
         // T's rows are only read in this phase.
         rayon::join(
             || backward(kernel, factor, rows, &bins[0], s0),
@@ -255,7 +253,7 @@ impl TreeSolve {
 pub(crate) struct SequentialSolve {
     nodes: Vec<usize>,
     max_pattern: usize,
-    scratch: Vec<f64>,
+    scratch: Vec<Row>,
 }
 
 impl SequentialSolve {
@@ -273,16 +271,16 @@ impl SequentialSolve {
     }
 
     /// Solves L D Lᵀ x = b in place for `x` (rows in the factor's order).
-    pub fn solve<const W: usize>(
+    pub fn solve(
         &mut self,
         kernel: Kernel,
         factor: SupernodalLdltRef<'_, usize, f64>,
-        x: &mut [Row<W>],
+        x: &mut [Row],
     ) {
         self.scratch.clear();
-        self.scratch.resize(self.max_pattern * W, 0.0);
-        let tmp = self.scratch.as_chunks_mut::<W>().0;
-        let rows = Rows::<W> {
+        self.scratch.resize(self.max_pattern, Row::default());
+        let tmp = self.scratch.as_mut_slice();
+        let rows = Rows {
             ptr: x.as_mut_ptr(),
         };
         forward(kernel, factor, rows, &self.nodes, &[], &[], tmp, &mut []);
