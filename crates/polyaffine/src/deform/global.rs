@@ -35,6 +35,10 @@
 //! 100k-face net of `bench deform --generated-pq 100000` took 15 iterations at effa30b, 17
 //! with the cheaper closest rotations of `local`, 25 in a trial that formed the warm
 //! start's residual by a sum; docs/performance.md, "Inconsistent constraints").
+//! Once two refinements in a row removed less than 1 % of the residual, no refinement is
+//! run while the residual stays within 1 % of where the last one ended (`refine`): the
+//! warm start alone is then the step, one back-substitution per solve (docs/performance.md,
+//! "Skipping the dead refinement").
 //!
 //! # Eliminating m_f of non-planar quads
 //! A quad has one compatibility row per coordinate, r·q_f + c_f m_f = 0 (`affine`), whose
