@@ -12,11 +12,14 @@
 //! matrix at every factorization). `factorize` can be called again for new values with the
 //! same pattern, and `solve`
 //! is a pair of triangular solves plus a diagonal scale for any number of right-hand sides
-//! at once (x, y and z as three columns). Factorization and `solve_in_place` are
-//! sequential (`Par::Seq`); `solve_in_place_parallel` splits a large supernodal factor's
+//! at once (x, y and z as three columns): faer's for a supernodal factor, our own
+//! row-interleaved SIMD kernels for a simplicial one (`simplicial_solve`). Factorization
+//! and `solve_in_place` are sequential (`Par::Seq`); `solve_in_place_parallel` splits a large supernodal factor's
 //! elimination tree between two threads (`tree_solve`; docs/performance.md measures it).
 
 pub mod ordering;
+pub(crate) mod simd;
+mod simplicial_solve;
 mod tree_solve;
 
 use crate::error::{Error, Result};
@@ -30,6 +33,8 @@ use faer::sparse::linalg::cholesky::{
 };
 use faer::sparse::{Argsort, Pair, SparseColMat, SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, Mat, MatMut, MatRef, Par, Side, Spec};
+use simd::Kernel;
+use simplicial_solve::{Factor, SimplicialSolve};
 use std::cell::Cell;
 use tree_solve::TreeSolve;
 
@@ -149,8 +154,10 @@ pub struct SparseLdlt {
     /// Where `order` came from, and every candidate order's factor size.
     ordering: FillOrdering,
     candidate_nnz: Vec<(FillOrdering, usize)>,
-    /// Right-hand sides of a solve in elimination order (n × columns), for both solves.
+    /// Right-hand sides of a supernodal solve in elimination order (n × columns).
     permuted_rhs: Mat<f64>,
+    /// The solve of a simplicial factor (`simplicial_solve`: its own rows and 1/D).
+    simplicial: SimplicialSolve,
     values: Vec<f64>,
     /// Regularization signs in elimination order.
     signs: Vec<i8>,
@@ -277,6 +284,7 @@ impl SparseLdlt {
             ordering,
             candidate_nnz,
             permuted_rhs: Mat::new(),
+            simplicial: SimplicialSolve::default(),
             values,
             signs,
             epsilon: 0.0,
@@ -331,6 +339,18 @@ impl SparseLdlt {
                 "LDLT factorization produced non-finite values".into(),
             ));
         }
+        if let SymbolicCholeskyRaw::Simplicial(simplicial) = self.symbolic.raw() {
+            // The solve's copy of the factor (`simplicial_solve`), made here so that it is
+            // part of the factorization's cost rather than of the first solve's.
+            let factor = Factor {
+                col_ptr: simplicial.col_ptr(),
+                row_idx: simplicial.row_idx(),
+                values: &self.values,
+            };
+            let n = self.order.len();
+            self.simplicial
+                .prepare(factor, n, self.numeric_factorizations);
+        }
         Ok(())
     }
 
@@ -341,6 +361,24 @@ impl SparseLdlt {
         // Nothing to solve; faer's solve asks for scratch even then (and panics without).
         if k == 0 || n == 0 {
             return;
+        }
+        if let SymbolicCholeskyRaw::Simplicial(simplicial) = self.symbolic.raw() {
+            // Our own kernels, rows interleaved (`simplicial_solve`): faer's generic solve
+            // takes about twice as long on the small meshes' factors (docs/performance.md,
+            // "SIMD rows for the small meshes' solves").
+            let factor = Factor {
+                col_ptr: simplicial.col_ptr(),
+                row_idx: simplicial.row_idx(),
+                values: &self.values,
+            };
+            let kernel = Kernel::detected();
+            return self.simplicial.solve(
+                factor,
+                self.numeric_factorizations,
+                &self.order,
+                rhs,
+                kernel,
+            );
         }
         if k > self.stack_cols {
             self.stack = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(k, Par::Seq));

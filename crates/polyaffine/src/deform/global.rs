@@ -68,10 +68,9 @@ use crate::error::Result;
 use crate::linalg::{SparseLdlt, SymmetricPattern};
 use crate::mesh::Vec3;
 use faer::Mat;
-use faer::sparse::SparseColMat;
 use nalgebra::Matrix3;
 use order::defer_stiff_multipliers;
-use product::subtract_product;
+use product::KktProduct;
 use rhs::TargetProduct;
 
 pub(crate) const NONE: usize = usize::MAX;
@@ -125,8 +124,9 @@ pub(crate) struct GlobalSystem {
     elim_terms: Vec<(usize, f64)>,
     nx: usize,
     ny: usize,
-    delta: f64,
-    kkt: SparseColMat<usize, f64>,
+    /// K₀, the unregularized KKT matrix (the factored one without its −δ multiplier
+    /// block), for the refinement's products.
+    product: KktProduct,
     ldlt: SparseLdlt,
     /// b[row] += coef · T_p[:, c], grouped by row (`rhs`).
     target_product: TargetProduct,
@@ -515,8 +515,7 @@ impl GlobalSystem {
             elim_terms,
             nx,
             ny,
-            delta,
-            kkt,
+            product: KktProduct::new(&kkt, nx, delta),
             ldlt,
             target_product: TargetProduct::new(n, &t_terms),
             held_terms,
@@ -736,7 +735,7 @@ impl GlobalSystem {
         const CYCLE: usize = 10;
         let mut left = MAX_STEPS;
         while rel >= TARGET && left > 0 {
-            let (kkt, nx, delta) = (&self.kkt, self.nx, self.delta);
+            let product = &mut self.product;
             let ldlt = &mut self.ldlt;
             let cycle = krylov::cycle(
                 resid,
@@ -744,15 +743,7 @@ impl GlobalSystem {
                 TARGET,
                 left.min(CYCLE),
                 &mut |z| ldlt.solve_in_place_parallel(z),
-                &mut |z, out| {
-                    out.fill(0.0);
-                    subtract_product(kkt, nx, delta, z, out);
-                    for j in 0..out.ncols() {
-                        for v in out.col_mut(j).iter_mut() {
-                            *v = -*v;
-                        }
-                    }
-                },
+                &mut |z, out| product.apply(z, out),
             );
             self.sol += &cycle.correction;
             left -= cycle.steps;
@@ -799,9 +790,9 @@ impl GlobalSystem {
     }
 
     /// resid = rhs − K₀ sol (scaled system), with K₀ the unregularized KKT matrix.
-    fn residual(&self, resid: &mut Mat<f64>) {
+    fn residual(&mut self, resid: &mut Mat<f64>) {
         resid.copy_from(&self.rhs);
-        subtract_product(&self.kkt, self.nx, self.delta, &self.sol, resid);
+        self.product.subtract(&self.sol, resid);
     }
 }
 

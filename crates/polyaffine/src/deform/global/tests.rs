@@ -4,7 +4,7 @@
 use super::*;
 use crate::deform::{FaceWeighting, FairnessWeights};
 use crate::mesh::{PolyMesh, Topology};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
 
 /// A k × k quad grid on [0, 1]², lifted to z = bend · max(x − x0, 0) · y: the faces with
 /// x ≥ x0 are hyperbolic-paraboloid pieces (non-planar quads), the others are planar.
@@ -136,19 +136,9 @@ impl Case {
 /// (least squares, dense): ‖[b − H x − Cᵀ y; d − C x]‖ / ‖[b; d]‖ over the three columns.
 fn full_kkt_residual(full: &GlobalSystem, q: &[Vec3], m: &[Vec3]) -> f64 {
     let (nx, ny) = (full.nx, full.ny);
-    let n = nx + ny;
-    let a = full.kkt.as_ref();
-    let mut k0 = DMatrix::<f64>::zeros(n, n);
-    for j in 0..n {
-        let rows = a.symbolic().row_idx_of_col_raw(j);
-        for (&i, &v) in rows.iter().zip(a.val_of_col(j)) {
-            k0[(i, j)] = v;
-            k0[(j, i)] = v;
-        }
-    }
-    for i in nx..n {
-        k0[(i, i)] = 0.0; // K₀: without the −δ block
-    }
+    // K₀ as the refinement's product stores it (its construction from the factored
+    // matrix is checked against a dense K₀ in `product`'s tests).
+    let k0 = full.product.dense();
     let h = k0.view((0, 0), (nx, nx)).into_owned();
     let ct = k0.view((0, nx), (nx, ny)).into_owned();
     let (mut num, mut den) = (0.0, 0.0);
