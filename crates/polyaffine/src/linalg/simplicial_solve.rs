@@ -493,7 +493,8 @@ mod tests {
     }
 
     /// `SparseLdlt::solve_in_place` takes this solve for a simplicial factor (bit for bit
-    /// the detected kernel's result), and a new factorization is seen: 2A has the factor
+    /// the detected kernel's result, also for non-contiguous columns), and a new
+    /// factorization is seen: 2A has the factor
     /// L (2D) exactly, so its solution is x / 2 exactly, which the reciprocals of the first
     /// factorization's D would miss by a factor 2.
     #[test]
@@ -506,6 +507,10 @@ mod tests {
         let mut x = b.clone();
         ldlt.solve_in_place(x.as_mut());
         let ours = our_solve(&mut ldlt, &b, Kernel::detected());
+        // Columns that are not contiguous (a transposed view: row stride 3) take the
+        // indexed gather and scatter, to the same bits.
+        let mut bt = b.transpose().to_owned();
+        ldlt.solve_in_place(bt.as_mut().transpose_mut());
         let doubled: Vec<f64> = values.iter().map(|v| 2.0 * v).collect();
         ldlt.factorize(&pattern.matrix(&doubled).unwrap()).unwrap();
         let mut half = b.clone();
@@ -513,6 +518,7 @@ mod tests {
         for j in 0..3 {
             for i in 0..n {
                 assert_eq!(x[(i, j)].to_bits(), ours[(i, j)].to_bits());
+                assert_eq!(x[(i, j)].to_bits(), bt[(j, i)].to_bits());
                 assert_eq!(half[(i, j)].to_bits(), (0.5 * x[(i, j)]).to_bits());
             }
         }
