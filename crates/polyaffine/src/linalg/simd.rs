@@ -47,6 +47,7 @@ impl Kernel {
     }
 
     /// Whether this is the AVX2 + FMA kernel (then the processor has both features).
+    #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
     pub(crate) fn avx2_fma(self) -> bool {
         self.avx2_fma
     }

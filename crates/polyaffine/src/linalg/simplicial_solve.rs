@@ -92,7 +92,10 @@ impl SimplicialSolve {
                 portable::solve(l, lt, d, &mut self.rows)
             }
             #[cfg(not(target_arch = "x86_64"))]
-            portable::solve(l, lt, d, &mut self.rows);
+            {
+                let _ = kernel; // off x86-64 only the portable kernel exists
+                portable::solve(l, lt, d, &mut self.rows);
+            }
             scatter(&self.rows, order, rhs.as_mut().subcols_mut(c0, w));
         }
     }

@@ -122,7 +122,10 @@ impl KktProduct {
             portable::subtract(m, &self.x, &mut self.r)
         }
         #[cfg(not(target_arch = "x86_64"))]
-        portable::subtract(m, &self.x, &mut self.r);
+        {
+            let _ = kernel; // off x86-64 only the portable kernel exists
+            portable::subtract(m, &self.x, &mut self.r);
+        }
         scatter(&self.r, out, fresh);
     }
 }
