@@ -12,15 +12,16 @@
 //! matrix at every factorization). `factorize` can be called again for new values with the
 //! same pattern, and `solve`
 //! is a pair of triangular solves plus a diagonal scale for any number of right-hand sides
-//! at once (x, y and z as three columns). Factorization and `solve_in_place` are
-//! sequential (`Par::Seq`); `solve_in_place_parallel` splits a large supernodal factor's
-//! elimination tree between two threads (`tree_solve`; docs/performance.md measures it).
-//! Supernodal factors are solved by our own kernels (`supernode_kernels`: rows of
-//! right-hand sides side by side, AVX2/FMA where the CPU has it), simplicial ones by
-//! faer's solve.
+//! at once (x, y and z as three columns), by our own kernels with the right-hand sides
+//! interleaved by row (AVX2/FMA where the processor has it, `simd`): `simplicial_solve`
+//! for a simplicial factor, `supernode_kernels` for a supernodal one. Factorization and
+//! `solve_in_place` are sequential (`Par::Seq`); `solve_in_place_parallel` splits a large
+//! supernodal factor's elimination tree between two threads (`tree_solve`;
+//! docs/performance.md measures it).
 
 pub mod ordering;
-mod simd;
+pub(crate) mod simd;
+mod simplicial_solve;
 mod supernode_kernels;
 mod tree_solve;
 
@@ -31,12 +32,13 @@ use faer::prelude::ReborrowMut;
 use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::linalg::cholesky::supernodal::SupernodalLdltRef;
 use faer::sparse::linalg::cholesky::{
-    CholeskySymbolicParams, LdltRef, SymbolicCholesky, SymbolicCholeskyRaw, SymmetricOrdering,
+    CholeskySymbolicParams, SymbolicCholesky, SymbolicCholeskyRaw, SymmetricOrdering,
     factorize_symbolic_cholesky,
 };
 use faer::sparse::{Argsort, Pair, SparseColMat, SparseColMatRef, SymbolicSparseColMat};
-use faer::{Conj, Mat, MatMut, MatRef, Par, Side, Spec};
+use faer::{MatMut, Par, Side, Spec};
 use simd::{Kernel, Row};
+use simplicial_solve::{Factor, SimplicialSolve};
 use std::cell::Cell;
 use tree_solve::{SequentialSolve, TreeSolve};
 
@@ -156,15 +158,13 @@ pub struct SparseLdlt {
     /// Where `order` came from, and every candidate order's factor size.
     ordering: FillOrdering,
     candidate_nnz: Vec<(FillOrdering, usize)>,
-    /// Right-hand sides of a solve in elimination order (n × columns), for both solves.
-    permuted_rhs: Mat<f64>,
+    /// The solve of a simplicial factor (`simplicial_solve`: its own rows and 1/D).
+    simplicial: SimplicialSolve,
     values: Vec<f64>,
     /// Regularization signs in elimination order.
     signs: Vec<i8>,
     epsilon: f64,
     delta: f64,
-    stack: MemBuffer,
-    stack_cols: usize,
     /// Scratch of the numeric factorization (its size depends only on the symbolic
     /// structure, so it is allocated once, with the analysis).
     factor_stack: MemBuffer,
@@ -289,13 +289,11 @@ impl SparseLdlt {
             order,
             ordering,
             candidate_nnz,
-            permuted_rhs: Mat::new(),
+            simplicial: SimplicialSolve::default(),
             values,
             signs,
             epsilon: 0.0,
             delta: 0.0,
-            stack: MemBuffer::new(faer::dyn_stack::StackReq::EMPTY),
-            stack_cols: 0,
             factor_stack,
             numeric_factorizations: 0,
             tree: None,
@@ -347,37 +345,46 @@ impl SparseLdlt {
                 "LDLT factorization produced non-finite values".into(),
             ));
         }
+        if let SymbolicCholeskyRaw::Simplicial(simplicial) = self.symbolic.raw() {
+            // The solve's copy of the factor (`simplicial_solve`), made here so that it is
+            // part of the factorization's cost rather than of the first solve's.
+            let factor = Factor {
+                col_ptr: simplicial.col_ptr(),
+                row_idx: simplicial.row_idx(),
+                values: &self.values,
+            };
+            let n = self.order.len();
+            self.simplicial
+                .prepare(factor, n, self.numeric_factorizations);
+        }
         Ok(())
     }
 
     /// Solves A X = B in place for all columns of `rhs` at once (one thread).
     pub fn solve_in_place(&mut self, rhs: MatMut<'_, f64>) {
-        if matches!(self.symbolic.raw(), SymbolicCholeskyRaw::Supernodal(_)) {
-            return self.solve_supernodal(rhs, false);
-        }
-        self.solve_in_place_faer(rhs);
-    }
-
-    /// faer's own solve (the simplicial factors' path, and the tests' reference).
-    fn solve_in_place_faer(&mut self, rhs: MatMut<'_, f64>) {
-        let k = rhs.ncols();
-        let n = rhs.nrows();
-        // Nothing to solve; faer's solve asks for scratch even then (and panics without).
-        if k == 0 || n == 0 {
+        if rhs.ncols() == 0 || rhs.nrows() == 0 {
             return;
         }
-        if k > self.stack_cols {
-            self.stack = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(k, Par::Seq));
-            self.stack_cols = k;
+        match self.symbolic.raw() {
+            SymbolicCholeskyRaw::Supernodal(_) => self.solve_supernodal(rhs, false),
+            SymbolicCholeskyRaw::Simplicial(simplicial) => {
+                // Our own kernels, rows interleaved (`simplicial_solve`): faer's generic
+                // solve takes about twice as long on the small meshes' factors
+                // (docs/performance.md, "SIMD rows for the small meshes' solves").
+                let factor = Factor {
+                    col_ptr: simplicial.col_ptr(),
+                    row_idx: simplicial.row_idx(),
+                    values: &self.values,
+                };
+                self.simplicial.solve(
+                    factor,
+                    self.numeric_factorizations,
+                    &self.order,
+                    rhs,
+                    self.kernel,
+                );
+            }
         }
-        permute_rows(&self.order, rhs.as_ref(), &mut self.permuted_rhs);
-        LdltRef::new(&self.symbolic, &self.values).solve_in_place_with_conj(
-            Conj::No,
-            self.permuted_rhs.as_mut(),
-            Par::Seq,
-            MemStack::new(&mut self.stack),
-        );
-        unpermute_rows(&self.order, self.permuted_rhs.as_ref(), rhs);
     }
 
     /// Factors with fewer stored entries than this are solved by `solve_in_place` even in
@@ -545,31 +552,6 @@ fn solve_rows(
     }
 }
 
-/// The factor is of P A Pᵀ (see `SparseLdlt::analyze_with`), so a solve solves it for
-/// P B, then X = Pᵀ (its solution): `out` ← P B (row k of `out` is row `order[k]` of `b`),
-/// resized to b's shape.
-fn permute_rows(order: &[usize], b: MatRef<'_, f64>, out: &mut Mat<f64>) {
-    let (n, k) = (b.nrows(), b.ncols());
-    assert_eq!(n, order.len(), "right-hand side of another size");
-    if out.nrows() != n || out.ncols() != k {
-        *out = Mat::zeros(n, k);
-    }
-    for j in 0..k {
-        for (p, &i) in order.iter().enumerate() {
-            out[(p, j)] = b[(i, j)];
-        }
-    }
-}
-
-/// `x` ← Pᵀ y, the inverse of [`permute_rows`].
-fn unpermute_rows(order: &[usize], y: MatRef<'_, f64>, mut x: MatMut<'_, f64>) {
-    for j in 0..y.ncols() {
-        for (p, &i) in order.iter().enumerate() {
-            x[(i, j)] = y[(p, j)];
-        }
-    }
-}
-
 /// The structure of P A Pᵀ (`inverse[i]`: the position of unknown i in elimination order)
 /// for a lower-triangle pattern of A, stored on `side` of the diagonal (row indices
 /// unsorted within a column, which faer's analysis and factorization accept), and where
@@ -618,8 +600,34 @@ fn permute_pattern(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
+    use faer::sparse::linalg::cholesky::LdltRef;
+    use faer::{Conj, Mat};
+
+    /// faer's own solve of the same factor (the reference of the tests of our kernels):
+    /// the right-hand side permuted into elimination order (row k is row `order[k]` of
+    /// b), solved, permuted back.
+    pub(crate) fn faer_solve(ldlt: &SparseLdlt, b: &Mat<f64>) -> Mat<f64> {
+        let mut y = Mat::from_fn(b.nrows(), b.ncols(), |p, j| b[(ldlt.order[p], j)]);
+        let req = ldlt
+            .symbolic
+            .solve_in_place_scratch::<f64>(b.ncols(), Par::Seq);
+        let mut stack = MemBuffer::new(req);
+        LdltRef::new(&ldlt.symbolic, &ldlt.values).solve_in_place_with_conj(
+            Conj::No,
+            y.as_mut(),
+            Par::Seq,
+            MemStack::new(&mut stack),
+        );
+        let mut x = b.clone();
+        for j in 0..b.ncols() {
+            for (p, &i) in ldlt.order.iter().enumerate() {
+                x[(i, j)] = y[(p, j)];
+            }
+        }
+        x
+    }
 
     /// A g × g grid of 2 × 2 blocks (an SPD "vector Laplacian" plus a shift), and, with
     /// `rows`, one constraint row per 7th node (quasi-definite: −0.1 on those, negative
@@ -708,8 +716,7 @@ mod tests {
             );
             for k in 1..=3 {
                 let b = rhs(n, k);
-                let mut seq = b.clone();
-                ldlt.solve_in_place_faer(seq.as_mut());
+                let seq = faer_solve(&ldlt, &b);
                 let on = |threads: usize, ldlt: &mut SparseLdlt| {
                     let pool = rayon::ThreadPoolBuilder::new()
                         .num_threads(threads)
@@ -765,8 +772,7 @@ mod tests {
                 ldlt.kernel = kernel;
                 for k in [1, 2, 3, 4, 5, 4, 3] {
                     let b = rhs(n, k);
-                    let mut reference = b.clone();
-                    ldlt.solve_in_place_faer(reference.as_mut());
+                    let reference = faer_solve(&ldlt, &b);
                     let res_faer = residual(&a, &reference, &b);
                     for tree in [false, true] {
                         let mut x = b.clone();
