@@ -629,61 +629,68 @@ pub(crate) mod tests {
         x
     }
 
-    /// A g × g grid of 2 × 2 blocks (an SPD "vector Laplacian" plus a shift), and, with
-    /// `rows`, one constraint row per 7th node (quasi-definite: −0.1 on those, negative
-    /// pivots; a small δ would only make both solves less accurate): large enough
-    /// for a supernodal factor whose tree splits.
-    fn system(g: usize, rows: bool) -> (SymmetricPattern, Vec<f64>, Vec<i8>, usize) {
-        let id = |i: usize, j: usize, c: usize| 2 * (j * g + i) + c;
-        let nx = 2 * g * g;
-        let mut entries = Vec::new();
-        let mut values = Vec::new();
+    /// A g × g grid of 3 unknowns per node (a vector Laplacian plus a shift and couplings
+    /// between a node's unknowns: SPD) and, with `rows`, a constraint row on every fifth
+    /// node with `−reg` on its diagonal (a quasi-definite KKT system: negative pivots);
+    /// with n its size. Large grids (60) give a supernodal factor whose tree splits, small
+    /// ones (10–14) a simplicial one.
+    pub(crate) fn system(
+        g: usize,
+        rows: Option<f64>,
+    ) -> (SymmetricPattern, Vec<f64>, Vec<i8>, usize) {
+        let id = |i: usize, j: usize, c: usize| 3 * (j * g + i) + c;
+        let nx = 3 * g * g;
+        let (mut entries, mut values) = (Vec::new(), Vec::new());
         for j in 0..g {
             for i in 0..g {
-                for c in 0..2 {
+                for c in 0..3 {
                     let a = id(i, j, c);
                     entries.push((a, a));
-                    values.push(4.5 + 0.1 * ((a as f64) * 0.7).sin());
-                    if c == 1 {
+                    values.push(4.5 + 0.2 * ((a as f64) * 0.7).sin());
+                    if c > 0 {
                         entries.push((a, a - 1));
-                        values.push(0.3);
+                        values.push(0.4 - 0.1 * c as f64);
                     }
                     for (di, dj) in [(1, 0), (0, 1)] {
                         if i + di < g && j + dj < g {
                             entries.push((id(i + di, j + dj, c), a));
-                            values.push(-1.0);
+                            values.push(-1.0 - 0.05 * ((a + di) as f64).cos());
                         }
                     }
                 }
             }
         }
         let mut n = nx;
-        if rows {
-            for node in (0..g * g).step_by(7) {
+        if let Some(reg) = rows {
+            for node in (0..g * g).step_by(5) {
                 let r = n;
                 n += 1;
-                entries.push((r, 2 * node));
-                values.push(1.0);
-                entries.push((r, 2 * node + 1));
-                values.push(-0.5);
+                for (c, w) in [(0, 1.0), (1, -0.5), (2, 0.25)] {
+                    entries.push((r, 3 * node + c));
+                    values.push(w);
+                }
                 entries.push((r, r));
-                values.push(-0.1);
+                values.push(-reg);
             }
         }
-        let pattern = SymmetricPattern::new(n, &entries).unwrap();
         let mut signs = vec![1i8; n];
         signs[nx..].fill(-1);
-        (pattern, values, signs, n)
+        (
+            SymmetricPattern::new(n, &entries).unwrap(),
+            values,
+            signs,
+            n,
+        )
     }
 
-    fn rhs(n: usize, k: usize) -> Mat<f64> {
+    pub(crate) fn rhs(n: usize, k: usize) -> Mat<f64> {
         Mat::from_fn(n, k, |i, j| {
             ((i * 3 + j) as f64 * 0.37).sin() + 0.1 * j as f64
         })
     }
 
     /// max |A x − b| / max |b|, with A from its lower triangle.
-    fn residual(a: &SparseColMat<usize, f64>, x: &Mat<f64>, b: &Mat<f64>) -> f64 {
+    pub(crate) fn residual(a: &SparseColMat<usize, f64>, x: &Mat<f64>, b: &Mat<f64>) -> f64 {
         let mut r = b.clone();
         for col in 0..a.ncols() {
             let rows = a.row_idx_of_col_raw(col);
@@ -706,7 +713,7 @@ pub(crate) mod tests {
     #[test]
     fn tree_solve_matches_faer_and_does_not_depend_on_the_thread_count() {
         for rows in [false, true] {
-            let (pattern, values, signs, n) = system(60, rows);
+            let (pattern, values, signs, n) = system(60, rows.then_some(0.1));
             let a = pattern.matrix(&values).unwrap();
             let mut ldlt = SparseLdlt::analyze(&pattern, signs).unwrap();
             ldlt.factorize(&a).unwrap();
@@ -760,7 +767,7 @@ pub(crate) mod tests {
     fn supernodal_kernels_match_faer_for_any_column_count() {
         let kernels = Kernel::all();
         for rows in [false, true] {
-            let (pattern, values, signs, n) = system(60, rows);
+            let (pattern, values, signs, n) = system(60, rows.then_some(0.1));
             let a = pattern.matrix(&values).unwrap();
             let mut ldlt = SparseLdlt::analyze(&pattern, signs).unwrap();
             ldlt.factorize(&a).unwrap();

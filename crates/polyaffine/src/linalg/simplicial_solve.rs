@@ -345,77 +345,10 @@ mod avx2 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::linalg::tests::faer_solve;
-    use crate::linalg::{SparseLdlt, SymmetricPattern};
+    use crate::linalg::SparseLdlt;
+    use crate::linalg::tests::{faer_solve, residual, rhs, system};
     use faer::Mat;
-    use faer::sparse::SparseColMat;
     use faer::sparse::linalg::cholesky::SymbolicCholeskyRaw;
-
-    /// A g × g grid of 3 unknowns per node (a vector Laplacian plus a shift and couplings
-    /// between a node's unknowns: SPD) and, with `rows`, a constraint row on every fifth
-    /// node with `−reg` on its diagonal (a quasi-definite KKT system: negative pivots).
-    fn system(g: usize, rows: Option<f64>) -> (SymmetricPattern, Vec<f64>, Vec<i8>) {
-        let id = |i: usize, j: usize, c: usize| 3 * (j * g + i) + c;
-        let nx = 3 * g * g;
-        let (mut entries, mut values) = (Vec::new(), Vec::new());
-        for j in 0..g {
-            for i in 0..g {
-                for c in 0..3 {
-                    let a = id(i, j, c);
-                    entries.push((a, a));
-                    values.push(4.5 + 0.2 * ((a as f64) * 0.7).sin());
-                    if c > 0 {
-                        entries.push((a, a - 1));
-                        values.push(0.4 - 0.1 * c as f64);
-                    }
-                    for (di, dj) in [(1, 0), (0, 1)] {
-                        if i + di < g && j + dj < g {
-                            entries.push((id(i + di, j + dj, c), a));
-                            values.push(-1.0 - 0.05 * ((a + di) as f64).cos());
-                        }
-                    }
-                }
-            }
-        }
-        let mut n = nx;
-        if let Some(reg) = rows {
-            for node in (0..g * g).step_by(5) {
-                let r = n;
-                n += 1;
-                for (c, w) in [(0, 1.0), (1, -0.5), (2, 0.25)] {
-                    entries.push((r, 3 * node + c));
-                    values.push(w);
-                }
-                entries.push((r, r));
-                values.push(-reg);
-            }
-        }
-        let mut signs = vec![1i8; n];
-        signs[nx..].fill(-1);
-        (SymmetricPattern::new(n, &entries).unwrap(), values, signs)
-    }
-
-    fn rhs(n: usize, k: usize) -> Mat<f64> {
-        Mat::from_fn(n, k, |i, j| {
-            ((i * 3 + 7 * j) as f64 * 0.37).sin() + 0.1 * j as f64
-        })
-    }
-
-    /// max |A x − b| / max |b|, with A from its lower triangle.
-    fn residual(a: &SparseColMat<usize, f64>, x: &Mat<f64>, b: &Mat<f64>) -> f64 {
-        let mut r = b.clone();
-        for col in 0..a.ncols() {
-            for (&row, &v) in a.row_idx_of_col_raw(col).iter().zip(a.val_of_col(col)) {
-                for j in 0..x.ncols() {
-                    r[(row, j)] -= v * x[(col, j)];
-                    if row != col {
-                        r[(col, j)] -= v * x[(row, j)];
-                    }
-                }
-            }
-        }
-        r.norm_max() / b.norm_max()
-    }
 
     fn our_solve(ldlt: &mut SparseLdlt, b: &Mat<f64>, kernel: Kernel) -> Mat<f64> {
         let SymbolicCholeskyRaw::Simplicial(s) = ldlt.symbolic.raw() else {
@@ -443,7 +376,7 @@ mod tests {
     #[test]
     fn the_row_solve_matches_faer_and_solves_the_system() {
         for rows in [None, Some(0.05)] {
-            let (pattern, values, signs) = system(14, rows);
+            let (pattern, values, signs, _) = system(14, rows);
             let n = pattern.dim();
             let a = pattern.matrix(&values).unwrap();
             let mut ldlt = SparseLdlt::analyze(&pattern, signs).unwrap();
@@ -484,7 +417,7 @@ mod tests {
     /// factorization's D would miss by a factor 2.
     #[test]
     fn solve_in_place_uses_the_row_solve_with_the_current_factor() {
-        let (pattern, values, signs) = system(10, Some(0.05));
+        let (pattern, values, signs, _) = system(10, Some(0.05));
         let n = pattern.dim();
         let mut ldlt = SparseLdlt::analyze(&pattern, signs).unwrap();
         ldlt.factorize(&pattern.matrix(&values).unwrap()).unwrap();
