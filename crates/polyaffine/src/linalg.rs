@@ -524,32 +524,17 @@ fn solve_rows(
     kernel: Kernel,
     factor: SupernodalLdltRef<'_, usize, f64>,
     order: &[usize],
-    mut rhs: MatMut<'_, f64>,
+    rhs: MatMut<'_, f64>,
     buf: &mut Vec<Row>,
     solver: &mut Solver<'_>,
 ) {
-    let (n, w) = (rhs.nrows(), rhs.ncols());
-    debug_assert!(w <= 4);
-    buf.resize(n, Row::default());
-    for row in buf.iter_mut() {
-        *row = Row::default();
-    }
-    for c in 0..w {
-        let col = rhs.as_ref().col(c);
-        for (row, &i) in buf.iter_mut().zip(order) {
-            row.0[c] = col[i];
-        }
-    }
+    buf.resize(rhs.nrows(), Row::default());
+    simd::gather(rhs.as_ref(), order, buf);
     match solver {
         Solver::Tree(t) => t.solve(kernel, factor, buf),
         Solver::Sequential(s) => s.solve(kernel, factor, buf),
     }
-    for c in 0..w {
-        let mut col = rhs.rb_mut().col_mut(c);
-        for (row, &i) in buf.iter().zip(order) {
-            col[i] = row.0[c];
-        }
-    }
+    simd::scatter(buf, order, rhs);
 }
 
 /// The structure of P A Pᵀ (`inverse[i]`: the position of unknown i in elimination order)

@@ -1,7 +1,9 @@
-//! What the row-interleaved kernels share (`simplicial_solve`, the deformation's KKT
-//! product): a row of up to four right-hand sides as one 256-bit vector, and the run-time
-//! choice between the AVX2 + FMA and the portable version of a kernel.
+//! What the row-interleaved kernels share (`simplicial_solve`, `supernode_kernels`, the
+//! deformation's KKT product): a row of up to four right-hand sides as one 256-bit vector,
+//! the gather into rows in elimination order and the scatter back, and the run-time choice
+//! between the AVX2 + FMA and the portable version of a kernel.
 
+use faer::{ColMut, ColRef, MatMut, MatRef};
 use std::sync::atomic::{AtomicU8, Ordering};
 
 /// One row of up to four right-hand sides (unused lanes zero), aligned for vector loads.
@@ -60,6 +62,67 @@ impl Kernel {
             all.push(Kernel::detected());
         }
         all
+    }
+}
+
+/// rows[p] = (b[order[p], 0], …, b[order[p], w − 1], 0, …) for the w ≤ 4 columns of b.
+pub(crate) fn gather(b: MatRef<'_, f64>, order: &[usize], rows: &mut [Row]) {
+    fn rows_of<const W: usize>(b: MatRef<'_, f64>, order: &[usize], rows: &mut [Row]) {
+        let cols: [ColRef<'_, f64>; W] = std::array::from_fn(|c| b.col(c));
+        match cols.map(|c| c.try_as_col_major()) {
+            // Contiguous columns (every caller's): slices, one pass.
+            slices if slices.iter().all(Option::is_some) => {
+                let cols = slices.map(|c| c.expect("contiguous").as_slice());
+                for (row, &i) in rows.iter_mut().zip(order) {
+                    let mut r = [0.0; 4];
+                    for c in 0..W {
+                        r[c] = cols[c][i];
+                    }
+                    row.0 = r;
+                }
+            }
+            _ => {
+                for (row, &i) in rows.iter_mut().zip(order) {
+                    row.0 = std::array::from_fn(|c| if c < W { cols[c][i] } else { 0.0 });
+                }
+            }
+        }
+    }
+    match b.ncols() {
+        1 => rows_of::<1>(b, order, rows),
+        2 => rows_of::<2>(b, order, rows),
+        3 => rows_of::<3>(b, order, rows),
+        4 => rows_of::<4>(b, order, rows),
+        w => unreachable!("a group of {w} columns"),
+    }
+}
+
+/// x[order[p], c] = rows[p][c], the inverse of [`gather`].
+pub(crate) fn scatter(rows: &[Row], order: &[usize], x: MatMut<'_, f64>) {
+    fn cols_of<const W: usize>(rows: &[Row], order: &[usize], x: MatMut<'_, f64>) {
+        let mut it = x.col_iter_mut();
+        let mut cols: [ColMut<'_, f64>; W] = std::array::from_fn(|_| it.next().expect("W columns"));
+        if cols.iter().all(|c| c.as_ref().try_as_col_major().is_some()) {
+            let cols = cols.map(|c| c.try_as_col_major_mut().expect("contiguous").as_slice_mut());
+            for (row, &i) in rows.iter().zip(order) {
+                for c in 0..W {
+                    cols[c][i] = row.0[c];
+                }
+            }
+        } else {
+            for (row, &i) in rows.iter().zip(order) {
+                for (c, col) in cols.iter_mut().enumerate() {
+                    col[i] = row.0[c];
+                }
+            }
+        }
+    }
+    match x.ncols() {
+        1 => cols_of::<1>(rows, order, x),
+        2 => cols_of::<2>(rows, order, x),
+        3 => cols_of::<3>(rows, order, x),
+        4 => cols_of::<4>(rows, order, x),
+        w => unreachable!("a group of {w} columns"),
     }
 }
 
