@@ -1111,3 +1111,42 @@ fn eliminated_normal_images_give_the_kkt_result_and_a_stationary_point() {
         "stationarity residual {stationarity:e}"
     );
 }
+
+/// Faces outside the ROI and the vertices it holds cost nothing (issue 11, "Triangles and
+/// the ROI"): the same 5 × 5-vertex ROI with one lifted handle on a 9 × 9 and on a 31 × 31
+/// vertex grid gives a global step of the same size (unknowns, rows, stored entries of the
+/// factor) and the same iteration count, however much mesh lies around it.
+#[test]
+fn faces_and_vertices_outside_the_roi_cost_nothing() {
+    let run = |n: usize| {
+        let mesh = TranslationalParams {
+            nx: n,
+            ny: n,
+            ..Default::default()
+        }
+        .build()
+        .unwrap();
+        let id = |i: usize, j: usize| j * (n + 1) + i;
+        let roi: Vec<usize> = (2..7).flat_map(|j| (2..7).map(move |i| id(i, j))).collect();
+        let json = serde_json::json!({"roi": {"vertices": roi},
+            "handles": [{"vertices": [id(4, 4)], "translate": [0.0, 0.0, 0.05]}]});
+        let setup = resolve(&mesh, &json.to_string());
+        let s = solve(&mesh, &setup, &DeformOptions::default());
+        let moved: Vec<Vec3> = roi
+            .iter()
+            .map(|&v| s.positions[v] - mesh.positions[v])
+            .collect();
+        (s.report, moved, mesh.num_faces())
+    };
+    let (small, small_moves, small_faces) = run(8);
+    let (large, large_moves, large_faces) = run(30);
+    assert!(large_faces > 10 * small_faces);
+    assert!(small.converged && large.converged);
+    assert_eq!(small.unknowns, large.unknowns);
+    assert_eq!(small.constraints, large.constraints);
+    assert_eq!(small.profile.factor_nnz, large.profile.factor_nnz);
+    assert_eq!(small.iterations, large.iterations);
+    // (The grids' spacings differ, so the shapes are not compared.) The ROI does move.
+    let lift = |m: &[Vec3]| m.iter().map(|d| d.norm()).fold(0.0, f64::max);
+    assert!(lift(&small_moves) > 0.01 && lift(&large_moves) > 0.01);
+}
