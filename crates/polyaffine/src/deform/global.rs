@@ -86,7 +86,8 @@ pub(crate) enum Accuracy {
     /// monotone to round-off (its error is quadratic in the residual).
     Iterate,
     /// For results: refine to round-off (or until the residual stalls at the least-squares
-    /// violation of inconsistent constraints).
+    /// violation of inconsistent constraints; not at all while the residual sits where two
+    /// refinements in a row could not lower it: `GlobalSystem::refine`).
     Exact,
 }
 
