@@ -6,7 +6,7 @@
 //! into the scattered row, on 256-bit vectors, instead of three of each on separate
 //! arrays (docs/performance.md, "SIMD rows for the small meshes' solves").
 
-use crate::linalg::simd::{Kernel, Row};
+use crate::linalg::simd::{Kernel, Row, gather, scatter};
 use faer::Mat;
 use faer::sparse::SparseColMat;
 
@@ -24,6 +24,9 @@ pub(super) struct KktProduct {
     diag: Vec<f64>,
     x: Vec<Row>,
     r: Vec<Row>,
+    /// 0..n: the rows' order for `simd::gather` and `simd::scatter` (the product keeps
+    /// the system's own order).
+    identity: Vec<usize>,
 }
 
 impl KktProduct {
@@ -61,6 +64,7 @@ impl KktProduct {
             diag,
             x: Vec::new(),
             r: Vec::new(),
+            identity: (0..n).collect(),
         }
     }
 
@@ -99,12 +103,14 @@ impl KktProduct {
             x.nrows() == n && out.nrows() == n,
             "vectors of another size"
         );
-        gather(x, &mut self.x);
+        self.x.resize(n, Row::default());
+        gather(x.as_ref(), &self.identity, &mut self.x);
         if fresh {
             self.r.clear();
             self.r.resize(n, Row::default());
         } else {
-            gather(out, &mut self.r);
+            self.r.resize(n, Row::default());
+            gather(out.as_ref(), &self.identity, &mut self.r);
         }
         let m = Matrix {
             col_ptr: &self.col_ptr,
@@ -126,7 +132,15 @@ impl KktProduct {
             let _ = kernel; // off x86-64 only the portable kernel exists
             portable::subtract(m, &self.x, &mut self.r);
         }
-        scatter(&self.r, out, fresh);
+        scatter(&self.r, &self.identity, out.as_mut());
+        if fresh {
+            // out = −(0 − K₀ x): negation is exact, so these are the bits of K₀ x.
+            for j in 0..k {
+                for v in out.col_mut(j).iter_mut() {
+                    *v = -*v;
+                }
+            }
+        }
     }
 }
 
@@ -136,56 +150,6 @@ struct Matrix<'a> {
     rows: &'a [u32],
     vals: &'a [f64],
     diag: &'a [f64],
-}
-
-/// rows[i] = (x[i, 0], …, x[i, k − 1], 0, …), in one pass over the rows.
-fn gather(x: &Mat<f64>, rows: &mut Vec<Row>) {
-    fn rows_of<const K: usize>(x: &Mat<f64>, rows: &mut [Row]) {
-        let cols: [&[f64]; K] =
-            std::array::from_fn(|c| x.col(c).try_as_col_major().expect("contiguous").as_slice());
-        for (i, row) in rows.iter_mut().enumerate() {
-            let mut r = [0.0; 4];
-            for c in 0..K {
-                r[c] = cols[c][i];
-            }
-            row.0 = r;
-        }
-    }
-    rows.resize(x.nrows(), Row::default());
-    match x.ncols() {
-        1 => rows_of::<1>(x, rows),
-        2 => rows_of::<2>(x, rows),
-        3 => rows_of::<3>(x, rows),
-        4 => rows_of::<4>(x, rows),
-        k => unreachable!("{k} coordinates"),
-    }
-}
-
-/// out[i, c] = rows[i][c], negated with `negate`, in one pass over the rows.
-fn scatter(rows: &[Row], out: &mut Mat<f64>, negate: bool) {
-    fn cols_of<const K: usize>(rows: &[Row], out: &mut Mat<f64>, negate: bool) {
-        let mut it = out.col_iter_mut();
-        let cols: [&mut [f64]; K] = std::array::from_fn(|_| {
-            it.next()
-                .expect("one column per coordinate")
-                .try_as_col_major_mut()
-                .expect("contiguous")
-                .as_slice_mut()
-        });
-        let sign = if negate { -1.0 } else { 1.0 };
-        for (i, row) in rows.iter().enumerate() {
-            for c in 0..K {
-                cols[c][i] = sign * row.0[c];
-            }
-        }
-    }
-    match out.ncols() {
-        1 => cols_of::<1>(rows, out, negate),
-        2 => cols_of::<2>(rows, out, negate),
-        3 => cols_of::<3>(rows, out, negate),
-        4 => cols_of::<4>(rows, out, negate),
-        k => unreachable!("{k} coordinates"),
-    }
 }
 
 mod portable {
