@@ -389,7 +389,8 @@ impl SparseLdlt {
 
     /// Factors with fewer stored entries than this are solved by `solve_in_place` even in
     /// `solve_in_place_parallel`. A set value, not a measured crossover: the meshes below
-    /// it (six.off, YasIsland.off: 0.07 M) solve in about 0.2 ms, where a fork and the
+    /// it (six.off, YasIsland.off: 0.07 M, simplicial) solve in about 0.1 ms (`bench
+    /// deform`'s solve step: 0.08–0.13 ms per iteration), where a fork and the
     /// accumulators are not worth risking, and the smallest measured factor above it
     /// (dragon_quad.off, 2.66 M) gains in two of three measured pairs (docs/performance.md,
     /// "Both cores").
